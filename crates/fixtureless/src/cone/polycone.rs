@@ -1,0 +1,428 @@
+//! Small pointed polyhedral cones in ℝ³ (up to four generators): the shared
+//! kernel of the pushers' generalized friction cones and the robust motion
+//! cones.
+//!
+//! A cone `K = cone{g_1 … g_k} = { Σ λ_i g_i : λ_i ≥ 0 }`. The cones here are
+//! always *pointed* (every pusher force has a positive component along the
+//! pusher normal), so `K` is described exactly by
+//! - rank 3: its facet normals `n_f` (`x ∈ K ⇔ n_f · x ≥ 0` for all `f`);
+//! - rank 2: the normal `N` of its plane and its two extreme rays (a flat fan);
+//! - rank 1: its single ray.
+//!
+//! Membership uses a relative tolerance: `x` is inside when every facet
+//! inequality holds within `tol · |x|`, with unit facet normals (DESIGN §4:
+//! 1e-9).
+
+/// Maximum number of generators (a line pusher's four friction-cone edges).
+pub const MAX_GENERATORS: usize = 4;
+
+/// Three-vectors as plain arrays; the kernels below are small and hot.
+pub type Vec3 = [f64; 3];
+
+#[inline]
+pub(crate) fn dot3(a: Vec3, b: Vec3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline]
+pub(crate) fn cross3(a: Vec3, b: Vec3) -> Vec3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[inline]
+pub(crate) fn norm3(a: Vec3) -> f64 {
+    dot3(a, a).sqrt()
+}
+
+#[inline]
+pub(crate) fn scale3(a: Vec3, s: f64) -> Vec3 {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+#[inline]
+pub(crate) fn unit3(a: Vec3) -> Vec3 {
+    let n = norm3(a);
+    if n > 0.0 {
+        scale3(a, 1.0 / n)
+    } else {
+        a
+    }
+}
+
+/// Relative tolerance used to decide rank and extreme rays.
+const RANK_EPS: f64 = 1e-12;
+
+/// The H-description of a pointed cone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Shape {
+    /// Only zero generators: the cone `{0}`.
+    Origin,
+    /// A single ray along the stored unit direction.
+    Ray(Vec3),
+    /// A flat fan: unit plane normal `N` and in-plane unit edge normals
+    /// `e_1, e_2` (pointing into the fan).
+    Fan { normal: Vec3, edges: [Vec3; 2] },
+    /// A solid cone with up to four unit facet normals.
+    Solid {
+        normals: [Vec3; MAX_GENERATORS],
+        count: usize,
+    },
+}
+
+/// A pointed polyhedral cone with at most four generators.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolyCone {
+    generators: [Vec3; MAX_GENERATORS],
+    len: usize,
+    shape: Shape,
+}
+
+/// The result of projecting a vector onto a cone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Projection {
+    /// The nearest point of the cone in the weighted metric.
+    pub point: Vec3,
+    /// Weighted squared distance from the projected vector to `point`.
+    pub distance_squared: f64,
+    /// Whether the vector was already inside (then `point` is the vector).
+    pub inside: bool,
+}
+
+impl PolyCone {
+    /// Builds the cone of `generators` (1 to 4 of them; zero vectors are kept
+    /// but contribute nothing). Returns `None` for an empty list, more than
+    /// four generators, non-finite entries or a cone that is not pointed.
+    pub fn new(generators: &[Vec3]) -> Option<Self> {
+        if generators.is_empty() || generators.len() > MAX_GENERATORS {
+            return None;
+        }
+        let mut g = [[0.0; 3]; MAX_GENERATORS];
+        for (dst, src) in g.iter_mut().zip(generators) {
+            if !src.iter().all(|x| x.is_finite()) {
+                return None;
+            }
+            *dst = *src;
+        }
+        let len = generators.len();
+        let shape = Self::shape_of(&g[..len])?;
+        Some(PolyCone {
+            generators: g,
+            len,
+            shape,
+        })
+    }
+
+    fn shape_of(g: &[Vec3]) -> Option<Shape> {
+        let units: Vec<Vec3> = g
+            .iter()
+            .filter(|v| norm3(**v) > 0.0)
+            .map(|v| unit3(*v))
+            .collect();
+        if units.is_empty() {
+            return Some(Shape::Origin);
+        }
+        // Rank 3?
+        let mut solid = false;
+        for i in 0..units.len() {
+            for j in (i + 1)..units.len() {
+                for k in (j + 1)..units.len() {
+                    if dot3(cross3(units[i], units[j]), units[k]).abs() > 1e-9 {
+                        solid = true;
+                    }
+                }
+            }
+        }
+        if solid {
+            let mut normals = [[0.0; 3]; MAX_GENERATORS];
+            let mut count = 0;
+            for i in 0..units.len() {
+                for j in (i + 1)..units.len() {
+                    let c = cross3(units[i], units[j]);
+                    if norm3(c) <= 1e-9 {
+                        continue;
+                    }
+                    let c = unit3(c);
+                    let (mut pos, mut neg) = (false, false);
+                    for u in &units {
+                        let d = dot3(c, *u);
+                        pos |= d > RANK_EPS;
+                        neg |= d < -RANK_EPS;
+                    }
+                    let n = match (pos, neg) {
+                        (true, false) => c,
+                        (false, true) => scale3(c, -1.0),
+                        _ => continue,
+                    };
+                    let dup = normals[..count]
+                        .iter()
+                        .any(|m| dot3(*m, n) > 1.0 - 1e-12);
+                    if !dup {
+                        if count == MAX_GENERATORS {
+                            return None;
+                        }
+                        normals[count] = n;
+                        count += 1;
+                    }
+                }
+            }
+            if count < 3 {
+                return None; // not pointed
+            }
+            return Some(Shape::Solid { normals, count });
+        }
+        // Rank 2 or 1: find the widest pair.
+        let mut best: Option<(usize, usize, f64)> = None;
+        for i in 0..units.len() {
+            for j in (i + 1)..units.len() {
+                let s = norm3(cross3(units[i], units[j]));
+                let c = dot3(units[i], units[j]);
+                let angle = s.atan2(c);
+                if s > 1e-9 && best.is_none_or(|b| angle > b.2) {
+                    best = Some((i, j, angle));
+                }
+            }
+        }
+        match best {
+            None => {
+                // All parallel: pointed only if all point the same way.
+                let d = units[0];
+                if units.iter().any(|u| dot3(*u, d) < 0.0) {
+                    return None;
+                }
+                Some(Shape::Ray(d))
+            }
+            Some((i, j, _)) => {
+                let normal = unit3(cross3(units[i], units[j]));
+                // In-plane edge normals pointing into the fan.
+                let e1 = unit3(cross3(normal, units[i]));
+                let e2 = unit3(cross3(units[j], normal));
+                // Every generator must lie in the fan, else it is not pointed.
+                for u in &units {
+                    if dot3(e1, *u) < -1e-9 || dot3(e2, *u) < -1e-9 {
+                        return None;
+                    }
+                }
+                Some(Shape::Fan {
+                    normal,
+                    edges: [e1, e2],
+                })
+            }
+        }
+    }
+
+    /// The generators, in the order given.
+    pub fn generators(&self) -> &[Vec3] {
+        &self.generators[..self.len]
+    }
+
+    /// The rank of the cone (0 to 3): 3 for solid cones, 2 for flat fans.
+    pub fn rank(&self) -> usize {
+        match self.shape {
+            Shape::Origin => 0,
+            Shape::Ray(_) => 1,
+            Shape::Fan { .. } => 2,
+            Shape::Solid { .. } => 3,
+        }
+    }
+
+    /// Signed margin of `x`: the smallest facet inequality `n_f · x̂`, with
+    /// unit normals and `x̂ = x/|x|` (flat cones count the distance from their
+    /// plane as a violation). Positive strictly inside, zero on the boundary,
+    /// negative outside; `0` for `x = 0`.
+    #[inline]
+    pub fn margin(&self, x: Vec3) -> f64 {
+        let n = norm3(x);
+        if n == 0.0 {
+            return 0.0;
+        }
+        let xs = scale3(x, 1.0 / n);
+        match self.shape {
+            Shape::Origin => -1.0,
+            Shape::Ray(d) => {
+                let off = norm3(cross3(d, xs));
+                if dot3(d, xs) >= 0.0 {
+                    -off
+                } else {
+                    -1.0
+                }
+            }
+            Shape::Fan { normal, edges } => {
+                let off = -dot3(normal, xs).abs();
+                off.min(dot3(edges[0], xs)).min(dot3(edges[1], xs))
+            }
+            Shape::Solid { normals, count } => {
+                let mut m = f64::INFINITY;
+                for nf in &normals[..count] {
+                    m = m.min(dot3(*nf, xs));
+                }
+                m
+            }
+        }
+    }
+
+    /// Whether `x ∈ K` within relative tolerance `tol`.
+    #[inline]
+    pub fn contains(&self, x: Vec3, tol: f64) -> bool {
+        self.margin(x) >= -tol
+    }
+
+    /// Projects `x` onto the cone in the weighted metric
+    /// `|y|²_w = Σ w_i y_i²`: `min_λ≥0 |x − Σ λ_i g_i|²_w`.
+    ///
+    /// Exact for any pointed cone with up to four generators: when `x` is
+    /// outside, the optimum lies on a face spanned by one or two generators,
+    /// so the best feasible candidate over all singles and pairs is optimal
+    /// (closed-form 1×1 and 2×2 normal equations; no QP solver).
+    pub fn project(&self, x: Vec3, weights: Vec3, tol: f64) -> Projection {
+        if self.contains(x, tol) {
+            return Projection {
+                point: x,
+                distance_squared: 0.0,
+                inside: true,
+            };
+        }
+        Self::project_onto_faces(&self.generators[..self.len], x, weights)
+    }
+
+    /// The best point over the cone's one- and two-generator faces: the
+    /// projection of `x` when `x` lies outside the cone of `g`.
+    pub(crate) fn project_onto_faces(g: &[Vec3], x: Vec3, weights: Vec3) -> Projection {
+        let wdot = |a: Vec3, b: Vec3| a[0] * b[0] * weights[0] + a[1] * b[1] * weights[1] + a[2] * b[2] * weights[2];
+        let xx = wdot(x, x);
+        let mut best = Projection {
+            point: [0.0; 3],
+            distance_squared: xx,
+            inside: false,
+        };
+        let mut gg = [0.0; MAX_GENERATORS];
+        let mut gx = [0.0; MAX_GENERATORS];
+        for i in 0..g.len() {
+            gg[i] = wdot(g[i], g[i]);
+            gx[i] = wdot(g[i], x);
+            if gg[i] > 0.0 && gx[i] > 0.0 {
+                let l = gx[i] / gg[i];
+                let d2 = xx - l * gx[i];
+                if d2 < best.distance_squared {
+                    best = Projection {
+                        point: scale3(g[i], l),
+                        distance_squared: d2,
+                        inside: false,
+                    };
+                }
+            }
+        }
+        for i in 0..g.len() {
+            for j in (i + 1)..g.len() {
+                let gij = wdot(g[i], g[j]);
+                let det = gg[i] * gg[j] - gij * gij;
+                if det <= 1e-14 * gg[i] * gg[j] {
+                    continue;
+                }
+                let li = (gx[i] * gg[j] - gx[j] * gij) / det;
+                let lj = (gx[j] * gg[i] - gx[i] * gij) / det;
+                if li <= 0.0 || lj <= 0.0 {
+                    continue;
+                }
+                let d2 = xx - li * gx[i] - lj * gx[j];
+                if d2 < best.distance_squared {
+                    let p = [
+                        li * g[i][0] + lj * g[j][0],
+                        li * g[i][1] + lj * g[j][1],
+                        li * g[i][2] + lj * g[j][2],
+                    ];
+                    best = Projection {
+                        point: p,
+                        distance_squared: d2.max(0.0),
+                        inside: false,
+                    };
+                }
+            }
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn pyramid() -> PolyCone {
+        PolyCone::new(&[
+            [1.0, 1.0, 1.0],
+            [-1.0, 1.0, 1.0],
+            [-1.0, -1.0, 1.0],
+            [1.0, -1.0, 1.0],
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn pyramid_membership() {
+        let k = pyramid();
+        assert_eq!(k.rank(), 3);
+        assert!(k.contains([0.0, 0.0, 1.0], 1e-9));
+        assert!(k.contains([1.0, 1.0, 1.0], 1e-9));
+        assert!(!k.contains([0.0, 0.0, -1.0], 1e-9));
+        assert!(!k.contains([1.1, 0.0, 1.0], 1e-9));
+    }
+
+    #[test]
+    fn flat_fan_membership() {
+        let k = PolyCone::new(&[[1.0, 0.0, 1.0], [-1.0, 0.0, 1.0]]).unwrap();
+        assert_eq!(k.rank(), 2);
+        assert!(k.contains([0.5, 0.0, 1.0], 1e-9));
+        assert!(!k.contains([0.5, 1e-6, 1.0], 1e-9));
+        assert!(!k.contains([2.0, 0.0, 1.0], 1e-9));
+    }
+
+    #[test]
+    fn not_pointed_is_rejected() {
+        assert!(PolyCone::new(&[[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]]).is_none());
+        assert!(PolyCone::new(&[]).is_none());
+    }
+
+    #[test]
+    fn projection_onto_face() {
+        let k = pyramid();
+        let p = k.project([0.0, 0.0, -1.0], [1.0; 3], 1e-9);
+        assert!(!p.inside);
+        assert!(norm3(p.point) < 1e-12);
+        let p = k.project([3.0, 0.0, 1.0], [1.0; 3], 1e-9);
+        // Nearest point on the facet x = z.
+        assert!((p.point[0] - 2.0).abs() < 1e-12 && (p.point[2] - 2.0).abs() < 1e-12);
+    }
+
+    fn vec3() -> impl Strategy<Value = Vec3> {
+        prop::array::uniform3(-10.0..10.0f64)
+    }
+
+    proptest! {
+        /// KKT conditions of `min |x − Gλ|²_W, λ ≥ 0`: the projection is in the
+        /// cone, the residual `r = W (x − p)` has `g_i · r ≤ 0` for every
+        /// generator, and `p · r = 0`.
+        #[test]
+        fn projection_satisfies_kkt(x in vec3(), w0 in 0.1..10.0f64, w2 in 0.1..1000.0f64,
+                                    tilt in -0.9..0.9f64) {
+            let k = PolyCone::new(&[
+                [1.0 + tilt, 0.3, 1.0],
+                [-0.7, 1.0, 1.0],
+                [-1.0, -1.0 + tilt, 1.0],
+                [0.8, -1.0, 1.0 + tilt],
+            ]).unwrap();
+            let w = [w0, 1.0, w2];
+            let p = k.project(x, w, 1e-9);
+            prop_assert!(k.contains(p.point, 1e-9));
+            let r = [w[0] * (x[0] - p.point[0]), w[1] * (x[1] - p.point[1]), w[2] * (x[2] - p.point[2])];
+            let scale = norm3(x).max(1.0) * (w0.max(w2).max(1.0));
+            for g in k.generators() {
+                prop_assert!(dot3(*g, r) <= 1e-9 * scale * norm3(*g), "g·r = {}", dot3(*g, r));
+            }
+            prop_assert!(dot3(p.point, r).abs() <= 1e-9 * scale * norm3(x).max(1.0));
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! Contact models (the paper's §IV-A, DESIGN §3): the finger pads' ellipsoidal
+//! limit surface and the pushers' generalized friction cones.
+
+mod finger;
+mod pusher;
+
+pub use finger::FingerLimitSurface;
+pub use pusher::{GravityBalance, Pusher, PusherError, PusherGeometry};

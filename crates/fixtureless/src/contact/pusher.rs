@@ -1,0 +1,353 @@
+//! Pushers and their generalized friction cones (paper eq. 3, Fig. 2).
+
+use crate::cone::{PolyCone, Vec3};
+use std::fmt;
+
+/// Where a pusher touches the object, in the object frame O.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PusherGeometry {
+    /// A segment `a → b` on the boundary, modelled as point contacts at both
+    /// ends. Its inward normal is the left normal of `b − a` as drawn.
+    Line {
+        /// First endpoint, in polygon order.
+        a: [f64; 2],
+        /// Second endpoint.
+        b: [f64; 2],
+    },
+    /// A single point contact with an explicit inward normal.
+    Point {
+        /// The contact point.
+        point: [f64; 2],
+    },
+}
+
+/// Why a pusher cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PusherError {
+    /// A coordinate, the normal or the friction is not finite.
+    NonFinite(&'static str),
+    /// The friction coefficient is negative.
+    NegativeFriction(f64),
+    /// A line pusher with `a = b`.
+    ZeroLength,
+    /// A point pusher whose normal is the zero vector.
+    ZeroNormal,
+}
+
+impl fmt::Display for PusherError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PusherError::NonFinite(what) => write!(f, "{what} is not a finite number"),
+            PusherError::NegativeFriction(mu) => {
+                write!(f, "friction is negative ({mu}); it must be >= 0")
+            }
+            PusherError::ZeroLength => write!(f, "a and b coincide (zero-length line pusher)"),
+            PusherError::ZeroNormal => write!(f, "normal is the zero vector"),
+        }
+    }
+}
+
+impl std::error::Error for PusherError {}
+
+/// Whether gravity, with the pusher's normal turned straight up in the world,
+/// is carried by the pusher alone (DESIGN §1, condition 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GravityBalance {
+    /// `−m g` lies in the pusher's generalized friction cone for any mass.
+    pub balanced: bool,
+    /// For a line pusher, the signed distance (mm) from the point where the
+    /// line through the centre of mass along `n` meets the pusher's line to
+    /// the nearer end of the segment: positive inside the segment. For a
+    /// point pusher, minus the lateral offset (mm) of the centre of mass from
+    /// the line through the point along `n` (0 when balanced).
+    pub offset: f64,
+}
+
+/// A pusher: a contact of the object with the environment feature that
+/// sticks while the fingers slide (DESIGN §3).
+///
+/// Its generalized friction cone `W` (paper eq. 3) is generated, in this
+/// order, by `(f, s × f)` for each contact `s` (`a` then `b`, or the point)
+/// and each edge `f = n + μ t`, then `f = n − μ t` of its Coulomb cone, with
+/// `s × f = s_z f_x − s_x f_z` the moment about O's origin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pusher {
+    name: String,
+    geometry: PusherGeometry,
+    normal: [f64; 2],
+    tangent: [f64; 2],
+    friction: f64,
+    generators: Vec<Vec3>,
+    /// `W` with moments divided by `moment_scale`, for well-scaled margins.
+    cone_scaled: PolyCone,
+    moment_scale: f64,
+}
+
+/// The moment `s × f = s_z f_x − s_x f_z` about `+Y`.
+#[inline]
+pub(crate) fn moment(s: [f64; 2], f: [f64; 2]) -> f64 {
+    s[1] * f[0] - s[0] * f[1]
+}
+
+impl Pusher {
+    /// A line pusher `a → b` with pusher friction `friction` (`μ_p`).
+    /// `moment_scale` (mm, e.g. the characteristic length `L`) only sets how
+    /// forces and moments are weighed in margins.
+    pub fn line(
+        name: impl Into<String>,
+        a: [f64; 2],
+        b: [f64; 2],
+        friction: f64,
+        moment_scale: f64,
+    ) -> Result<Self, PusherError> {
+        if !a.iter().chain(b.iter()).all(|x| x.is_finite()) {
+            return Err(PusherError::NonFinite("an endpoint"));
+        }
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+        if len == 0.0 {
+            return Err(PusherError::ZeroLength);
+        }
+        let t = [d[0] / len, d[1] / len];
+        let n = [-t[1], t[0]];
+        Self::build(
+            name.into(),
+            PusherGeometry::Line { a, b },
+            n,
+            friction,
+            moment_scale,
+        )
+    }
+
+    /// A point pusher at `point` with inward `normal` (normalised here).
+    pub fn point(
+        name: impl Into<String>,
+        point: [f64; 2],
+        normal: [f64; 2],
+        friction: f64,
+        moment_scale: f64,
+    ) -> Result<Self, PusherError> {
+        if !point.iter().all(|x| x.is_finite()) {
+            return Err(PusherError::NonFinite("point"));
+        }
+        if !normal.iter().all(|x| x.is_finite()) {
+            return Err(PusherError::NonFinite("normal"));
+        }
+        let len = (normal[0] * normal[0] + normal[1] * normal[1]).sqrt();
+        if len == 0.0 {
+            return Err(PusherError::ZeroNormal);
+        }
+        let n = [normal[0] / len, normal[1] / len];
+        Self::build(
+            name.into(),
+            PusherGeometry::Point { point },
+            n,
+            friction,
+            moment_scale,
+        )
+    }
+
+    fn build(
+        name: String,
+        geometry: PusherGeometry,
+        n: [f64; 2],
+        friction: f64,
+        moment_scale: f64,
+    ) -> Result<Self, PusherError> {
+        if !friction.is_finite() {
+            return Err(PusherError::NonFinite("friction"));
+        }
+        if friction < 0.0 {
+            return Err(PusherError::NegativeFriction(friction));
+        }
+        // Tangent: n is the left normal of t, so t = (n_z, −n_x).
+        let t = [n[1], -n[0]];
+        let contacts: &[[f64; 2]] = match &geometry {
+            PusherGeometry::Line { a, b } => &[*a, *b],
+            PusherGeometry::Point { point } => &[*point],
+        };
+        let mut generators = Vec::with_capacity(2 * contacts.len());
+        for s in contacts {
+            for sign in [1.0, -1.0] {
+                let f = [n[0] + sign * friction * t[0], n[1] + sign * friction * t[1]];
+                generators.push([f[0], f[1], moment(*s, f)]);
+            }
+        }
+        let scale = if moment_scale.is_finite() && moment_scale > 0.0 {
+            moment_scale
+        } else {
+            1.0
+        };
+        let scaled: Vec<Vec3> = generators
+            .iter()
+            .map(|g| [g[0], g[1], g[2] / scale])
+            .collect();
+        // Every generator has a unit component along n, so W is pointed.
+        let cone_scaled = PolyCone::new(&scaled).expect("pusher cones are pointed");
+        Ok(Pusher {
+            name,
+            geometry,
+            normal: n,
+            tangent: t,
+            friction,
+            generators,
+            cone_scaled,
+            moment_scale: scale,
+        })
+    }
+
+    /// The pusher's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Line or point, and where.
+    pub fn geometry(&self) -> &PusherGeometry {
+        &self.geometry
+    }
+
+    /// Whether this is a point pusher.
+    pub fn is_point(&self) -> bool {
+        matches!(self.geometry, PusherGeometry::Point { .. })
+    }
+
+    /// Unit inward normal `n`.
+    pub fn normal(&self) -> [f64; 2] {
+        self.normal
+    }
+
+    /// Unit tangent `t` (for a line pusher, along `b − a`).
+    pub fn tangent(&self) -> [f64; 2] {
+        self.tangent
+    }
+
+    /// Pusher friction coefficient `μ_p`.
+    pub fn friction(&self) -> f64 {
+        self.friction
+    }
+
+    /// The contact points: `[a, b]` or `[point]`.
+    pub fn contacts(&self) -> Vec<[f64; 2]> {
+        match self.geometry {
+            PusherGeometry::Line { a, b } => vec![a, b],
+            PusherGeometry::Point { point } => vec![point],
+        }
+    }
+
+    /// The contact midpoint (the point itself for a point pusher).
+    pub fn midpoint(&self) -> [f64; 2] {
+        match self.geometry {
+            PusherGeometry::Line { a, b } => [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+            PusherGeometry::Point { point } => point,
+        }
+    }
+
+    /// The generators of `W` in the documented order, `(f_x, f_z, m)` with
+    /// `m` in N·mm per N.
+    pub fn wrench_generators(&self) -> &[Vec3] {
+        &self.generators
+    }
+
+    /// The length (mm) by which moments are divided in margins.
+    pub fn moment_scale(&self) -> f64 {
+        self.moment_scale
+    }
+
+    /// Scales a wrench's moment for [`Pusher::scaled_cone`].
+    #[inline]
+    pub(crate) fn scale_wrench(&self, w: Vec3) -> Vec3 {
+        [w[0], w[1], w[2] / self.moment_scale]
+    }
+
+    /// Signed margin of a wrench `w` (moment about O's origin) in `W`:
+    /// the smallest facet inequality of the unit wrench, in coordinates
+    /// `(f_x, f_z, m / moment_scale)`. Positive strictly inside.
+    pub fn wrench_margin(&self, w: Vec3) -> f64 {
+        self.cone_scaled.margin(self.scale_wrench(w))
+    }
+
+    /// Whether `w ∈ W` within relative tolerance `tol`.
+    pub fn contains_wrench(&self, w: Vec3, tol: f64) -> bool {
+        self.wrench_margin(w) >= -tol
+    }
+
+    /// Gravity balance for centre of mass `com`, with tolerance `tol` mm.
+    pub fn gravity_balance(&self, com: [f64; 2], tol: f64) -> GravityBalance {
+        let t = self.tangent;
+        match self.geometry {
+            PusherGeometry::Line { a, b } => {
+                let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+                let s = (com[0] - a[0]) * t[0] + (com[1] - a[1]) * t[1];
+                let offset = s.min(len - s);
+                GravityBalance {
+                    balanced: offset >= -tol,
+                    offset,
+                }
+            }
+            PusherGeometry::Point { point } => {
+                let lateral = ((com[0] - point[0]) * t[0] + (com[1] - point[1]) * t[1]).abs();
+                GravityBalance {
+                    balanced: lateral <= tol,
+                    offset: -lateral,
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn left_face_generators_in_documented_order() {
+        let p = Pusher::line("left", [-50.0, 12.5], [-50.0, -12.5], 0.2, 30.0).unwrap();
+        assert_eq!(p.normal(), [1.0, 0.0]);
+        assert_eq!(p.tangent(), [0.0, -1.0]);
+        let g = p.wrench_generators();
+        assert_eq!(g.len(), 4);
+        // contact a, n + μt = (1, −0.2): m = a_z f_x − a_x f_z = 12.5 − 10.
+        assert_eq!(g[0], [1.0, -0.2, 12.5 * 1.0 - (-50.0) * -0.2]);
+        assert_eq!(g[1], [1.0, 0.2, 12.5 * 1.0 - (-50.0) * 0.2]);
+        assert_eq!(g[2][1], -0.2);
+        assert_eq!(g[3][1], 0.2);
+    }
+
+    #[test]
+    fn balance_matches_the_friction_cone() {
+        // (n, c × n) ∈ W exactly when the line through c along n meets the segment.
+        let p = Pusher::line("bottom", [-50.0, -12.5], [50.0, -12.5], 0.2, 30.0).unwrap();
+        for (cx, expect) in [(0.0, true), (49.0, true), (51.0, false), (-60.0, false)] {
+            let c = [cx, 3.0];
+            let n = p.normal();
+            let w = [n[0], n[1], moment(c, n)];
+            assert_eq!(p.contains_wrench(w, 1e-9), expect, "cx = {cx}");
+            assert_eq!(p.gravity_balance(c, 1e-9).balanced, expect, "cx = {cx}");
+        }
+    }
+
+    #[test]
+    fn point_pusher_balance_needs_alignment() {
+        let p = Pusher::point("tip", [0.0, -12.5], [0.0, 2.0], 0.5, 30.0).unwrap();
+        assert_eq!(p.normal(), [0.0, 1.0]);
+        assert!(p.gravity_balance([0.0, 0.0], 1e-9).balanced);
+        let off = p.gravity_balance([1.0, 0.0], 1e-9);
+        assert!(!off.balanced && (off.offset + 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_bad_pushers() {
+        assert_eq!(
+            Pusher::line("x", [0.0, 0.0], [0.0, 0.0], 0.2, 1.0).unwrap_err(),
+            PusherError::ZeroLength
+        );
+        assert_eq!(
+            Pusher::point("x", [0.0, 0.0], [0.0, 0.0], 0.2, 1.0).unwrap_err(),
+            PusherError::ZeroNormal
+        );
+        assert!(matches!(
+            Pusher::line("x", [0.0, 0.0], [1.0, 0.0], -0.1, 1.0).unwrap_err(),
+            PusherError::NegativeFriction(_)
+        ));
+    }
+}

@@ -1,0 +1,183 @@
+//! The parameter-dependent check of stable prehensile pushing (paper eq. 7,
+//! DESIGN §5), which the prior-work planner and the robustness sweeps run.
+
+use crate::cone::{Vec3, MEMBERSHIP_TOLERANCE};
+use crate::contact::{FingerLimitSurface, Pusher};
+use crate::se2::Twist;
+
+/// Standard gravity, m/s².
+pub const GRAVITY: f64 = 9.81;
+
+/// The physical parameters the robust planner never needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhysicalParameters {
+    /// Object mass `m`, kg.
+    pub mass: f64,
+    /// Grasp (normal) force `N` of each finger, newtons.
+    pub grasp_force: f64,
+    /// Finger friction coefficient `μ_c`.
+    pub finger_friction: f64,
+}
+
+/// The outcome of the eq. (7) check for one twist.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PushCheck {
+    /// The pusher wrench `w_p` that balances finger friction and gravity
+    /// (N, N·mm, moment about O's origin).
+    pub pusher_wrench: Vec3,
+    /// Its signed margin in `W` ([`Pusher::wrench_margin`]): positive strictly
+    /// inside.
+    pub margin: f64,
+    /// Whether the pusher sticks: `w_p ∈ W` within the membership tolerance.
+    pub stable: bool,
+}
+
+/// Gravity direction in O when the pusher's normal points straight up in the
+/// world (the gravity-balancing orientation): `ĝ = −n`.
+pub fn gravity_balancing_direction(pusher: &Pusher) -> [f64; 2] {
+    let n = pusher.normal();
+    [-n[0], -n[1]]
+}
+
+/// Gravity direction in O with the gripper upright at configuration angle
+/// `theta` (gravity along `−z` in G): `ĝ = R(θ)ᵀ (0, −1) = (sin θ, −cos θ)`.
+pub fn upright_gravity_direction(theta: f64) -> [f64; 2] {
+    let (s, c) = theta.sin_cos();
+    [s, -c]
+}
+
+/// Eq. (7): is `v` a stable prehensile push for `pusher` with the pads at
+/// `finger_center`, centre of mass `com`, unit gravity direction
+/// `gravity_dir` (in O) and the given parameters?
+///
+/// ```text
+/// w_p = 2 μ_c N · H(p) v / sqrt(|u|² + (r c ω)²)  −  m g (ĝ, c × ĝ)   ∈ W ?
+/// ```
+///
+/// A zero twist has no sliding friction (the pads may then supply any wrench
+/// inside their limit surface); only the gravity term is checked for it.
+pub fn stable_push_check(
+    pusher: &Pusher,
+    fingers: FingerLimitSurface,
+    finger_center: [f64; 2],
+    com: [f64; 2],
+    gravity_dir: [f64; 2],
+    params: PhysicalParameters,
+    v: Twist,
+) -> PushCheck {
+    let h = fingers.h(finger_center, v);
+    let norm = fingers.friction_normaliser(finger_center, v);
+    let k = if norm > 0.0 {
+        2.0 * params.finger_friction * params.grasp_force / norm
+    } else {
+        0.0
+    };
+    let weight = params.mass * GRAVITY;
+    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    let w = [
+        k * h[0] - weight * gravity_dir[0],
+        k * h[1] - weight * gravity_dir[1],
+        k * h[2] - weight * gm,
+    ];
+    let margin = pusher.wrench_margin(w);
+    PushCheck {
+        pusher_wrench: w,
+        margin,
+        stable: margin >= -MEMBERSHIP_TOLERANCE,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cone::MotionCone;
+    use proptest::prelude::*;
+
+    fn fingers() -> FingerLimitSurface {
+        FingerLimitSurface::new(8.0, 0.6)
+    }
+
+    fn pushers() -> Vec<Pusher> {
+        vec![
+            Pusher::line("left", [-50.0, 12.5], [-50.0, -12.5], 0.2, 30.0).unwrap(),
+            Pusher::line("right", [50.0, -12.5], [50.0, 12.5], 0.5, 30.0).unwrap(),
+            Pusher::line("bottom", [-50.0, -12.5], [50.0, -12.5], 0.3, 30.0).unwrap(),
+            Pusher::line("top", [50.0, 12.5], [-50.0, 12.5], 0.8, 30.0).unwrap(),
+        ]
+    }
+
+    #[test]
+    fn upright_gravity_is_minus_z_at_zero() {
+        assert_eq!(upright_gravity_direction(0.0), [0.0, -1.0]);
+    }
+
+    #[test]
+    fn heavy_object_slips_on_a_side_pusher_when_upright() {
+        // Pushing the left face with the gripper upright: gravity pulls along
+        // the face, which friction 0.2 cannot hold once the weight dominates.
+        let p = &pushers()[0];
+        let v = Twist::new(1.0, 0.0, 0.0);
+        let light = PhysicalParameters { mass: 0.01, grasp_force: 20.0, finger_friction: 0.8 };
+        let heavy = PhysicalParameters { mass: 5.0, grasp_force: 20.0, finger_friction: 0.8 };
+        let g = upright_gravity_direction(0.0);
+        assert!(stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, light, v).stable);
+        assert!(!stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, heavy, v).stable);
+        // Turned to balance gravity, the heavy one sticks too.
+        let gb = gravity_balancing_direction(p);
+        assert!(stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], gb, heavy, v).stable);
+    }
+
+    fn params() -> impl Strategy<Value = PhysicalParameters> {
+        (1e-3..50.0f64, 1e-2..500.0f64, 1e-2..3.0f64).prop_map(|(m, n, mu)| PhysicalParameters {
+            mass: m,
+            grasp_force: n,
+            finger_friction: mu,
+        })
+    }
+
+    proptest! {
+        /// The paper's invariance (§IV-C): for a gravity-balanced pusher, every
+        /// twist of the robust motion cone is a stable push for any mass,
+        /// grasp force and finger friction.
+        #[test]
+        fn robust_cone_twists_pass_eq7_for_any_parameters(
+            which in 0usize..4, px in -30.0..30.0f64, pz in -4.0..4.0f64,
+            lambda in prop::array::uniform4(0.0..1.0f64), prm in params(),
+            cx in -20.0..20.0f64, cz in -5.0..5.0f64)
+        {
+            let ps = pushers();
+            let p = &ps[which];
+            let com = [cx, cz];
+            prop_assert!(p.gravity_balance(com, 1e-9).balanced);
+            let cone = MotionCone::new(p, fingers(), [px, pz]);
+            let mut v = [0.0; 3];
+            for (g, l) in cone.generators().iter().zip(lambda) {
+                for k in 0..3 { v[k] += l * g[k]; }
+            }
+            let v = Twist::from_array(v);
+            prop_assume!(v.vx.abs() + v.vz.abs() + v.omega.abs() > 1e-6);
+            prop_assert!(cone.contains(v));
+            let chk = stable_push_check(p, fingers(), [px, pz], com,
+                gravity_balancing_direction(p), prm, v);
+            prop_assert!(chk.stable, "margin {}", chk.margin);
+        }
+
+        /// And a twist outside the cone fails eq. (7) for some parameters:
+        /// when gravity is negligible against the finger friction.
+        #[test]
+        fn twists_outside_the_cone_fail_eq7_for_some_parameters(
+            which in 0usize..4, px in -30.0..30.0f64, pz in -4.0..4.0f64,
+            v in prop::array::uniform3(-1.0..1.0f64))
+        {
+            let ps = pushers();
+            let p = &ps[which];
+            let cone = MotionCone::new(p, fingers(), [px, pz]);
+            let v = Twist::from_array(v);
+            prop_assume!(cone.margin(v) < -1e-6);
+            let prm = PhysicalParameters { mass: 1e-6, grasp_force: 100.0, finger_friction: 1.0 };
+            let chk = stable_push_check(p, fingers(), [px, pz], [0.0, 0.0],
+                gravity_balancing_direction(p), prm, v);
+            prop_assert!(!chk.stable, "margin {}", chk.margin);
+        }
+    }
+}

@@ -1,0 +1,6 @@
+//! Plane geometry of the object's cross-section in the grasp plane.
+
+mod polygon;
+
+pub use polygon::{Polygon, PolygonError};
+pub(crate) use polygon::point_segment_distance as segment_distance;

@@ -1,0 +1,385 @@
+//! A simple polygon, counter-clockwise as drawn (`x` right, `z` up).
+
+use std::fmt;
+
+/// Why a vertex list is not a valid object polygon.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PolygonError {
+    /// Fewer than three vertices.
+    TooFewVertices(usize),
+    /// A coordinate is NaN or infinite.
+    NonFinite(usize),
+    /// Two consecutive vertices coincide (a zero-length edge).
+    RepeatedVertex(usize),
+    /// The enclosed area is zero (all vertices collinear).
+    ZeroArea,
+    /// Two edges cross or overlap.
+    SelfIntersecting(usize, usize),
+    /// The vertices run clockwise as drawn.
+    Clockwise,
+}
+
+impl fmt::Display for PolygonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PolygonError::TooFewVertices(n) => {
+                write!(f, "needs at least 3 vertices, got {n}")
+            }
+            PolygonError::NonFinite(i) => write!(f, "vertex {i} is not a finite number"),
+            PolygonError::RepeatedVertex(i) => write!(
+                f,
+                "vertex {i} repeats the previous vertex (zero-length edge)"
+            ),
+            PolygonError::ZeroArea => write!(f, "encloses zero area"),
+            PolygonError::SelfIntersecting(i, j) => write!(
+                f,
+                "is self-intersecting: edge {i} and edge {j} cross (edge k runs from vertex k to k+1)"
+            ),
+            PolygonError::Clockwise => write!(
+                f,
+                "runs clockwise; list the vertices counter-clockwise as drawn (x right, z up)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for PolygonError {}
+
+/// A validated simple polygon with counter-clockwise vertices.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polygon {
+    vertices: Vec<[f64; 2]>,
+    area: f64,
+    centroid: [f64; 2],
+    /// Polar second moment of area about the frame origin, mm⁴.
+    polar_moment_origin: f64,
+}
+
+#[inline]
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+#[inline]
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+#[inline]
+fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+/// Distance from `p` to segment `a b`.
+pub(crate) fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let ab = sub(b, a);
+    let ap = sub(p, a);
+    let len2 = dot(ab, ab);
+    let t = if len2 > 0.0 {
+        (dot(ap, ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let d = [ap[0] - t * ab[0], ap[1] - t * ab[1]];
+    dot(d, d).sqrt()
+}
+
+/// Whether closed segments `p1 p2` and `q1 q2` share a point.
+fn segments_touch(p1: [f64; 2], p2: [f64; 2], q1: [f64; 2], q2: [f64; 2], eps: f64) -> bool {
+    let d1 = cross(sub(q2, q1), sub(p1, q1));
+    let d2 = cross(sub(q2, q1), sub(p2, q1));
+    let d3 = cross(sub(p2, p1), sub(q1, p1));
+    let d4 = cross(sub(p2, p1), sub(q2, p1));
+    if ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps))
+        && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps))
+    {
+        return true;
+    }
+    let tol = eps.sqrt().max(1e-12);
+    point_segment_distance(p1, q1, q2) <= tol
+        || point_segment_distance(p2, q1, q2) <= tol
+        || point_segment_distance(q1, p1, p2) <= tol
+        || point_segment_distance(q2, p1, p2) <= tol
+}
+
+impl Polygon {
+    /// Validates a vertex list: at least 3 finite vertices, no zero-length
+    /// edge, non-zero area, no self-intersection, counter-clockwise.
+    pub fn new(vertices: Vec<[f64; 2]>) -> Result<Self, PolygonError> {
+        let n = vertices.len();
+        if n < 3 {
+            return Err(PolygonError::TooFewVertices(n));
+        }
+        if let Some(i) = vertices
+            .iter()
+            .position(|v| !v[0].is_finite() || !v[1].is_finite())
+        {
+            return Err(PolygonError::NonFinite(i));
+        }
+        for i in 0..n {
+            if vertices[i] == vertices[(i + n - 1) % n] {
+                return Err(PolygonError::RepeatedVertex(i));
+            }
+        }
+        let scale = vertices
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()))
+            .max(1e-300);
+        let mut twice_area = 0.0;
+        let mut cx = 0.0;
+        let mut cz = 0.0;
+        let mut polar = 0.0;
+        for i in 0..n {
+            let a = vertices[i];
+            let b = vertices[(i + 1) % n];
+            let c = cross(a, b);
+            twice_area += c;
+            cx += (a[0] + b[0]) * c;
+            cz += (a[1] + b[1]) * c;
+            polar += c
+                * (a[0] * a[0] + a[0] * b[0] + b[0] * b[0] + a[1] * a[1] + a[1] * b[1] + b[1] * b[1]);
+        }
+        let area = 0.5 * twice_area;
+        // All vertices on one line: no area at all.
+        let v0 = vertices[0];
+        let spread = vertices
+            .iter()
+            .map(|v| {
+                vertices
+                    .iter()
+                    .map(|w| cross(sub(*v, v0), sub(*w, v0)).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        if spread <= 1e-12 * scale * scale {
+            return Err(PolygonError::ZeroArea);
+        }
+        // Self-intersection: every pair of non-adjacent edges must be
+        // disjoint; adjacent edges must not fold back onto each other.
+        let eps = 1e-12 * scale * scale;
+        for i in 0..n {
+            let a1 = vertices[i];
+            let a2 = vertices[(i + 1) % n];
+            for j in (i + 1)..n {
+                let b1 = vertices[j];
+                let b2 = vertices[(j + 1) % n];
+                let adjacent = j == i + 1 || (i == 0 && j == n - 1);
+                if adjacent {
+                    // Shared vertex: the edges fold back when collinear and
+                    // pointing in opposite directions.
+                    let (u, w) = if j == i + 1 {
+                        (sub(a2, a1), sub(b2, b1))
+                    } else {
+                        (sub(b2, b1), sub(a2, a1))
+                    };
+                    if cross(u, w).abs() <= eps && dot(u, w) < 0.0 {
+                        return Err(PolygonError::SelfIntersecting(i, j));
+                    }
+                    continue;
+                }
+                if segments_touch(a1, a2, b1, b2, eps) {
+                    return Err(PolygonError::SelfIntersecting(i, j));
+                }
+            }
+        }
+        if area.abs() <= 1e-12 * scale * scale {
+            return Err(PolygonError::ZeroArea);
+        }
+        if area < 0.0 {
+            return Err(PolygonError::Clockwise);
+        }
+        let k = 1.0 / (6.0 * area);
+        Ok(Polygon {
+            vertices,
+            area,
+            centroid: [cx * k, cz * k],
+            polar_moment_origin: polar / 12.0,
+        })
+    }
+
+    /// The vertices, counter-clockwise.
+    pub fn vertices(&self) -> &[[f64; 2]] {
+        &self.vertices
+    }
+
+    /// Number of vertices (and of edges).
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Always false: a valid polygon has at least three vertices.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Edge `i`, from vertex `i` to vertex `i + 1`.
+    pub fn edge(&self, i: usize) -> ([f64; 2], [f64; 2]) {
+        let n = self.vertices.len();
+        (self.vertices[i % n], self.vertices[(i + 1) % n])
+    }
+
+    /// Iterates over the edges `(a, b)` in order.
+    pub fn edges(&self) -> impl Iterator<Item = ([f64; 2], [f64; 2])> + '_ {
+        (0..self.vertices.len()).map(move |i| self.edge(i))
+    }
+
+    /// Enclosed area, mm².
+    pub fn area(&self) -> f64 {
+        self.area
+    }
+
+    /// Area centroid.
+    pub fn centroid(&self) -> [f64; 2] {
+        self.centroid
+    }
+
+    /// Radius of gyration about `point`: `sqrt(J_point / A)` with `J` the polar
+    /// second moment of area (parallel-axis theorem from the origin).
+    pub fn radius_of_gyration(&self, point: [f64; 2]) -> f64 {
+        let c = self.centroid;
+        let j = self.polar_moment_origin - 2.0 * self.area * dot(point, c)
+            + self.area * dot(point, point);
+        (j / self.area).max(0.0).sqrt()
+    }
+
+    /// Axis-aligned bounding box `([x_min, z_min], [x_max, z_max])`.
+    pub fn bounding_box(&self) -> ([f64; 2], [f64; 2]) {
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        for v in &self.vertices {
+            lo[0] = lo[0].min(v[0]);
+            lo[1] = lo[1].min(v[1]);
+            hi[0] = hi[0].max(v[0]);
+            hi[1] = hi[1].max(v[1]);
+        }
+        (lo, hi)
+    }
+
+    /// The length of the bounding box's diagonal, a scale for tolerances.
+    pub fn diameter(&self) -> f64 {
+        let (lo, hi) = self.bounding_box();
+        ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2)).sqrt()
+    }
+
+    /// Whether `p` lies inside or on the boundary (crossing number).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        let mut inside = false;
+        let n = self.vertices.len();
+        let mut j = n - 1;
+        for i in 0..n {
+            let a = self.vertices[i];
+            let b = self.vertices[j];
+            if (a[1] > p[1]) != (b[1] > p[1]) {
+                let x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
+                if p[0] < x {
+                    inside = !inside;
+                }
+            }
+            j = i;
+        }
+        inside
+    }
+
+    /// Distance from `p` to the nearest edge, and that edge's index.
+    pub fn distance_to_boundary(&self, p: [f64; 2]) -> (f64, usize) {
+        let mut best = (f64::INFINITY, 0);
+        for (i, (a, b)) in self.edges().enumerate() {
+            let d = point_segment_distance(p, a, b);
+            if d < best.0 {
+                best = (d, i);
+            }
+        }
+        best
+    }
+
+    /// Signed clearance of a disk of radius `r` at `center`: the distance from
+    /// the disk to the boundary when the centre is inside (positive when the
+    /// whole disk lies in the polygon), negative otherwise.
+    pub fn disk_clearance(&self, center: [f64; 2], r: f64) -> f64 {
+        let (d, _) = self.distance_to_boundary(center);
+        if self.contains(center) {
+            d - r
+        } else {
+            -d - r
+        }
+    }
+
+    /// Whether the whole disk of radius `r` at `center` lies inside (non-convex
+    /// polygons included), up to `tol` mm.
+    pub fn contains_disk(&self, center: [f64; 2], r: f64, tol: f64) -> bool {
+        self.disk_clearance(center, r) >= -tol
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rect(w: f64, h: f64) -> Vec<[f64; 2]> {
+        vec![
+            [-w / 2.0, -h / 2.0],
+            [w / 2.0, -h / 2.0],
+            [w / 2.0, h / 2.0],
+            [-w / 2.0, h / 2.0],
+        ]
+    }
+
+    #[test]
+    fn rectangle_area_centroid_gyration() {
+        let p = Polygon::new(rect(100.0, 25.0)).unwrap();
+        assert!((p.area() - 2500.0).abs() < 1e-9);
+        assert!(p.centroid()[0].abs() < 1e-12 && p.centroid()[1].abs() < 1e-12);
+        let k = ((100.0f64.powi(2) + 25.0f64.powi(2)) / 12.0).sqrt();
+        assert!((p.radius_of_gyration([0.0, 0.0]) - k).abs() < 1e-9);
+        // Parallel axis: about a point 10 mm off, k² grows by 100.
+        let k2 = p.radius_of_gyration([10.0, 0.0]);
+        assert!((k2 * k2 - k * k - 100.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rejects_bad_polygons() {
+        assert_eq!(
+            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0]]),
+            Err(PolygonError::TooFewVertices(2))
+        );
+        assert_eq!(
+            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]),
+            Err(PolygonError::ZeroArea)
+        );
+        let mut cw = rect(2.0, 1.0);
+        cw.reverse();
+        assert_eq!(Polygon::new(cw), Err(PolygonError::Clockwise));
+        let bowtie = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
+        assert!(matches!(
+            Polygon::new(bowtie),
+            Err(PolygonError::SelfIntersecting(..))
+        ));
+        assert_eq!(
+            Polygon::new(vec![[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]]),
+            Err(PolygonError::NonFinite(1))
+        );
+        assert_eq!(
+            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
+            Err(PolygonError::RepeatedVertex(2))
+        );
+    }
+
+    #[test]
+    fn disk_inside_non_convex_polygon() {
+        // An L: the disk near the inner corner pokes out.
+        let l = Polygon::new(vec![
+            [0.0, 0.0],
+            [40.0, 0.0],
+            [40.0, 20.0],
+            [20.0, 20.0],
+            [20.0, 40.0],
+            [0.0, 40.0],
+        ])
+        .unwrap();
+        assert!(l.contains_disk([10.0, 10.0], 8.0, 1e-9));
+        assert!(l.contains_disk([10.0, 30.0], 8.0, 1e-9));
+        assert!(!l.contains_disk([26.0, 26.0], 8.0, 1e-9)); // centre outside
+        assert!(!l.contains_disk([22.0, 22.0], 8.0, 1e-9)); // centre outside, near corner
+        assert!(!l.contains_disk([15.0, 15.0], 8.0, 1e-9)); // crosses the inner corner
+    }
+}

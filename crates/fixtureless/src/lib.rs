@@ -1,0 +1,32 @@
+//! # fixtureless
+//!
+//! Robust regrasp planning for a parallel-jaw gripper by *fixtureless
+//! fixturing* (N. Chavan-Dafle and A. Rodriguez, "Regrasping by Fixtureless
+//! Fixturing", IEEE CASE 2018): the robot pushes the held object against a
+//! fixed feature so that the object sticks to the feature while the fingers
+//! slide over it. Plans built from robust motion cones hold whatever the
+//! object's mass, the grasp force and the finger friction are.
+//!
+//! The flow, one module each:
+//!
+//! 1. [`task`]: the TOML task file and its validation into a [`task::Task`];
+//! 2. [`geometry`] and [`se2`]: the object's polygon and planar rigid motions
+//!    in the paper's `θ_y` convention;
+//! 3. [`contact`]: the finger limit surface map `H(p)` and the pushers'
+//!    generalized friction cones `W`;
+//! 4. [`cone`]: robust motion cones `V_j(q) = cone{H(p)⁻¹ w_i}` —
+//!    generation, membership, projection;
+//! 5. [`dynamics`]: the parameter-dependent check of eq. (7).
+//!
+//! Conventions are those of the project's DESIGN notes: lengths in mm,
+//! angles about `+Y` (clockwise as drawn with `x` right and `z` up), degrees
+//! in files, radians inside.
+
+#![warn(missing_docs)]
+
+pub mod cone;
+pub mod contact;
+pub mod dynamics;
+pub mod geometry;
+pub mod se2;
+pub mod task;

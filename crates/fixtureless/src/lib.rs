@@ -27,6 +27,7 @@
 pub mod cone;
 pub mod contact;
 pub mod dynamics;
+pub mod examples;
 pub mod geometry;
 pub mod se2;
 pub mod task;

@@ -122,7 +122,8 @@ impl Pose {
     pub fn finger_center(self) -> [f64; 2] {
         let (sin, cos) = self.theta.sin_cos();
         let t = rotate_inv(cos, sin, [self.x, self.z]);
-        [-t[0], -t[1]]
+        // `+ 0.0` turns −0 into 0 for printing.
+        [-t[0] + 0.0, -t[1] + 0.0]
     }
 
     /// The body twist that takes `self` to `to` in unit time:

@@ -109,7 +109,7 @@ impl Pusher {
             return Err(PusherError::ZeroLength);
         }
         let t = [d[0] / len, d[1] / len];
-        let n = [-t[1], t[0]];
+        let n = [-t[1] + 0.0, t[0] + 0.0];
         Self::build(
             name.into(),
             PusherGeometry::Line { a, b },
@@ -161,7 +161,7 @@ impl Pusher {
             return Err(PusherError::NegativeFriction(friction));
         }
         // Tangent: n is the left normal of t, so t = (n_z, −n_x).
-        let t = [n[1], -n[0]];
+        let t = [n[1] + 0.0, -n[0] + 0.0];
         let contacts: &[[f64; 2]] = match &geometry {
             PusherGeometry::Line { a, b } => &[*a, *b],
             PusherGeometry::Point { point } => &[*point],

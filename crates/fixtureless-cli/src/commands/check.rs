@@ -1,0 +1,95 @@
+//! `fixtureless check TASK`.
+
+use crate::format;
+use anyhow::Result;
+use fixtureless::contact::PusherGeometry;
+use fixtureless::task::{describe_balance, Task};
+use std::fmt::Write;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// Validates the task and prints it.
+pub fn run(path: &Path) -> Result<ExitCode> {
+    let task = super::load_task(path)?;
+    super::print_warnings(&task);
+    print!("{}", report(&task));
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The human report of a validated task.
+pub fn report(task: &Task) -> String {
+    let mut s = String::new();
+    let o = &task.object;
+    let _ = writeln!(s, "task {} ({})", task.name, task.source);
+    let _ = writeln!(
+        s,
+        "object: {} vertices, area {:.1} mm², centre of mass {} mm ({}), L = {:.3} mm ({}){}",
+        o.polygon.len(),
+        o.polygon.area(),
+        format::point(o.center_of_mass),
+        if o.center_of_mass_given { "given" } else { "area centroid" },
+        o.characteristic_length,
+        if o.characteristic_length_given {
+            "given"
+        } else {
+            "radius of gyration"
+        },
+        o.mass.map(|m| format!(", mass {m} kg")).unwrap_or_default()
+    );
+    let f = &task.fingers;
+    let _ = writeln!(
+        s,
+        "fingers: pad radius {} mm, c = {}{}{}",
+        f.radius,
+        f.pressure_constant,
+        f.friction.map(|m| format!(", μ_c = {m}")).unwrap_or_default(),
+        f.grasp_force
+            .map(|n| format!(", grasp force {n} N"))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(s, "pushers:");
+    for (j, p) in task.pushers.iter().enumerate() {
+        let kind = match p.geometry() {
+            PusherGeometry::Line { a, b } => {
+                format!("line {} → {}", format::point(*a), format::point(*b))
+            }
+            PusherGeometry::Point { point } => format!("point {}", format::point(*point)),
+        };
+        let b = task.balance(j);
+        let _ = writeln!(
+            s,
+            "  {:<12} {kind}, normal {}, μ_p = {}",
+            p.name(),
+            format::point(p.normal()),
+            p.friction()
+        );
+        let _ = writeln!(
+            s,
+            "  {:<12} {}: {}",
+            "",
+            if b.balanced {
+                "gravity-balanced"
+            } else {
+                "NOT gravity-balanced (left out of robust planning)"
+            },
+            describe_balance(p, b)
+        );
+    }
+    for (label, q) in [("start", task.start), ("goal", task.goal)] {
+        let fit = task.pad_fit(q);
+        let _ = writeln!(
+            s,
+            "{label:<5} {}: finger centre {} in the object, pad fits (clearance {:.3} mm)",
+            format::config(q.to_mm_deg()),
+            format::point(fit.finger_center),
+            fit.clearance
+        );
+    }
+    let _ = writeln!(
+        s,
+        "goal tolerance: {} mm, {}°",
+        task.position_tolerance,
+        task.angle_tolerance.to_degrees()
+    );
+    s
+}

@@ -1,0 +1,104 @@
+//! `fixtureless cone TASK --at X,Z,THETA [--json]`.
+
+use crate::format;
+use anyhow::Result;
+use fixtureless::cone::MotionCone;
+use fixtureless::se2::Pose;
+use fixtureless::task::Task;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// The `--json` shape (other tools read it).
+#[derive(Debug, Serialize)]
+pub struct ConeReport {
+    /// `[x, z, θ deg]`.
+    pub at: [f64; 3],
+    /// The finger centre in the object frame.
+    pub finger_center: [f64; 2],
+    /// One entry per pusher, in file order.
+    pub pushers: Vec<PusherCone>,
+}
+
+/// One pusher's cone.
+#[derive(Debug, Serialize)]
+pub struct PusherCone {
+    /// Pusher name.
+    pub name: String,
+    /// Gravity-balanced (usable robustly).
+    pub balanced: bool,
+    /// Unit generators `[v_x, v_z, ω rad]`.
+    pub generators: Vec<[f64; 3]>,
+}
+
+/// Computes the report.
+pub fn cone_report(task: &Task, at: [f64; 3]) -> ConeReport {
+    let q = Pose::from_mm_deg(at);
+    let p = q.finger_center();
+    let fingers = task.limit_surface();
+    let pushers = task
+        .pushers
+        .iter()
+        .enumerate()
+        .map(|(j, pusher)| PusherCone {
+            name: pusher.name().to_string(),
+            balanced: task.balance(j).balanced,
+            generators: MotionCone::new(pusher, fingers, p).unit_generators(),
+        })
+        .collect();
+    ConeReport {
+        at,
+        finger_center: p,
+        pushers,
+    }
+}
+
+/// Prints the cones.
+pub fn run(path: &Path, at: [f64; 3], json: bool) -> Result<ExitCode> {
+    let task = super::load_task(path)?;
+    let report = cone_report(&task, at);
+    let fit = task.pad_fit(Pose::from_mm_deg(at));
+    if !fit.fits() {
+        eprintln!(
+            "warning: {}: at {} the finger pad does not fit inside the object (it crosses the boundary by {:.3} mm)",
+            task.source,
+            format::config(at),
+            -fit.clearance
+        );
+    }
+    if json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        super::print_warnings(&task);
+        print!("{}", human(&report));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn human(r: &ConeReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "robust motion cones at {} (finger centre {} in the object)",
+        format::config(r.at),
+        format::point(r.finger_center)
+    );
+    let _ = writeln!(s, "generators are unit twists [v_x, v_z, ω rad]");
+    for p in &r.pushers {
+        let _ = writeln!(
+            s,
+            "  {} ({})",
+            p.name,
+            if p.balanced {
+                "gravity-balanced"
+            } else {
+                "not balanced: not used robustly"
+            }
+        );
+        for g in &p.generators {
+            let _ = writeln!(s, "    [{:+.6}, {:+.6}, {:+.6}]", g[0], g[1], g[2]);
+        }
+    }
+    s
+}

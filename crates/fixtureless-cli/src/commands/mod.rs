@@ -1,0 +1,21 @@
+//! One module per subcommand.
+
+pub mod check;
+pub mod cone;
+pub mod examples;
+
+use anyhow::Result;
+use fixtureless::task::Task;
+use std::path::Path;
+
+/// Loads and validates a task file; the error names file, field and problem.
+pub fn load_task(path: &Path) -> Result<Task> {
+    Ok(Task::load(path)?)
+}
+
+/// Prints the task's warnings to stderr.
+pub fn print_warnings(task: &Task) {
+    for w in task.warnings() {
+        eprintln!("warning: {}: {w}", task.source);
+    }
+}

@@ -56,7 +56,10 @@ fn rejects(text: &str, fragments: &[&str]) {
     for f in fragments {
         assert!(stderr.contains(f), "missing '{f}' in: {stderr}");
     }
-    assert!(out.stdout.is_empty(), "printed a report for an invalid task");
+    assert!(
+        out.stdout.is_empty(),
+        "printed a report for an invalid task"
+    );
 }
 
 fn replace(from: &str, to: &str) -> String {
@@ -69,7 +72,11 @@ const POLY: &str = "polygon = [[-50,-12.5],[50,-12.5],[50,12.5],[-50,12.5]]";
 #[test]
 fn base_task_is_valid() {
     let out = check(BASE);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("left") && stdout.contains("gravity-balanced"));
 }
@@ -93,7 +100,10 @@ fn zero_area() {
 #[test]
 fn self_intersecting() {
     rejects(
-        &replace(POLY, "polygon = [[-50,-12.5],[50,12.5],[50,-12.5],[-50,12.5]]"),
+        &replace(
+            POLY,
+            "polygon = [[-50,-12.5],[50,12.5],[50,-12.5],[-50,12.5]]",
+        ),
         &["object.polygon", "self-intersecting"],
     );
 }
@@ -101,16 +111,25 @@ fn self_intersecting() {
 #[test]
 fn clockwise() {
     rejects(
-        &replace(POLY, "polygon = [[-50,12.5],[50,12.5],[50,-12.5],[-50,-12.5]]"),
+        &replace(
+            POLY,
+            "polygon = [[-50,12.5],[50,12.5],[50,-12.5],[-50,-12.5]]",
+        ),
         &["object.polygon", "clockwise"],
     );
 }
 
 #[test]
 fn non_finite_numbers() {
-    rejects(&replace("mass = 0.2", "mass = nan"), &["object.mass", "finite"]);
     rejects(
-        &replace(POLY, "polygon = [[-50,-12.5],[inf,-12.5],[50,12.5],[-50,12.5]]"),
+        &replace("mass = 0.2", "mass = nan"),
+        &["object.mass", "finite"],
+    );
+    rejects(
+        &replace(
+            POLY,
+            "polygon = [[-50,-12.5],[inf,-12.5],[50,12.5],[-50,12.5]]",
+        ),
         &["object.polygon[1]", "finite"],
     );
     rejects(
@@ -121,8 +140,14 @@ fn non_finite_numbers() {
 
 #[test]
 fn radius_not_positive() {
-    rejects(&replace("radius = 8.0", "radius = 0.0"), &["fingers.radius", "> 0"]);
-    rejects(&replace("radius = 8.0", "radius = -3"), &["fingers.radius", "> 0"]);
+    rejects(
+        &replace("radius = 8.0", "radius = 0.0"),
+        &["fingers.radius", "> 0"],
+    );
+    rejects(
+        &replace("radius = 8.0", "radius = -3"),
+        &["fingers.radius", "> 0"],
+    );
 }
 
 #[test]
@@ -153,8 +178,15 @@ fn pusher_off_the_boundary() {
 fn pusher_normal_points_out() {
     // A line pusher listed against the polygon's order.
     rejects(
-        &replace("a = [-50, 12.5]\nb = [-50, -12.5]", "a = [-50, -12.5]\nb = [-50, 12.5]"),
-        &["pusher[0] \"left\"", "points out of the object", "swap a and b"],
+        &replace(
+            "a = [-50, 12.5]\nb = [-50, -12.5]",
+            "a = [-50, -12.5]\nb = [-50, 12.5]",
+        ),
+        &[
+            "pusher[0] \"left\"",
+            "points out of the object",
+            "swap a and b",
+        ],
     );
     rejects(
         &replace("normal = [0, 1]", "normal = [0, -1]"),
@@ -221,7 +253,10 @@ fn malformed_at() {
 #[test]
 fn line_pusher_across_two_edges() {
     rejects(
-        &replace("a = [-50, 12.5]\nb = [-50, -12.5]", "a = [-50, 12.5]\nb = [0, -12.5]"),
+        &replace(
+            "a = [-50, 12.5]\nb = [-50, -12.5]",
+            "a = [-50, 12.5]\nb = [0, -12.5]",
+        ),
         &["pusher[0] \"left\"", "not on the same edge"],
     );
 }

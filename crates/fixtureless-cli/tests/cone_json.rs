@@ -10,7 +10,11 @@ fn cone_json(task: &str, at: &str) -> Value {
         .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -23,7 +27,10 @@ fn json_shape_is_exact() {
     assert_eq!(v["at"], serde_json::json!([-5.0, 2.0, 10.0]));
     assert_eq!(v["finger_center"].as_array().unwrap().len(), 2);
     let pushers = v["pushers"].as_array().unwrap();
-    let names: Vec<&str> = pushers.iter().map(|p| p["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = pushers
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
     assert_eq!(names, ["left", "right", "bottom"]);
     for p in pushers {
         let keys: Vec<&str> = p.as_object().unwrap().keys().map(String::as_str).collect();
@@ -32,7 +39,12 @@ fn json_shape_is_exact() {
         let gens = p["generators"].as_array().unwrap();
         assert_eq!(gens.len(), 4, "line pushers have 4 generators");
         for g in gens {
-            let g: Vec<f64> = g.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+            let g: Vec<f64> = g
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
             let n = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
             assert!((n - 1.0).abs() < 1e-12, "not a unit generator: {g:?}");
         }

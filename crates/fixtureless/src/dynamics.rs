@@ -117,8 +117,16 @@ mod tests {
         // the face, which friction 0.2 cannot hold once the weight dominates.
         let p = &pushers()[0];
         let v = Twist::new(1.0, 0.0, 0.0);
-        let light = PhysicalParameters { mass: 0.01, grasp_force: 20.0, finger_friction: 0.8 };
-        let heavy = PhysicalParameters { mass: 5.0, grasp_force: 20.0, finger_friction: 0.8 };
+        let light = PhysicalParameters {
+            mass: 0.01,
+            grasp_force: 20.0,
+            finger_friction: 0.8,
+        };
+        let heavy = PhysicalParameters {
+            mass: 5.0,
+            grasp_force: 20.0,
+            finger_friction: 0.8,
+        };
         let g = upright_gravity_direction(0.0);
         assert!(stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, light, v).stable);
         assert!(!stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, heavy, v).stable);
@@ -136,6 +144,8 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
         /// The paper's invariance (§IV-C): for a gravity-balanced pusher, every
         /// twist of the robust motion cone is a stable push for any mass,
         /// grasp force and finger friction.

@@ -31,3 +31,6 @@ pub mod examples;
 pub mod geometry;
 pub mod se2;
 pub mod task;
+
+#[cfg(test)]
+mod testing;

@@ -320,6 +320,8 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
         #[test]
         fn exp_log_roundtrip(g in pose()) {
             let back = Twist::log(g).exp();

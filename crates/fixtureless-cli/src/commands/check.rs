@@ -27,7 +27,11 @@ pub fn report(task: &Task) -> String {
         o.polygon.len(),
         o.polygon.area(),
         format::point(o.center_of_mass),
-        if o.center_of_mass_given { "given" } else { "area centroid" },
+        if o.center_of_mass_given {
+            "given"
+        } else {
+            "area centroid"
+        },
         o.characteristic_length,
         if o.characteristic_length_given {
             "given"
@@ -42,7 +46,9 @@ pub fn report(task: &Task) -> String {
         "fingers: pad radius {} mm, c = {}{}{}",
         f.radius,
         f.pressure_constant,
-        f.friction.map(|m| format!(", μ_c = {m}")).unwrap_or_default(),
+        f.friction
+            .map(|m| format!(", μ_c = {m}"))
+            .unwrap_or_default(),
         f.grasp_force
             .map(|n| format!(", grasp force {n} N"))
             .unwrap_or_default()

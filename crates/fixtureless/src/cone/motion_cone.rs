@@ -182,7 +182,11 @@ mod tests {
             let gg = m.twist_norm(gt).powi(2);
             let gv = gt.vx * v.vx + gt.vz * v.vz + 900.0 * gt.omega * v.omega;
             let l = (gv / gg).max(0.0);
-            let d = m.twist_norm(Twist::new(v.vx - l * gt.vx, v.vz - l * gt.vz, v.omega - l * gt.omega));
+            let d = m.twist_norm(Twist::new(
+                v.vx - l * gt.vx,
+                v.vz - l * gt.vz,
+                v.omega - l * gt.omega,
+            ));
             assert!(pr.distance <= d + 1e-12);
         }
     }

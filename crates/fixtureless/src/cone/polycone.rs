@@ -157,9 +157,7 @@ impl PolyCone {
                         (false, true) => scale3(c, -1.0),
                         _ => continue,
                     };
-                    let dup = normals[..count]
-                        .iter()
-                        .any(|m| dot3(*m, n) > 1.0 - 1e-12);
+                    let dup = normals[..count].iter().any(|m| dot3(*m, n) > 1.0 - 1e-12);
                     if !dup {
                         if count == MAX_GENERATORS {
                             return None;
@@ -291,7 +289,9 @@ impl PolyCone {
     /// The best point over the cone's one- and two-generator faces: the
     /// projection of `x` when `x` lies outside the cone of `g`.
     pub(crate) fn project_onto_faces(g: &[Vec3], x: Vec3, weights: Vec3) -> Projection {
-        let wdot = |a: Vec3, b: Vec3| a[0] * b[0] * weights[0] + a[1] * b[1] * weights[1] + a[2] * b[2] * weights[2];
+        let wdot = |a: Vec3, b: Vec3| {
+            a[0] * b[0] * weights[0] + a[1] * b[1] * weights[1] + a[2] * b[2] * weights[2]
+        };
         let xx = wdot(x, x);
         let mut best = Projection {
             point: [0.0; 3],
@@ -402,6 +402,8 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
         /// KKT conditions of `min |x − Gλ|²_W, λ ≥ 0`: the projection is in the
         /// cone, the residual `r = W (x − p)` has `g_i · r ≤ 0` for every
         /// generator, and `p · r = 0`.

@@ -119,17 +119,26 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
         #[test]
         fn h_is_symmetric_positive_definite(px in -100.0..100.0f64, pz in -100.0..100.0f64,
                                             r in 0.5..30.0f64, c in 0.1..1.0f64,
                                             v in prop::array::uniform3(-10.0..10.0f64)) {
             let f = FingerLimitSurface::new(r, c);
             let m = f.h_matrix([px, pz]);
-            for i in 0..3 {
-                for j in 0..3 {
-                    prop_assert!((m[i][j] - m[j][i]).abs() <= 1e-12 * (1.0 + m[i][j].abs()));
-                }
+            for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+                prop_assert!((m[i][j] - m[j][i]).abs() <= 1e-12 * (1.0 + m[i][j].abs()));
             }
+            // Sylvester's criterion: all leading principal minors positive.
+            let d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+            let d3 = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            prop_assert!(m[0][0] > 0.0 && d2 > 0.0);
+            // det H = det D = (r c)² (J is unimodular).
+            let rc2 = (r * c) * (r * c);
+            prop_assert!(d3 > 0.0 && (d3 - rc2).abs() <= 1e-6 * (1.0 + rc2) * (1.0 + m[2][2]));
             let tw = Twist::from_array(v);
             let h = f.h([px, pz], tw);
             let quad = h[0] * v[0] + h[1] * v[1] + h[2] * v[2];

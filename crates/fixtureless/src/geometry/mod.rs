@@ -2,5 +2,5 @@
 
 mod polygon;
 
-pub use polygon::{Polygon, PolygonError};
 pub(crate) use polygon::point_segment_distance as segment_distance;
+pub use polygon::{Polygon, PolygonError};

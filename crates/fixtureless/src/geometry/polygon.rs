@@ -137,7 +137,12 @@ impl Polygon {
             cx += (a[0] + b[0]) * c;
             cz += (a[1] + b[1]) * c;
             polar += c
-                * (a[0] * a[0] + a[0] * b[0] + b[0] * b[0] + a[1] * a[1] + a[1] * b[1] + b[1] * b[1]);
+                * (a[0] * a[0]
+                    + a[0] * b[0]
+                    + b[0] * b[0]
+                    + a[1] * a[1]
+                    + a[1] * b[1]
+                    + b[1] * b[1]);
         }
         let area = 0.5 * twice_area;
         // All vertices on one line: no area at all.

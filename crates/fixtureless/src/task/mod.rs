@@ -195,7 +195,10 @@ impl Task {
             .map(|m| positive(file, "object.mass", m, " kg"))
             .transpose()?;
         let (length, length_given) = match raw.object.characteristic_length {
-            Some(l) => (positive(file, "object.characteristic_length", l, " mm")?, true),
+            Some(l) => (
+                positive(file, "object.characteristic_length", l, " mm")?,
+                true,
+            ),
             None => (polygon.radius_of_gyration(com), false),
         };
         let thickness = raw
@@ -260,10 +263,7 @@ impl Task {
                 return Err(TaskError::new(
                     file,
                     format!("pusher[{i}].name"),
-                    format!(
-                        "duplicate pusher name \"{}\" (also pusher[{j}])",
-                        p.name()
-                    ),
+                    format!("duplicate pusher name \"{}\" (also pusher[{j}])", p.name()),
                 ));
             }
             pushers.push(p);

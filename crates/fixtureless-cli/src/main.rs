@@ -1,6 +1,7 @@
 //! `fixtureless`: plan robust regrasps by fixtureless fixturing.
 //!
-//! With no arguments it runs the default job on the built-in examples.
+//! With no arguments it runs the default job: `bench` on the built-in
+//! examples (the paper's Table II).
 
 mod args;
 mod commands;
@@ -39,8 +40,39 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Check the built-in examples (the default job).
-    Examples,
+    /// Plan a regrasp (T-RRT* over robust motion cones).
+    Plan {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// Random seed (default: the task's `[planner] seed`, else 1).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Write the plan as JSON to this file.
+        #[arg(short = 'o', long = "output", value_name = "PLAN.json")]
+        output: Option<PathBuf>,
+        /// Print the plan as JSON.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        planner: commands::plan::PlannerArgs,
+    },
+    /// Re-check every invariant of a plan; exit 0 only when all hold.
+    Verify {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// The plan file (JSON).
+        plan: PathBuf,
+    },
+    /// The paper's Table II on this machine (default: the built-in examples).
+    Bench {
+        /// Task files (default: the paper's three regrasps, built in).
+        tasks: Vec<PathBuf>,
+        /// Seeds 1..=N per task.
+        #[arg(long, default_value_t = 100)]
+        seeds: u64,
+        #[command(flatten)]
+        planner: commands::plan::PlannerArgs,
+    },
 }
 
 fn main() -> ExitCode {
@@ -48,7 +80,20 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Check { task }) => commands::check::run(&task),
         Some(Command::Cone { task, at, json }) => commands::cone::run(&task, at, json),
-        Some(Command::Examples) | None => commands::examples::run(),
+        Some(Command::Plan {
+            task,
+            seed,
+            output,
+            json,
+            planner,
+        }) => commands::plan::run(&task, seed, output.as_ref(), json, &planner),
+        Some(Command::Verify { task, plan }) => commands::verify::run(&task, &plan),
+        Some(Command::Bench {
+            tasks,
+            seeds,
+            planner,
+        }) => commands::bench::run(&tasks, seeds, &planner),
+        None => commands::bench::run(&[], 100, &Default::default()),
     };
     match result {
         Ok(code) => code,

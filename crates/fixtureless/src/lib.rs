@@ -29,6 +29,8 @@ pub mod contact;
 pub mod dynamics;
 pub mod examples;
 pub mod geometry;
+pub mod plan;
+pub mod planner;
 pub mod se2;
 pub mod task;
 

@@ -1,8 +1,10 @@
 //! One module per subcommand.
 
+pub mod bench;
 pub mod check;
 pub mod cone;
-pub mod examples;
+pub mod plan;
+pub mod verify;
 
 use anyhow::Result;
 use fixtureless::task::Task;

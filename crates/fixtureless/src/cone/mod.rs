@@ -5,4 +5,4 @@ mod motion_cone;
 mod polycone;
 
 pub use motion_cone::{MotionCone, MEMBERSHIP_TOLERANCE};
-pub use polycone::{PolyCone, Projection, Vec3, MAX_GENERATORS};
+pub use polycone::{Constraint, PolyCone, Projection, Vec3, MAX_CONSTRAINTS, MAX_GENERATORS};

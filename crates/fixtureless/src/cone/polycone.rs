@@ -56,21 +56,55 @@ pub(crate) fn unit3(a: Vec3) -> Vec3 {
 /// Relative tolerance used to decide rank and extreme rays.
 const RANK_EPS: f64 = 1e-12;
 
-/// The H-description of a pointed cone.
+/// Maximum number of linear constraints describing a cone.
+pub const MAX_CONSTRAINTS: usize = 4;
+
+/// One linear constraint of a cone's H-description, with a unit normal `n`:
+/// `n · x ≥ 0` (inequality) or `n · x = 0` (equality).
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Shape {
-    /// Only zero generators: the cone `{0}`.
-    Origin,
-    /// A single ray along the stored unit direction.
-    Ray(Vec3),
-    /// A flat fan: unit plane normal `N` and in-plane unit edge normals
-    /// `e_1, e_2` (pointing into the fan).
-    Fan { normal: Vec3, edges: [Vec3; 2] },
-    /// A solid cone with up to four unit facet normals.
-    Solid {
-        normals: [Vec3; MAX_GENERATORS],
-        count: usize,
-    },
+pub struct Constraint {
+    /// Unit normal.
+    pub normal: Vec3,
+    /// Whether the constraint is an equality (the cone is flat along it).
+    pub equality: bool,
+}
+
+impl Constraint {
+    fn ge(normal: Vec3) -> Self {
+        Constraint {
+            normal,
+            equality: false,
+        }
+    }
+    fn eq(normal: Vec3) -> Self {
+        Constraint {
+            normal,
+            equality: true,
+        }
+    }
+    /// The constraint's signed slack for a unit vector: `n · x̂` for an
+    /// inequality, `−|n · x̂|` for an equality.
+    #[inline]
+    pub fn slack(&self, x: Vec3) -> f64 {
+        let d = dot3(self.normal, x);
+        if self.equality {
+            -d.abs()
+        } else {
+            d
+        }
+    }
+}
+
+/// Two unit vectors orthogonal to unit `d` and to each other.
+fn orthonormal_complement(d: Vec3) -> (Vec3, Vec3) {
+    let helper = if d[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let a = unit3(cross3(d, helper));
+    let b = cross3(d, a);
+    (a, b)
 }
 
 /// A pointed polyhedral cone with at most four generators.
@@ -78,7 +112,9 @@ enum Shape {
 pub struct PolyCone {
     generators: [Vec3; MAX_GENERATORS],
     len: usize,
-    shape: Shape,
+    rank: usize,
+    constraints: [Constraint; MAX_CONSTRAINTS],
+    constraint_count: usize,
 }
 
 /// The result of projecting a vector onto a cone.
@@ -108,22 +144,35 @@ impl PolyCone {
             *dst = *src;
         }
         let len = generators.len();
-        let shape = Self::shape_of(&g[..len])?;
+        let (rank, list) = Self::describe(&g[..len])?;
+        let mut constraints = [Constraint::ge([0.0; 3]); MAX_CONSTRAINTS];
+        constraints[..list.len()].copy_from_slice(&list);
         Some(PolyCone {
             generators: g,
             len,
-            shape,
+            rank,
+            constraints,
+            constraint_count: list.len(),
         })
     }
 
-    fn shape_of(g: &[Vec3]) -> Option<Shape> {
+    /// Rank and H-description: facets of a solid cone; the plane and the two
+    /// edges of a flat fan; the line of a ray; `{0}` as three equalities.
+    fn describe(g: &[Vec3]) -> Option<(usize, Vec<Constraint>)> {
         let units: Vec<Vec3> = g
             .iter()
             .filter(|v| norm3(**v) > 0.0)
             .map(|v| unit3(*v))
             .collect();
         if units.is_empty() {
-            return Some(Shape::Origin);
+            return Some((
+                0,
+                vec![
+                    Constraint::eq([1.0, 0.0, 0.0]),
+                    Constraint::eq([0.0, 1.0, 0.0]),
+                    Constraint::eq([0.0, 0.0, 1.0]),
+                ],
+            ));
         }
         // Rank 3?
         let mut solid = false;
@@ -137,8 +186,7 @@ impl PolyCone {
             }
         }
         if solid {
-            let mut normals = [[0.0; 3]; MAX_GENERATORS];
-            let mut count = 0;
+            let mut normals: Vec<Vec3> = Vec::with_capacity(MAX_CONSTRAINTS);
             for i in 0..units.len() {
                 for j in (i + 1)..units.len() {
                     let c = cross3(units[i], units[j]);
@@ -157,20 +205,19 @@ impl PolyCone {
                         (false, true) => scale3(c, -1.0),
                         _ => continue,
                     };
-                    let dup = normals[..count].iter().any(|m| dot3(*m, n) > 1.0 - 1e-12);
+                    let dup = normals.iter().any(|m| dot3(*m, n) > 1.0 - 1e-12);
                     if !dup {
-                        if count == MAX_GENERATORS {
+                        if normals.len() == MAX_CONSTRAINTS {
                             return None;
                         }
-                        normals[count] = n;
-                        count += 1;
+                        normals.push(n);
                     }
                 }
             }
-            if count < 3 {
+            if normals.len() < 3 {
                 return None; // not pointed
             }
-            return Some(Shape::Solid { normals, count });
+            return Some((3, normals.into_iter().map(Constraint::ge).collect()));
         }
         // Rank 2 or 1: find the widest pair.
         let mut best: Option<(usize, usize, f64)> = None;
@@ -191,7 +238,11 @@ impl PolyCone {
                 if units.iter().any(|u| dot3(*u, d) < 0.0) {
                     return None;
                 }
-                Some(Shape::Ray(d))
+                let (a, b) = orthonormal_complement(d);
+                Some((
+                    1,
+                    vec![Constraint::eq(a), Constraint::eq(b), Constraint::ge(d)],
+                ))
             }
             Some((i, j, _)) => {
                 let normal = unit3(cross3(units[i], units[j]));
@@ -204,10 +255,14 @@ impl PolyCone {
                         return None;
                     }
                 }
-                Some(Shape::Fan {
-                    normal,
-                    edges: [e1, e2],
-                })
+                Some((
+                    2,
+                    vec![
+                        Constraint::eq(normal),
+                        Constraint::ge(e1),
+                        Constraint::ge(e2),
+                    ],
+                ))
             }
         }
     }
@@ -219,12 +274,12 @@ impl PolyCone {
 
     /// The rank of the cone (0 to 3): 3 for solid cones, 2 for flat fans.
     pub fn rank(&self) -> usize {
-        match self.shape {
-            Shape::Origin => 0,
-            Shape::Ray(_) => 1,
-            Shape::Fan { .. } => 2,
-            Shape::Solid { .. } => 3,
-        }
+        self.rank
+    }
+
+    /// The H-description: `x ∈ K ⇔` every constraint holds.
+    pub fn constraints(&self) -> &[Constraint] {
+        &self.constraints[..self.constraint_count]
     }
 
     /// Signed margin of `x`: the smallest facet inequality `n_f · x̂`, with
@@ -238,28 +293,11 @@ impl PolyCone {
             return 0.0;
         }
         let xs = scale3(x, 1.0 / n);
-        match self.shape {
-            Shape::Origin => -1.0,
-            Shape::Ray(d) => {
-                let off = norm3(cross3(d, xs));
-                if dot3(d, xs) >= 0.0 {
-                    -off
-                } else {
-                    -1.0
-                }
-            }
-            Shape::Fan { normal, edges } => {
-                let off = -dot3(normal, xs).abs();
-                off.min(dot3(edges[0], xs)).min(dot3(edges[1], xs))
-            }
-            Shape::Solid { normals, count } => {
-                let mut m = f64::INFINITY;
-                for nf in &normals[..count] {
-                    m = m.min(dot3(*nf, xs));
-                }
-                m
-            }
+        let mut m = f64::INFINITY;
+        for c in self.constraints() {
+            m = m.min(c.slack(xs));
         }
+        m
     }
 
     /// Whether `x ∈ K` within relative tolerance `tol`.

@@ -253,9 +253,15 @@ impl Pusher {
         self.moment_scale
     }
 
-    /// Scales a wrench's moment for [`Pusher::scaled_cone`].
+    /// The H-description of `W` in scaled coordinates
+    /// `(f_x, f_z, m / moment_scale)` (see [`Pusher::scale_wrench`]).
+    pub fn scaled_constraints(&self) -> &[crate::cone::Constraint] {
+        self.cone_scaled.constraints()
+    }
+
+    /// Scales a wrench's moment: `(f_x, f_z, m / moment_scale)`.
     #[inline]
-    pub(crate) fn scale_wrench(&self, w: Vec3) -> Vec3 {
+    pub fn scale_wrench(&self, w: Vec3) -> Vec3 {
         [w[0], w[1], w[2] / self.moment_scale]
     }
 

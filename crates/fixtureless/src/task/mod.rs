@@ -9,6 +9,7 @@ pub use error::TaskError;
 use crate::contact::{FingerLimitSurface, GravityBalance, Pusher, PusherGeometry};
 use crate::dynamics::PhysicalParameters;
 use crate::geometry::{Polygon, PolygonError};
+use crate::planner::PlannerSettings;
 use crate::se2::{Metric, Pose};
 use file::{PusherSection, TaskFile};
 use std::path::Path;
@@ -80,8 +81,8 @@ pub struct Task {
     pub position_tolerance: f64,
     /// Goal angle tolerance, radians.
     pub angle_tolerance: f64,
-    /// The `[planner]` table as written (empty when absent).
-    pub planner: toml::Table,
+    /// The `[planner]` settings (defaults where the file is silent).
+    pub planner: PlannerSettings,
 }
 
 /// Pad fit at one configuration.
@@ -285,6 +286,19 @@ impl Task {
         }
         .to_radians();
 
+        let planner = match raw.planner {
+            None => PlannerSettings::default(),
+            Some(table) => {
+                let settings: PlannerSettings =
+                    table.try_into().map_err(|e: toml::de::Error| {
+                        TaskError::new(file, "planner", e.message().trim_end().to_string())
+                    })?;
+                settings
+                    .validate()
+                    .map_err(|(field, problem)| TaskError::new(file, field, problem))?;
+                settings
+            }
+        };
         let task = Task {
             name: raw.name,
             source: file.to_string(),
@@ -295,7 +309,7 @@ impl Task {
             goal,
             position_tolerance,
             angle_tolerance,
-            planner: raw.planner.unwrap_or_default(),
+            planner,
         };
         for (field, q) in [("task.start", start), ("task.goal", goal)] {
             let fit = task.pad_fit(q);

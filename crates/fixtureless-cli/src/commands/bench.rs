@@ -1,0 +1,161 @@
+//! `fixtureless bench`: the paper's Table II on this machine.
+
+use super::plan::PlannerArgs;
+use anyhow::Result;
+use fixtureless::examples::EXAMPLES;
+use fixtureless::plan::{verify, PlanFile};
+use fixtureless::planner::{pusher_switches, TrrtStar};
+use fixtureless::task::Task;
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// One row of the table.
+#[derive(Debug, Clone)]
+pub struct BenchRow {
+    /// Task name.
+    pub task: String,
+    /// Goal `[x, z, θ deg]`.
+    pub goal: [f64; 3],
+    /// Plans over the seeds.
+    pub runs: usize,
+    /// Solved and verified.
+    pub solved: usize,
+    /// Median and 90th percentile plan time, s.
+    pub median_s: f64,
+    /// 90th percentile plan time, s.
+    pub p90_s: f64,
+    /// Median pusher switches.
+    pub median_switches: usize,
+    /// Median number of pushes.
+    pub median_steps: usize,
+    /// Seeds whose plan did not verify.
+    pub unverified: Vec<u64>,
+    /// The paper's median time, s (built-in examples only).
+    pub paper_s: Option<f64>,
+}
+
+fn percentile<T: Copy + PartialOrd>(sorted: &[T], p: f64) -> T {
+    let i = ((sorted.len() as f64 - 1.0) * p).round() as usize;
+    sorted[i.min(sorted.len() - 1)]
+}
+
+/// Plans `task` for seeds `1..=seeds`, verifying every plan.
+pub fn bench_task(
+    task: &Task,
+    seeds: u64,
+    args: &PlannerArgs,
+    paper_s: Option<f64>,
+) -> Result<BenchRow> {
+    let mut times = Vec::new();
+    let mut switches = Vec::new();
+    let mut steps = Vec::new();
+    let mut solved = 0;
+    let mut unverified = Vec::new();
+    for seed in 1..=seeds {
+        let settings = args.apply(task, Some(seed))?;
+        let outcome = TrrtStar::new(task, settings).solve();
+        times.push(outcome.plan_time_s);
+        if outcome.status.is_solved() {
+            let file = PlanFile::from_outcome(task, seed, &outcome);
+            if verify(task, &file).ok() {
+                solved += 1;
+            } else {
+                unverified.push(seed);
+            }
+            switches.push(pusher_switches(outcome.steps.iter().map(|s| s.pusher)));
+            steps.push(outcome.steps.len());
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    switches.sort();
+    steps.sort();
+    Ok(BenchRow {
+        task: task.name.clone(),
+        goal: task.goal.to_mm_deg(),
+        runs: seeds as usize,
+        solved,
+        median_s: percentile(&times, 0.5),
+        p90_s: percentile(&times, 0.9),
+        median_switches: if switches.is_empty() {
+            0
+        } else {
+            percentile(&switches, 0.5)
+        },
+        median_steps: if steps.is_empty() {
+            0
+        } else {
+            percentile(&steps, 0.5)
+        },
+        unverified,
+        paper_s,
+    })
+}
+
+/// The table.
+pub fn table(rows: &[BenchRow]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<26} {:<22} {:>11} {:>11} {:>9} {:>9} {:>6} {:>10}",
+        "task",
+        "goal [mm, mm, deg]",
+        "median ms",
+        "p90 ms",
+        "success",
+        "switches",
+        "steps",
+        "paper s"
+    );
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "{:<26} {:<22} {:>11.3} {:>11.3} {:>8.0}% {:>9} {:>6} {:>10}",
+            r.task,
+            format!("[{}, {}, {}]", r.goal[0], r.goal[1], r.goal[2]),
+            r.median_s * 1e3,
+            r.p90_s * 1e3,
+            100.0 * r.solved as f64 / r.runs as f64,
+            r.median_switches,
+            r.median_steps,
+            r.paper_s
+                .map(|p| format!("{p:.2}"))
+                .unwrap_or_else(|| "-".into())
+        );
+        if !r.unverified.is_empty() {
+            let _ = writeln!(
+                s,
+                "  plans that failed verification: seeds {:?}",
+                r.unverified
+            );
+        }
+    }
+    s
+}
+
+/// Runs the benchmark on `tasks` (default: the built-in examples).
+pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode> {
+    if seeds == 0 {
+        anyhow::bail!("--seeds: must be at least 1");
+    }
+    let mut rows = Vec::new();
+    if tasks.is_empty() {
+        for ex in EXAMPLES {
+            rows.push(bench_task(&ex.task()?, seeds, args, Some(ex.paper_time_s))?);
+        }
+    } else {
+        for t in tasks {
+            let task = super::load_task(t)?;
+            rows.push(bench_task(&task, seeds, args, None)?);
+        }
+    }
+    println!("Table II on this machine: {seeds} seeds (1..={seeds}) per task, every plan verified");
+    print!("{}", table(&rows));
+    println!("(paper: median of 10 trials in MATLAB on an Intel i7 at 2.8 GHz)");
+    let all_ok = rows.iter().all(|r| r.solved == r.runs);
+    Ok(if all_ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}

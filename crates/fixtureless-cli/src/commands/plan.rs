@@ -1,0 +1,160 @@
+//! `fixtureless plan TASK [--seed N] [-o plan.json] [--json]`.
+
+use crate::format;
+use anyhow::{Context, Result};
+use clap::Args;
+use fixtureless::plan::PlanFile;
+use fixtureless::planner::{PlannerOutcome, PlannerSettings, TrrtStar};
+use fixtureless::task::Task;
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Planner settings from the command line; each overrides the task file's
+/// `[planner]` value.
+#[derive(Debug, Clone, Default, Args)]
+pub struct PlannerArgs {
+    /// Unit step length, mm.
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Probability of sampling the goal.
+    #[arg(long)]
+    pub goal_bias: Option<f64>,
+    /// Iteration budget.
+    #[arg(long)]
+    pub max_iterations: Option<u64>,
+    /// Time budget, seconds.
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Stop improving once the plan costs at most this.
+    #[arg(long)]
+    pub cost_threshold: Option<f64>,
+    /// Initial T-RRT temperature.
+    #[arg(long)]
+    pub initial_temperature: Option<f64>,
+    /// T-RRT temperature change factor (> 1).
+    #[arg(long)]
+    pub temperature_factor: Option<f64>,
+    /// Rejected uphill moves before the temperature rises.
+    #[arg(long)]
+    pub max_failures: Option<u32>,
+    /// RRT* neighbourhood radius, mm.
+    #[arg(long)]
+    pub neighbour_radius: Option<f64>,
+}
+
+impl PlannerArgs {
+    /// The task's settings with these overrides, validated.
+    pub fn apply(&self, task: &Task, seed: Option<u64>) -> Result<PlannerSettings> {
+        let mut s = task.planner.clone();
+        macro_rules! set {
+            ($($f:ident),*) => { $(if let Some(v) = self.$f { s.$f = v; })* };
+        }
+        set!(
+            step,
+            goal_bias,
+            max_iterations,
+            time_limit,
+            cost_threshold,
+            initial_temperature,
+            temperature_factor,
+            max_failures,
+            neighbour_radius
+        );
+        if let Some(seed) = seed {
+            s.seed = seed;
+        }
+        s.validate().map_err(|(field, problem)| {
+            let flag = field.trim_start_matches("planner.").replace('_', "-");
+            anyhow::anyhow!("--{flag} (or {field} in {}): {problem}", task.source)
+        })?;
+        Ok(s)
+    }
+}
+
+/// Plans and prints or writes the plan.
+pub fn run(
+    path: &Path,
+    seed: Option<u64>,
+    output: Option<&PathBuf>,
+    json: bool,
+    args: &PlannerArgs,
+) -> Result<ExitCode> {
+    let task = super::load_task(path)?;
+    super::print_warnings(&task);
+    let settings = args.apply(&task, seed)?;
+    let seed = settings.seed;
+    let outcome = TrrtStar::new(&task, settings).solve();
+    let file = PlanFile::from_outcome(&task, seed, &outcome);
+    if let Some(out) = output {
+        std::fs::write(out, file.to_json())
+            .with_context(|| format!("cannot write the plan to {}", out.display()))?;
+    }
+    if json {
+        print!("{}", file.to_json());
+    } else {
+        print!("{}", summary(&task, seed, &outcome));
+        if let Some(out) = output {
+            println!("plan written to {}", out.display());
+        }
+    }
+    Ok(if outcome.status.is_solved() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}
+
+/// The human summary: pushes grouped by pusher, switches, cost, time,
+/// iterations and tree size.
+pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "task {}: {} in {:.3} ms ({} iterations, {} nodes, seed {seed})",
+        task.name,
+        o.status,
+        o.plan_time_s * 1e3,
+        o.iterations,
+        o.nodes
+    );
+    let switches = fixtureless::planner::pusher_switches(o.steps.iter().map(|x| x.pusher));
+    let _ = writeln!(
+        s,
+        "cost {:.1}, {} pusher switch{}, {} push{}",
+        o.cost,
+        switches,
+        if switches == 1 { "" } else { "es" },
+        o.steps.len(),
+        if o.steps.len() == 1 { "" } else { "es" }
+    );
+    let mut i = 0;
+    let mut group = 0;
+    while i < o.steps.len() {
+        let j = o.steps[i].pusher;
+        let mut k = i;
+        while k + 1 < o.steps.len() && o.steps[k + 1].pusher == j {
+            k += 1;
+        }
+        group += 1;
+        let n = k - i + 1;
+        let _ = writeln!(
+            s,
+            "  {group}. {:<12} {n:>3} push{}  {} → {}",
+            task.pushers[j].name(),
+            if n == 1 { " " } else { "es" },
+            format::config(o.steps[i].from.to_mm_deg()),
+            format::config(o.steps[k].to.to_mm_deg())
+        );
+        i = k + 1;
+    }
+    if !o.status.is_solved() {
+        let _ = writeln!(
+            s,
+            "closest pose reached: {} ({:.3} mm from the goal in the task's metric)",
+            format::config(o.closest.to_mm_deg()),
+            o.closest_distance
+        );
+    }
+    s
+}

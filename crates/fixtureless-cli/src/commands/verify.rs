@@ -1,0 +1,34 @@
+//! `fixtureless verify TASK PLAN.json`.
+
+use anyhow::Result;
+use fixtureless::plan::{verify, PlanFile};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// Re-checks every invariant of the plan; exit 0 only when all hold.
+pub fn run(task_path: &Path, plan_path: &Path) -> Result<ExitCode> {
+    let task = super::load_task(task_path)?;
+    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
+    let report = verify(&task, &plan);
+    if report.ok() {
+        println!(
+            "plan verified: {} step{}, {} pusher switch{}, cost {}",
+            plan.steps.len(),
+            if plan.steps.len() == 1 { "" } else { "s" },
+            plan.pusher_switches,
+            if plan.pusher_switches == 1 { "" } else { "es" },
+            plan.cost
+        );
+        Ok(ExitCode::SUCCESS)
+    } else {
+        println!(
+            "plan {} FAILED verification against {}:",
+            plan_path.display(),
+            task.source
+        );
+        for f in &report.faults {
+            println!("  - {f}");
+        }
+        Ok(ExitCode::from(2))
+    }
+}

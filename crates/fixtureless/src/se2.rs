@@ -19,13 +19,19 @@ use std::ops::Mul;
 /// Wraps an angle in radians to `(−π, π]`.
 #[inline]
 pub fn wrap_angle(theta: f64) -> f64 {
-    let mut a = theta % (2.0 * PI);
-    if a <= -PI {
-        a += 2.0 * PI;
-    } else if a > PI {
-        a -= 2.0 * PI;
+    if theta > -PI && theta <= PI {
+        return theta; // the common case, without a division
     }
-    a
+    let two_pi = 2.0 * PI;
+    let a = theta - two_pi * ((theta + PI) / two_pi).floor();
+    // `a` is in [−π, π) up to rounding; move the ends into (−π, π].
+    if a <= -PI {
+        a + two_pi
+    } else if a > PI {
+        a - two_pi
+    } else {
+        a
+    }
 }
 
 /// Rotates `(x, z)` by `R(θ)` given `cos θ` and `sin θ` (DESIGN §2).
@@ -305,6 +311,24 @@ mod tests {
             g = Pose::new(g.x + d[0] * dt, g.z + d[1] * dt, g.theta + v.omega * dt);
         }
         assert!(close(g, v.exp(), 1e-8), "{g:?} vs {:?}", v.exp());
+    }
+
+    #[test]
+    fn wrap_angle_range() {
+        for (a, w) in [
+            (0.0, 0.0),
+            (PI, PI),
+            (-PI, PI),
+            (3.0 * PI, PI),
+            (-3.0 * PI, PI),
+            (2.0 * PI + 0.5, 0.5),
+            (-2.0 * PI - 0.5, -0.5),
+            (7.0, 7.0 - 2.0 * PI),
+        ] {
+            let r = wrap_angle(a);
+            assert!(r > -PI && r <= PI, "{a} -> {r}");
+            assert!((r - w).abs() < 1e-12, "{a} -> {r}, expected {w}");
+        }
     }
 
     #[test]

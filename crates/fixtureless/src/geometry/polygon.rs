@@ -301,11 +301,39 @@ impl Polygon {
     /// the disk to the boundary when the centre is inside (positive when the
     /// whole disk lies in the polygon), negative otherwise.
     pub fn disk_clearance(&self, center: [f64; 2], r: f64) -> f64 {
-        let (d, _) = self.distance_to_boundary(center);
-        if self.contains(center) {
-            d - r
+        self.signed_distance(center) - r
+    }
+
+    /// Signed distance from `p` to the boundary: positive inside, negative
+    /// outside (one pass over the edges; 1-Lipschitz in `p`).
+    pub fn signed_distance(&self, p: [f64; 2]) -> f64 {
+        let n = self.vertices.len();
+        let mut inside = false;
+        let mut d2 = f64::INFINITY;
+        let mut b = self.vertices[n - 1];
+        for &a in &self.vertices {
+            // Crossing number (edge b → a).
+            if (a[1] > p[1]) != (b[1] > p[1]) {
+                let x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
+                if p[0] < x {
+                    inside = !inside;
+                }
+            }
+            // Squared distance to the edge.
+            let e = [a[0] - b[0], a[1] - b[1]];
+            let w = [p[0] - b[0], p[1] - b[1]];
+            let len2 = e[0] * e[0] + e[1] * e[1];
+            let t = ((w[0] * e[0] + w[1] * e[1]) / len2).clamp(0.0, 1.0);
+            let dx = w[0] - t * e[0];
+            let dz = w[1] - t * e[1];
+            d2 = d2.min(dx * dx + dz * dz);
+            b = a;
+        }
+        let d = d2.sqrt();
+        if inside {
+            d
         } else {
-            -d - r
+            -d
         }
     }
 

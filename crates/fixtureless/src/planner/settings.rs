@@ -19,8 +19,13 @@ pub struct PlannerSettings {
     pub time_limit: f64,
     /// Seed of the planner's random number generator.
     pub seed: u64,
-    /// Keep improving after the first solution while its cost is above this.
+    /// Keep improving after the first solution while its cost is above this
+    /// (the default accepts any plan without a pusher change).
     pub cost_threshold: f64,
+    /// After the first solution, give up improving once this many
+    /// iterations (or as many as the first solution took, if more) have
+    /// passed without a cheaper plan.
+    pub improvement_iterations: u64,
     /// Initial temperature of the T-RRT transition test.
     pub initial_temperature: f64,
     /// Factor by which the temperature rises after `max_failures` rejected
@@ -30,8 +35,22 @@ pub struct PlannerSettings {
     pub max_failures: u32,
     /// Radius of the RRT* neighbourhood (choose parent, rewire), mm.
     pub neighbour_radius: f64,
+    /// At most this many nearest nodes of that neighbourhood are used.
+    pub max_neighbours: usize,
     /// Sampled angle range `[min, max]`, degrees.
     pub theta_range: [f64; 2],
+    /// Probability that a sample's angle is drawn from the band between the
+    /// start's and the goal's angles widened by `theta_band` (clipped to
+    /// `theta_range`) instead of the whole range.
+    pub theta_band_probability: f64,
+    /// Half-width added on each side of the start–goal angle band, degrees.
+    pub theta_band: f64,
+    /// Once a plan exists, probability of sampling near one of its
+    /// intermediate poses ("beacons", after RRT*-Smart, Nasir et al. 2013).
+    pub beacon_bias: f64,
+    /// Half-width of the box sampled around a beacon, mm (angles: divided
+    /// by the characteristic length).
+    pub beacon_radius: f64,
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,
     /// Try a straight single-pusher push to the goal from every new node
@@ -49,12 +68,18 @@ impl Default for PlannerSettings {
             max_iterations: 20_000,
             time_limit: 2.0,
             seed: 1,
-            cost_threshold: 2.05,
+            cost_threshold: 1.95,
+            improvement_iterations: 100,
             initial_temperature: 0.5,
             temperature_factor: 2.0,
             max_failures: 10,
             neighbour_radius: 3.0,
+            max_neighbours: 8,
             theta_range: [-180.0, 180.0],
+            theta_band_probability: 0.5,
+            theta_band: 30.0,
+            beacon_bias: 0.8,
+            beacon_radius: 5.0,
             min_step_fraction: 0.1,
             direct_connection: true,
             shortcut: true,
@@ -80,6 +105,13 @@ impl PlannerSettings {
         pos("cost_threshold", self.cost_threshold)?;
         pos("initial_temperature", self.initial_temperature)?;
         pos("neighbour_radius", self.neighbour_radius)?;
+        pos("beacon_radius", self.beacon_radius)?;
+        if !(self.beacon_bias.is_finite() && (0.0..=1.0).contains(&self.beacon_bias)) {
+            return err(
+                "beacon_bias",
+                format!("must be in [0, 1], got {}", self.beacon_bias),
+            );
+        }
         if !(self.goal_bias.is_finite() && (0.0..=1.0).contains(&self.goal_bias)) {
             return err(
                 "goal_bias",
@@ -96,6 +128,20 @@ impl PlannerSettings {
             return err(
                 "min_step_fraction",
                 format!("must be in [0, 1), got {}", self.min_step_fraction),
+            );
+        }
+        if !(self.theta_band_probability.is_finite()
+            && (0.0..=1.0).contains(&self.theta_band_probability))
+        {
+            return err(
+                "theta_band_probability",
+                format!("must be in [0, 1], got {}", self.theta_band_probability),
+            );
+        }
+        if !(self.theta_band.is_finite() && self.theta_band >= 0.0) {
+            return err(
+                "theta_band",
+                format!("must be >= 0, got {}", self.theta_band),
             );
         }
         if self.max_iterations == 0 {

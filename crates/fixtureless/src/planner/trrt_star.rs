@@ -14,6 +14,10 @@
 //! - `robust_push`: the twist towards the sample if some usable pusher's
 //!   robust motion cone contains it, else its weighted projection on the
 //!   nearest cone;
+//! - once a plan exists, samples near its intermediate poses with
+//!   probability `beacon_bias` (the beacons of RRT*-Smart: J. Nasir et al.,
+//!   "RRT*-SMART: A Rapid Convergence Implementation of RRT*", IJARS 10,
+//!   2013), which finds plans with fewer pusher changes;
 //! - beyond the paper (DESIGN §6): straight single-pusher pushes ("direct
 //!   connections") from every new node to the goal and from the start to
 //!   every new node, and shortcutting of each solution into straight pushes.
@@ -73,6 +77,8 @@ struct Search<'p, 'a> {
     best: Option<(Vec<PlanStep>, f64)>,
     temperature: f64,
     failures: u32,
+    /// Scratch buffer of neighbour indices.
+    scratch: Vec<usize>,
 }
 
 impl<'a> TrrtStar<'a> {
@@ -120,6 +126,7 @@ impl<'a> TrrtStar<'a> {
             best: None,
             temperature: self.settings.initial_temperature,
             failures: 0,
+            scratch: Vec::new(),
         };
         let early = if !self.validator.state_valid(start) {
             Some(PlannerStatus::InvalidStart)
@@ -143,9 +150,20 @@ impl<'a> TrrtStar<'a> {
         }
         let mut iterations = 0;
         let mut status = PlannerStatus::IterationBudgetSpent;
+        // (iteration of the first solution, iteration of the last improvement, cost)
+        let mut progress: Option<(u64, u64, f64)> = search.best.as_ref().map(|b| (0, 0, b.1));
         while iterations < self.settings.max_iterations {
             if let Some((_, c)) = &search.best {
-                if *c <= self.settings.cost_threshold {
+                let c = *c;
+                if c <= self.settings.cost_threshold {
+                    break;
+                }
+                let (first, last, best) = progress.get_or_insert((iterations, iterations, c));
+                if c < *best {
+                    (*last, *best) = (iterations, c);
+                }
+                let patience = self.settings.improvement_iterations.max(*first);
+                if iterations - *last >= patience {
                     break;
                 }
             }
@@ -183,7 +201,18 @@ impl<'a> TrrtStar<'a> {
                 break;
             }
         }
-        let [a, b] = self.settings.theta_range;
+        let [mut a, mut b] = self.settings.theta_range;
+        if rng.gen::<f64>() < self.settings.theta_band_probability {
+            let (ts, tg) = (
+                self.task.start.theta.to_degrees(),
+                self.task.goal.theta.to_degrees(),
+            );
+            let lo = (ts.min(tg) - self.settings.theta_band).max(a);
+            let hi = (ts.max(tg) + self.settings.theta_band).min(b);
+            if lo < hi {
+                (a, b) = (lo, hi);
+            }
+        }
         let theta = rng.gen_range(a..=b).to_radians();
         // p = −R(θ)ᵀ (x, z)  ⇔  (x, z) = −R(θ) p.
         let (s, c) = theta.sin_cos();
@@ -206,16 +235,15 @@ impl<'a> TrrtStar<'a> {
                 .copied()
                 .filter(|&j| Some(j) != parent_pusher),
         );
-        for j in order {
-            if self
-                .validator
-                .check_motion(from, w, &self.task.pushers[j])
+        // The pad's path does not depend on the pusher: check it once, for
+        // the first pusher whose cone holds the motion.
+        let j = order.into_iter().find(|&j| {
+            self.validator
+                .check_cone(from, w, &self.task.pushers[j])
                 .is_ok()
-            {
-                return Some((j, w, edge_cost(parent_pusher, j)));
-            }
-        }
-        None
+        })?;
+        self.validator.check_pad(from, w).ok()?;
+        Some((j, w, edge_cost(parent_pusher, j)))
     }
 
     /// Merges pushes into straight pushes where one pusher's cone allows it
@@ -274,9 +302,15 @@ impl<'p, 'a> Search<'p, 'a> {
     fn iterate<R: Rng>(&mut self, rng: &mut R) {
         let pl = self.planner;
         let settings = &pl.settings;
-        let q_rand = pl.sample(rng);
+        let q_rand = match self.beacon(rng) {
+            Some(q) => q,
+            None => pl.sample(rng),
+        };
         let near = self.nearest(q_rand);
         let q_near = self.nodes[near].q;
+        if settings.direct_connection && self.extend_directly(near, q_rand, rng) {
+            return;
+        }
         // Unit step towards the sample.
         let mut v = q_near.twist_to(q_rand);
         let len = pl.metric.twist_norm(v);
@@ -294,14 +328,19 @@ impl<'p, 'a> Search<'p, 'a> {
             return;
         };
         let q_new = q_near.step(v_new);
-        // RRT*: the cheapest valid parent among the neighbours and the start.
-        let mut parent = (
-            near,
-            j,
-            v_new,
-            self.nodes[near].cost + edge_cost(self.nodes[near].pusher, j),
-        );
-        let neighbours = self.near(q_new);
+        let cost = self.nodes[near].cost + edge_cost(self.nodes[near].pusher, j);
+        self.insert(near, j, q_new, v_new, cost);
+    }
+
+    /// Adds `q_new`, reached from `near` by twist `v` with pusher `j` at
+    /// `cost`, under the cheapest valid parent among its neighbours and the
+    /// start (RRT*); rewires the neighbours through it; records or tries the
+    /// goal.
+    fn insert(&mut self, near: usize, j: usize, q_new: Pose, v: Twist, cost: f64) {
+        let pl = self.planner;
+        let mut parent = (near, j, v, cost);
+        let mut neighbours = std::mem::take(&mut self.scratch);
+        self.near(q_new, &mut neighbours);
         for &n in neighbours.iter().chain(std::iter::once(&0)) {
             if n == near {
                 continue;
@@ -317,7 +356,6 @@ impl<'p, 'a> Search<'p, 'a> {
             }
         }
         let new = self.add_node(parent.0, parent.1, q_new, parent.2, parent.3);
-        // Rewire.
         for &n in &neighbours {
             if n == parent.0 || n == 0 {
                 continue;
@@ -332,11 +370,60 @@ impl<'p, 'a> Search<'p, 'a> {
                 }
             }
         }
+        self.scratch = neighbours;
         if pl.reached(q_new) {
             self.record_goal(new);
-        } else if settings.direct_connection {
+        } else if pl.settings.direct_connection {
             self.connect_goal(new);
         }
+    }
+
+    /// With probability `beacon_bias` once a plan exists, a pose near one of
+    /// its intermediate poses.
+    fn beacon<R: Rng>(&self, rng: &mut R) -> Option<Pose> {
+        let pl = self.planner;
+        let (steps, _) = self.best.as_ref()?;
+        if steps.len() < 2 || rng.gen::<f64>() >= pl.settings.beacon_bias {
+            return None;
+        }
+        let b = steps[rng.gen_range(0..steps.len() - 1)].to;
+        let r = pl.settings.beacon_radius;
+        let rt = r / pl.metric.length;
+        Some(Pose::new(
+            b.x + rng.gen_range(-r..=r),
+            b.z + rng.gen_range(-r..=r),
+            b.theta + rng.gen_range(-rt..=rt),
+        ))
+    }
+
+    /// Beyond the paper (DESIGN §6): a straight push all the way to the
+    /// sample, from the nearest node or else from the start, passing the same
+    /// transition test; then RRT* parent choice, rewiring and the goal.
+    fn extend_directly<R: Rng>(&mut self, near: usize, q_rand: Pose, rng: &mut R) -> bool {
+        let pl = self.planner;
+        if !pl.validator.state_valid(q_rand) {
+            return false;
+        }
+        let mut found = None;
+        for from in [near, 0] {
+            let node = &self.nodes[from];
+            if let Some((j, w, c)) = pl.connect(node.q, node.pusher, q_rand) {
+                found = Some((from, j, w, node.cost + c));
+                break;
+            }
+            if near == 0 {
+                break;
+            }
+        }
+        let Some((from, j, w, cost)) = found else {
+            return false;
+        };
+        let d = pl.metric.twist_norm(w);
+        if !self.transition_test(from, q_rand, d, rng) {
+            return false;
+        }
+        self.insert(from, j, q_rand, w, cost);
+        true
     }
 
     /// T-RRT's transition test (Jaillet et al. 2010, Alg. 2) with
@@ -438,12 +525,23 @@ impl<'p, 'a> Search<'p, 'a> {
         best.1
     }
 
-    fn near(&self, q: Pose) -> Vec<usize> {
+    fn near(&self, q: Pose, out: &mut Vec<usize>) {
         let m = &self.planner.metric;
         let r2 = self.planner.settings.neighbour_radius.powi(2);
-        (0..self.nodes.len())
-            .filter(|&i| m.distance_squared(self.nodes[i].q, q) <= r2)
-            .collect()
+        let k = self.planner.settings.max_neighbours;
+        let mut within: Vec<(f64, usize)> = (0..self.nodes.len())
+            .filter_map(|i| {
+                let d = m.distance_squared(self.nodes[i].q, q);
+                (d <= r2).then_some((d, i))
+            })
+            .collect();
+        if within.len() > k {
+            within.select_nth_unstable_by(k, |a, b| a.0.total_cmp(&b.0));
+            within.truncate(k);
+        }
+        within.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        out.clear();
+        out.extend(within.into_iter().map(|(_, i)| i));
     }
 
     fn add_node(

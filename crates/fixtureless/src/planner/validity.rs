@@ -63,6 +63,45 @@ impl fmt::Display for MotionFault {
     }
 }
 
+/// The pads' centre in O along `q(s) = from · exp(s v)`: a turn about the
+/// twist's instantaneous centre, or a straight line for a translation.
+#[derive(Debug, Clone, Copy)]
+struct PadPath {
+    start: [f64; 2],
+    /// `Some((c₀, ω))` for a turn, `None` for a translation.
+    turn: Option<([f64; 2], f64)>,
+    v: [f64; 2],
+}
+
+/// Below this |ω| (rad) a motion is treated as a translation.
+const TURN_EPS: f64 = 1e-9;
+
+impl PadPath {
+    fn new(from: Pose, v: Twist) -> Self {
+        let turn =
+            (v.omega.abs() >= TURN_EPS).then(|| ([v.vz / v.omega, -v.vx / v.omega], v.omega));
+        PadPath {
+            start: from.finger_center(),
+            turn,
+            v: [v.vx, v.vz],
+        }
+    }
+
+    /// `p(s) = c₀ + R(−sω)(p_a − c₀)`, or `p_a − s (v_x, v_z)`.
+    #[inline]
+    fn at(&self, s: f64) -> [f64; 2] {
+        match self.turn {
+            None => [self.start[0] - s * self.v[0], self.start[1] - s * self.v[1]],
+            Some((c0, w)) => {
+                let (sn, cs) = (s * w).sin_cos();
+                let d = [self.start[0] - c0[0], self.start[1] - c0[1]];
+                // R(−φ) = [[cos φ, −sin φ], [sin φ, cos φ]].
+                [c0[0] + cs * d[0] - sn * d[1], c0[1] + sn * d[0] + cs * d[1]]
+            }
+        }
+    }
+}
+
 /// Checks states and motions of one task.
 #[derive(Debug, Clone, Copy)]
 pub struct MotionValidator<'a> {
@@ -124,13 +163,9 @@ impl<'a> MotionValidator<'a> {
 
     /// Cone membership all along the motion (exact, see the module docs).
     pub fn check_cone(&self, from: Pose, v: Twist, pusher: &'a Pusher) -> Result<(), MotionFault> {
+        let path = PadPath::new(from, v);
         let at = |s: f64| -> Result<(), MotionFault> {
-            let q = if s == 0.0 {
-                from
-            } else {
-                from.step(v.scale(s))
-            };
-            let margin = self.cone(pusher, q).margin(v);
+            let margin = pusher.wrench_margin(self.fingers.h(path.at(s), v));
             if margin >= -CONE_TOLERANCE {
                 Ok(())
             } else {
@@ -139,24 +174,19 @@ impl<'a> MotionValidator<'a> {
         };
         at(0.0)?;
         at(1.0)?;
-        let w = v.omega;
-        if w.abs() < 1e-9 {
+        let Some((c0, w)) = path.turn else {
             return Ok(()); // H(p) v is constant along a translation.
-        }
-        let p = from.finger_center();
-        let c0 = [v.vz / w, -v.vx / w];
+        };
+        let p = path.start;
         let e1 = [p[0] - c0[0], p[1] - c0[1]];
         let e2 = [-e1[1], e1[0]];
-        let rc2 = self.fingers.torsion_length().powi(2);
         let k = pusher.moment_scale();
-        let a_vec = [0.0, 0.0, (rc2 + e1[0] * e1[0] + e1[1] * e1[1]) / k];
         let b_vec = [e1[1], -e1[0], (c0[0] * e1[0] + c0[1] * e1[1]) / k];
         let c_vec = [e2[1], -e2[0], (c0[0] * e2[0] + c0[1] * e2[1]) / k];
         let dot = |n: [f64; 3], x: [f64; 3]| n[0] * x[0] + n[1] * x[1] + n[2] * x[2];
         for con in pusher.scaled_constraints() {
             let b = w * dot(con.normal, b_vec);
             let c = w * dot(con.normal, c_vec);
-            let _ = a_vec; // the constant term does not move the extremum
             let phi0 = c.atan2(b); // maximum of b cos φ + c sin φ
             let candidates: &[f64] = if con.equality {
                 &[phi0, phi0 + PI]
@@ -174,17 +204,14 @@ impl<'a> MotionValidator<'a> {
 
     /// Pad fit all along the motion (Lipschitz bisection).
     pub fn check_pad(&self, from: Pose, v: Twist) -> Result<(), MotionFault> {
-        let pose = |s: f64| {
-            if s == 0.0 {
-                from
-            } else {
-                from.step(v.scale(s))
-            }
-        };
-        let u = FingerLimitSurface::pad_velocity(from.finger_center(), v);
+        let path = PadPath::new(from, v);
+        let polygon = &self.task.object.polygon;
+        let r = self.task.fingers.radius;
+        let clearance = |s: f64| polygon.disk_clearance(path.at(s), r);
+        let u = FingerLimitSurface::pad_velocity(path.start, v);
         let speed = (u[0] * u[0] + u[1] * u[1]).sqrt();
-        let c_start = self.clearance(from);
-        let c_end = self.clearance(pose(1.0));
+        let c_start = clearance(0.0);
+        let c_end = clearance(1.0);
         for (s, c) in [(0.0, c_start), (1.0, c_end)] {
             if c < -GEOMETRY_TOLERANCE {
                 return Err(MotionFault::PadOff { s, clearance: c });
@@ -196,7 +223,7 @@ impl<'a> MotionValidator<'a> {
                 continue;
             }
             let sm = 0.5 * (s0 + s1);
-            let cm = self.clearance(pose(sm));
+            let cm = clearance(sm);
             if cm < -GEOMETRY_TOLERANCE {
                 return Err(MotionFault::PadOff {
                     s: sm,

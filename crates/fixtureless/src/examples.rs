@@ -15,6 +15,8 @@ pub struct Example {
     pub paper_time_s: f64,
     /// The paper's median time with the prior planners' propagation, s.
     pub paper_prior_time_s: f64,
+    /// Pusher switches in the paper's plan (Figs. 4–6).
+    pub paper_switches: usize,
 }
 
 impl Example {
@@ -31,18 +33,21 @@ pub const EXAMPLES: [Example; 3] = [
         toml: include_str!("../../../examples/tasks/square-prism-offset.toml"),
         paper_time_s: 0.39,
         paper_prior_time_s: 2.83,
+        paper_switches: 0,
     },
     Example {
         file: "rectangular-prism-general.toml",
         toml: include_str!("../../../examples/tasks/rectangular-prism-general.toml"),
         paper_time_s: 0.65,
         paper_prior_time_s: 2.54,
+        paper_switches: 0,
     },
     Example {
         file: "t-shape.toml",
         toml: include_str!("../../../examples/tasks/t-shape.toml"),
         paper_time_s: 0.60,
         paper_prior_time_s: 0.82,
+        paper_switches: 1,
     },
 ];
 

@@ -16,7 +16,21 @@
 //!    generalized friction cones `W`;
 //! 4. [`cone`]: robust motion cones `V_j(q) = cone{H(p)⁻¹ w_i}` —
 //!    generation, membership, projection;
-//! 5. [`dynamics`]: the parameter-dependent check of eq. (7).
+//! 5. [`dynamics`]: the parameter-dependent check of eq. (7);
+//! 6. [`planner`]: T-RRT* over robust motion cones (the paper's Alg. 1),
+//!    with exact motion validation and a status for every outcome;
+//! 7. [`plan`]: the plan file format and its independent verification.
+//!
+//! ```
+//! use fixtureless::examples::EXAMPLES;
+//! use fixtureless::planner::{PlannerStatus, TrrtStar};
+//!
+//! let task = EXAMPLES[0].task().unwrap(); // the square prism, goal [20, 0, 0]
+//! let outcome = TrrtStar::new(&task, task.planner.clone()).solve();
+//! assert_eq!(outcome.status, PlannerStatus::Solved);
+//! let plan = fixtureless::plan::PlanFile::from_outcome(&task, 1, &outcome);
+//! assert!(fixtureless::plan::verify(&task, &plan).ok());
+//! ```
 //!
 //! Conventions are those of the project's DESIGN notes: lengths in mm,
 //! angles about `+Y` (clockwise as drawn with `x` right and `z` up), degrees

@@ -33,6 +33,8 @@ pub struct BenchRow {
     pub unverified: Vec<u64>,
     /// The paper's median time, s (built-in examples only).
     pub paper_s: Option<f64>,
+    /// The paper's switch count and how many solved seeds match it.
+    pub paper_switches: Option<(usize, usize)>,
 }
 
 fn percentile<T: Copy + PartialOrd>(sorted: &[T], p: f64) -> T {
@@ -45,7 +47,7 @@ pub fn bench_task(
     task: &Task,
     seeds: u64,
     args: &PlannerArgs,
-    paper_s: Option<f64>,
+    paper: Option<(f64, usize)>,
 ) -> Result<BenchRow> {
     let mut times = Vec::new();
     let mut switches = Vec::new();
@@ -67,6 +69,7 @@ pub fn bench_task(
             steps.push(outcome.steps.len());
         }
     }
+    let paper_switches = paper.map(|(_, k)| (k, switches.iter().filter(|&&n| n == k).count()));
     times.sort_by(f64::total_cmp);
     switches.sort();
     steps.sort();
@@ -88,7 +91,8 @@ pub fn bench_task(
             percentile(&steps, 0.5)
         },
         unverified,
-        paper_s,
+        paper_s: paper.map(|(t, _)| t),
+        paper_switches,
     })
 }
 
@@ -97,20 +101,21 @@ pub fn table(rows: &[BenchRow]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:<26} {:<22} {:>11} {:>11} {:>9} {:>9} {:>6} {:>10}",
+        "{:<26} {:<15} {:>9} {:>9} {:>8} {:>8} {:>6} {:>8} {:>15}",
         "task",
-        "goal [mm, mm, deg]",
+        "goal",
         "median ms",
         "p90 ms",
         "success",
         "switches",
-        "steps",
-        "paper s"
+        "pushes",
+        "paper s",
+        "paper switches"
     );
     for r in rows {
         let _ = writeln!(
             s,
-            "{:<26} {:<22} {:>11.3} {:>11.3} {:>8.0}% {:>9} {:>6} {:>10}",
+            "{:<26} {:<15} {:>9.4} {:>9.4} {:>7.0}% {:>8} {:>6} {:>8} {:>15}",
             r.task,
             format!("[{}, {}, {}]", r.goal[0], r.goal[1], r.goal[2]),
             r.median_s * 1e3,
@@ -120,6 +125,9 @@ pub fn table(rows: &[BenchRow]) -> String {
             r.median_steps,
             r.paper_s
                 .map(|p| format!("{p:.2}"))
+                .unwrap_or_else(|| "-".into()),
+            r.paper_switches
+                .map(|(k, n)| format!("{k} ({n}/{})", r.runs))
                 .unwrap_or_else(|| "-".into())
         );
         if !r.unverified.is_empty() {
@@ -141,7 +149,12 @@ pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode
     let mut rows = Vec::new();
     if tasks.is_empty() {
         for ex in EXAMPLES {
-            rows.push(bench_task(&ex.task()?, seeds, args, Some(ex.paper_time_s))?);
+            rows.push(bench_task(
+                &ex.task()?,
+                seeds,
+                args,
+                Some((ex.paper_time_s, ex.paper_switches)),
+            )?);
         }
     } else {
         for t in tasks {
@@ -151,7 +164,8 @@ pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode
     }
     println!("Table II on this machine: {seeds} seeds (1..={seeds}) per task, every plan verified");
     print!("{}", table(&rows));
-    println!("(paper: median of 10 trials in MATLAB on an Intel i7 at 2.8 GHz)");
+    println!("goal: [x mm, z mm, θ deg]; switches and pushes: medians over the solved seeds");
+    println!("paper s: the paper's median plan time (10 trials, MATLAB, Intel i7 2.8 GHz); paper switches: its plan's count (seeds matching it)");
     let all_ok = rows.iter().all(|r| r.solved == r.runs);
     Ok(if all_ok {
         ExitCode::SUCCESS

@@ -15,31 +15,31 @@ use std::process::ExitCode;
 #[derive(Debug, Clone, Default, Args)]
 pub struct PlannerArgs {
     /// Unit step length, mm.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
     /// Probability of sampling the goal.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub goal_bias: Option<f64>,
     /// Iteration budget.
     #[arg(long)]
     pub max_iterations: Option<u64>,
     /// Time budget, seconds.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub time_limit: Option<f64>,
     /// Stop improving once the plan costs at most this.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub cost_threshold: Option<f64>,
     /// Initial T-RRT temperature.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub initial_temperature: Option<f64>,
     /// T-RRT temperature change factor (> 1).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub temperature_factor: Option<f64>,
     /// Rejected uphill moves before the temperature rises.
     #[arg(long)]
     pub max_failures: Option<u32>,
     /// RRT* neighbourhood radius, mm.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub neighbour_radius: Option<f64>,
 }
 

@@ -1,0 +1,239 @@
+//! `plan`, `verify`, `bench` and the default job, as a user runs them.
+
+use serde_json::Value;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_fixtureless"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn plan_json_has_exactly_the_contract_keys() {
+    let o = run(&[
+        "plan",
+        "examples/tasks/t-shape.toml",
+        "--seed",
+        "4",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(
+        keys,
+        [
+            "task",
+            "solved",
+            "seed",
+            "stats",
+            "cost",
+            "pusher_switches",
+            "steps"
+        ]
+    );
+    assert_eq!(v["task"], "t-shape");
+    assert_eq!(v["solved"], true);
+    assert_eq!(v["seed"], 4);
+    let stats: Vec<&str> = v["stats"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(stats, ["plan_time_s", "iterations", "nodes"]);
+    for step in v["steps"].as_array().unwrap() {
+        let k: Vec<&str> = step
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
+        assert_eq!(k, ["pusher", "from", "to", "twist"]);
+        for f in ["from", "to", "twist"] {
+            assert_eq!(step[f].as_array().unwrap().len(), 3);
+        }
+    }
+}
+
+#[test]
+fn plan_writes_a_file_that_verifies_and_a_tampered_one_that_does_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("plan.json");
+    let plan_s = plan.to_str().unwrap();
+    let o = run(&[
+        "plan",
+        "examples/tasks/rectangular-prism-general.toml",
+        "-o",
+        plan_s,
+    ]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    assert!(
+        text.contains("solved") && text.contains("pusher switch"),
+        "{text}"
+    );
+    assert!(text.contains("plan written to"));
+
+    let o = run(&[
+        "verify",
+        "examples/tasks/rectangular-prism-general.toml",
+        plan_s,
+    ]);
+    assert!(o.status.success(), "{}", stdout(&o));
+    assert!(stdout(&o).starts_with("plan verified"));
+
+    // The plan against another task: wrong name, unknown pushers or cones.
+    let o = run(&["verify", "examples/tasks/t-shape.toml", plan_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).contains("FAILED"));
+
+    // Tamper: move the end of the first push.
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    v["steps"][0]["to"][0] = Value::from(v["steps"][0]["to"][0].as_f64().unwrap() + 3.0);
+    std::fs::write(&plan, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = run(&[
+        "verify",
+        "examples/tasks/rectangular-prism-general.toml",
+        plan_s,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let out = stdout(&o);
+    assert!(out.contains("step 1: twist"), "{out}");
+}
+
+#[test]
+fn verify_rejects_a_file_that_is_not_a_plan() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("junk.json");
+    std::fs::write(&p, "{\"task\": 3}").unwrap();
+    let o = run(&["verify", "examples/tasks/t-shape.toml", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("junk.json") && err.contains("not a plan file"),
+        "{err}"
+    );
+}
+
+#[test]
+fn unsolved_plan_exits_2_with_status_and_closest() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = dir.path().join("stuck.toml");
+    std::fs::write(
+        &task,
+        std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../examples/tasks/square-prism-offset.toml"),
+        )
+        .unwrap()
+        .replace("goal = [20, 0, 0]", "goal = [20, 0, 0]\n")
+        .replace("name = \"left\"", "name = \"left-unused\"")
+        .replace(
+            "a = [-50, 12.5]\nb = [-50, -12.5]\nfriction = 0.2\n",
+            "a = [-50, 12.5]\nb = [-50, 2.5]\nfriction = 0.2\n",
+        ),
+    )
+    .unwrap();
+    // Only the right and bottom faces can push, and neither moves the
+    // object to the right in the grasp.
+    let o = run(&[
+        "plan",
+        task.to_str().unwrap(),
+        "--max-iterations",
+        "300",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["solved"], false);
+    assert_eq!(v["status"], "iteration_budget_spent");
+    assert_eq!(v["closest"].as_array().unwrap().len(), 3);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not gravity-balanced"));
+}
+
+#[test]
+fn bad_planner_flags_and_settings_are_rejected() {
+    let o = run(&["plan", "examples/tasks/t-shape.toml", "--step", "-1"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--step") && err.contains("must be > 0"),
+        "{err}"
+    );
+
+    let dir = tempfile::tempdir().unwrap();
+    let task = dir.path().join("t.toml");
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/tasks/t-shape.toml"),
+    )
+    .unwrap();
+    std::fs::write(&task, format!("{text}\n[planner]\ngoal_bias = 2\n")).unwrap();
+    let o = run(&["check", task.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("t.toml: planner.goal_bias: must be in [0, 1]"),
+        "{err}"
+    );
+
+    std::fs::write(&task, format!("{text}\n[planner]\nstep_size = 2\n")).unwrap();
+    let o = run(&["check", task.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("planner") && err.contains("unknown field `step_size`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn bench_prints_the_table_for_given_tasks() {
+    let o = run(&[
+        "bench",
+        "examples/tasks/square-prism-offset.toml",
+        "--seeds",
+        "5",
+    ]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(out.contains("median ms") && out.contains("p90 ms") && out.contains("success"));
+    assert!(
+        out.contains("square-prism-offset") && out.contains("100%"),
+        "{out}"
+    );
+}
+
+#[test]
+fn default_job_runs_the_paper_table() {
+    let o = bin().output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = stdout(&o);
+    for name in [
+        "square-prism-offset",
+        "rectangular-prism-general",
+        "t-shape",
+    ] {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(name))
+            .unwrap_or_else(|| panic!("{out}"));
+        assert!(line.contains("100%"), "{line}");
+    }
+    assert!(out.contains("0.39") && out.contains("0.65") && out.contains("0.60"));
+}

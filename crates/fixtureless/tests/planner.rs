@@ -54,6 +54,7 @@ fn same_task_and_seed_give_the_same_plan() {
             fb.stats.plan_time_s = 0.0;
             assert_eq!(fa.to_json(), fb.to_json(), "{} seed {seed}", ex.file);
             assert_eq!(a.tree, b.tree);
+            assert!(verify(&task, &fa).ok());
         }
     }
 }
@@ -64,6 +65,9 @@ fn different_seeds_explore_differently() {
     let a = TrrtStar::new(&task, settings(&task, 1)).solve();
     let b = TrrtStar::new(&task, settings(&task, 2)).solve();
     assert_ne!(a.tree, b.tree);
+    for (seed, out) in [(1, &a), (2, &b)] {
+        assert!(verify(&task, &PlanFile::from_outcome(&task, seed, out)).ok());
+    }
 }
 
 /// The square prism with only its bottom face: that pusher moves the pads

@@ -125,6 +125,7 @@ pub struct ConeProjection {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
     fn square_left() -> Pusher {
         Pusher::line("left", [-50.0, 12.5], [-50.0, -12.5], 0.2, 30.0).unwrap()
@@ -188,6 +189,40 @@ mod tests {
                 v.omega - l * gt.omega,
             ));
             assert!(pr.distance <= d + 1e-12);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// The projection lies in the cone and is optimal: with
+        /// `r = M (v − v*)`, `M = diag(1, 1, L²)`, every generator has
+        /// `g · r ≤ 0` and `v* · r = 0` (KKT of the `λ ≥ 0` least squares).
+        #[test]
+        fn projection_is_inside_and_satisfies_kkt(
+            which in 0usize..2, px in -40.0..40.0f64, pz in -10.0..10.0f64,
+            v in prop::array::uniform3(-5.0..5.0f64), l in 5.0..60.0f64)
+        {
+            let f = FingerLimitSurface::new(8.0, 0.6);
+            let p = [square_left(), square_bottom()][which].clone();
+            let cone = MotionCone::new(&p, f, [px, pz]);
+            let m = Metric::new(l);
+            let v = Twist::from_array(v);
+            let pr = cone.project(v, &m);
+            prop_assert!(cone.contains(pr.twist));
+            let w = m.weights();
+            let r = [w[0] * (v.vx - pr.twist.vx), w[1] * (v.vz - pr.twist.vz),
+                     w[2] * (v.omega - pr.twist.omega)];
+            let scale = (1.0 + m.twist_norm(v)) * (1.0 + l * l);
+            for g in cone.generators() {
+                let gn = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+                let d = g[0] * r[0] + g[1] * r[1] + g[2] * r[2];
+                prop_assert!(d <= 1e-9 * scale * gn, "g·r = {d}");
+            }
+            let c = pr.twist.vx * r[0] + pr.twist.vz * r[1] + pr.twist.omega * r[2];
+            prop_assert!(c.abs() <= 1e-9 * scale * (1.0 + m.twist_norm(v)), "v*·r = {c}");
+            prop_assert!((m.twist_norm(Twist::new(v.vx - pr.twist.vx, v.vz - pr.twist.vz,
+                v.omega - pr.twist.omega)) - pr.distance).abs() < 1e-9 * scale);
         }
     }
 }

@@ -70,8 +70,32 @@ enum Command {
         /// Seeds 1..=N per task.
         #[arg(long, default_value_t = 100)]
         seeds: u64,
+        /// Plan with both propagations (robust cones, sampled dynamics) over
+        /// the same seeds and compare.
+        #[arg(long)]
+        compare: bool,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
+    },
+    /// Robustness sweep: does every step of a plan still stick over a grid
+    /// of mass, grasp force and finger friction?
+    Sweep {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// The plan file (JSON).
+        plan: PathBuf,
+        /// Masses to try, kg (default: the task's × 0.25, 1, 4).
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+        mass: Option<Vec<f64>>,
+        /// Grasp forces to try, N (default: the task's × 0.25, 1, 4).
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+        grasp_force: Option<Vec<f64>>,
+        /// Finger friction coefficients to try (default: the task's × 0.5, 1, 2).
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+        finger_friction: Option<Vec<f64>>,
+        /// Print JSON for scripts.
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -91,8 +115,23 @@ fn main() -> ExitCode {
         Some(Command::Bench {
             tasks,
             seeds,
+            compare,
             planner,
-        }) => commands::bench::run(&tasks, seeds, &planner),
+        }) => {
+            if compare {
+                commands::bench::compare(&tasks, seeds, &planner)
+            } else {
+                commands::bench::run(&tasks, seeds, &planner)
+            }
+        }
+        Some(Command::Sweep {
+            task,
+            plan,
+            mass,
+            grasp_force,
+            finger_friction,
+            json,
+        }) => commands::sweep::run(&task, &plan, mass, grasp_force, finger_friction, json),
         None => commands::bench::run(&[], 100, &Default::default()),
     };
     match result {

@@ -17,7 +17,7 @@ fn planner(c: &mut Criterion) {
                 seed = seed % 20 + 1;
                 let mut s = task.planner.clone();
                 s.seed = seed;
-                let out = TrrtStar::new(&task, s).solve();
+                let out = TrrtStar::new(&task, s).unwrap().solve();
                 assert!(out.status.is_solved());
                 out
             })

@@ -26,7 +26,7 @@
 //! use fixtureless::planner::{PlannerStatus, TrrtStar};
 //!
 //! let task = EXAMPLES[0].task().unwrap(); // the square prism, goal [20, 0, 0]
-//! let outcome = TrrtStar::new(&task, task.planner.clone()).solve();
+//! let outcome = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
 //! assert_eq!(outcome.status, PlannerStatus::Solved);
 //! let plan = fixtureless::plan::PlanFile::from_outcome(&task, 1, &outcome);
 //! assert!(fixtureless::plan::verify(&task, &plan).ok());

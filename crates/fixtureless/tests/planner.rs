@@ -22,7 +22,7 @@ fn paper_regrasps_solve_for_every_seed_and_verify() {
         let task = ex.task().unwrap();
         let mut at_paper_switches = 0;
         for seed in 1..=100 {
-            let out = TrrtStar::new(&task, settings(&task, seed)).solve();
+            let out = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
             assert_eq!(out.status, PlannerStatus::Solved, "{} seed {seed}", ex.file);
             let file = PlanFile::from_outcome(&task, seed, &out);
             let report = verify(&task, &file);
@@ -45,8 +45,8 @@ fn same_task_and_seed_give_the_same_plan() {
     for ex in EXAMPLES {
         let task = ex.task().unwrap();
         for seed in [3, 17] {
-            let a = TrrtStar::new(&task, settings(&task, seed)).solve();
-            let b = TrrtStar::new(&task, settings(&task, seed)).solve();
+            let a = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
+            let b = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
             let mut fa = PlanFile::from_outcome(&task, seed, &a);
             let mut fb = PlanFile::from_outcome(&task, seed, &b);
             // Wall-clock time is the one field that may differ.
@@ -62,8 +62,8 @@ fn same_task_and_seed_give_the_same_plan() {
 #[test]
 fn different_seeds_explore_differently() {
     let task = EXAMPLES[2].task().unwrap();
-    let a = TrrtStar::new(&task, settings(&task, 1)).solve();
-    let b = TrrtStar::new(&task, settings(&task, 2)).solve();
+    let a = TrrtStar::new(&task, settings(&task, 1)).unwrap().solve();
+    let b = TrrtStar::new(&task, settings(&task, 2)).unwrap().solve();
     assert_ne!(a.tree, b.tree);
     for (seed, out) in [(1, &a), (2, &b)] {
         assert!(verify(&task, &PlanFile::from_outcome(&task, seed, out)).ok());
@@ -96,7 +96,7 @@ fn unreachable_goal_ends_with_a_budget_status_and_the_closest_pose() {
     let task = Task::from_toml_str(BOTTOM_ONLY, "bottom-only.toml").unwrap();
     let mut s = task.planner.clone();
     s.time_limit = 600.0;
-    let out = TrrtStar::new(&task, s).solve();
+    let out = TrrtStar::new(&task, s).unwrap().solve();
     assert_eq!(out.status, PlannerStatus::IterationBudgetSpent);
     assert_eq!(out.iterations, 400);
     assert!(out.closest_distance > 1.0, "{}", out.closest_distance);
@@ -119,7 +119,7 @@ fn time_limit_is_honoured() {
     let mut text = BOTTOM_ONLY.replace("max_iterations = 400", "max_iterations = 100000000");
     text.push_str("time_limit = 0.05\n");
     let task = Task::from_toml_str(&text, "t.toml").unwrap();
-    let out = TrrtStar::new(&task, task.planner.clone()).solve();
+    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
     assert_eq!(out.status, PlannerStatus::TimeBudgetSpent);
     assert!(out.iterations < 100_000_000);
     // Generous: the budget is checked every iteration.
@@ -138,14 +138,14 @@ fn no_balanced_pusher_is_a_status() {
     let task = Task::from_toml_str(&text, "t.toml").unwrap();
     assert!(task.usable_pushers().is_empty());
     assert_eq!(task.warnings().len(), 1);
-    let out = TrrtStar::new(&task, task.planner.clone()).solve();
+    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
     assert_eq!(out.status, PlannerStatus::NoUsablePusher);
     assert!(out.steps.is_empty());
 }
 
 fn solved_t_plan() -> (Task, PlanFile) {
     let task = EXAMPLES[2].task().unwrap();
-    let out = TrrtStar::new(&task, settings(&task, 1)).solve();
+    let out = TrrtStar::new(&task, settings(&task, 1)).unwrap().solve();
     let file = PlanFile::from_outcome(&task, 1, &out);
     assert!(verify(&task, &file).ok());
     assert!(file.steps.len() >= 2);
@@ -234,6 +234,8 @@ fn verify_reports_the_pad_leaving_the_object() {
         }],
         status: Some("iteration_budget_spent".into()),
         closest: Some(to.to_mm_deg()),
+        propagation: None,
+        parameters: None,
     };
     let faults = verify(&task, &file).faults;
     assert!(

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod check;
 pub mod cone;
 pub mod plan;
+pub mod sweep;
 pub mod verify;
 
 use anyhow::Result;

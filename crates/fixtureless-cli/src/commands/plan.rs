@@ -4,7 +4,7 @@ use crate::format;
 use anyhow::{Context, Result};
 use clap::Args;
 use fixtureless::plan::PlanFile;
-use fixtureless::planner::{PlannerOutcome, PlannerSettings, TrrtStar};
+use fixtureless::planner::{PlannerOutcome, PlannerSettings, Propagation, TrrtStar};
 use fixtureless::task::Task;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -14,6 +14,13 @@ use std::process::ExitCode;
 /// `[planner]` value.
 #[derive(Debug, Clone, Default, Args)]
 pub struct PlannerArgs {
+    /// Unit-step propagation: robust motion cones (default) or the prior
+    /// planners' sampled dynamics (needs mass, grasp force, finger friction).
+    #[arg(long, value_parser = ["robust-cones", "sampled-dynamics"])]
+    pub propagation: Option<String>,
+    /// Sampled dynamics: candidate twists per pusher and step.
+    #[arg(long)]
+    pub samples: Option<usize>,
     /// Unit step length, mm.
     #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
@@ -64,6 +71,15 @@ impl PlannerArgs {
         if let Some(seed) = seed {
             s.seed = seed;
         }
+        if let Some(p) = &self.propagation {
+            s.propagation = match p.as_str() {
+                "sampled-dynamics" => Propagation::SampledDynamics,
+                _ => Propagation::RobustCones,
+            };
+        }
+        if let Some(k) = self.samples {
+            s.samples_per_pusher = k;
+        }
         s.validate().map_err(|(field, problem)| {
             let flag = field.trim_start_matches("planner.").replace('_', "-");
             anyhow::anyhow!("--{flag} (or {field} in {}): {problem}", task.source)
@@ -84,7 +100,9 @@ pub fn run(
     super::print_warnings(&task);
     let settings = args.apply(&task, seed)?;
     let seed = settings.seed;
-    let outcome = TrrtStar::new(&task, settings).solve();
+    let outcome = TrrtStar::new(&task, settings)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?
+        .solve();
     let file = PlanFile::from_outcome(&task, seed, &outcome);
     if let Some(out) = output {
         std::fs::write(out, file.to_json())
@@ -111,12 +129,19 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "task {}: {} in {:.3} ms ({} iterations, {} nodes, seed {seed})",
+        "task {}: {} in {:.3} ms ({} iterations, {} nodes, seed {seed}, {})",
         task.name,
         o.status,
         o.plan_time_s * 1e3,
         o.iterations,
-        o.nodes
+        o.nodes,
+        match o.parameters {
+            None => "robust cones".to_string(),
+            Some(p) => format!(
+                "sampled dynamics for {} kg, {} N, μ_c {}",
+                p.mass, p.grasp_force, p.finger_friction
+            ),
+        }
     );
     let switches = fixtureless::planner::pusher_switches(o.steps.iter().map(|x| x.pusher));
     let _ = writeln!(

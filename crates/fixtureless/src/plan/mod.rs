@@ -5,7 +5,11 @@ mod verify;
 
 pub use verify::{verify, VerifyReport};
 
-use crate::planner::{pusher_switches, PlanStep, PlannerOutcome};
+mod sweep;
+pub use sweep::{sweep, SweepGrid, SweepReport, SweepStep};
+
+use crate::dynamics::PhysicalParameters;
+use crate::planner::{pusher_switches, PlanStep, PlannerOutcome, Propagation};
 use crate::se2::{Pose, Twist};
 use crate::task::Task;
 use serde::{Deserialize, Serialize};
@@ -46,7 +50,10 @@ pub struct StepRecord {
 /// ```
 ///
 /// An unsolved plan also carries `status` (why) and `closest` (the pose
-/// reached nearest the goal; `steps` then lead there).
+/// reached nearest the goal; `steps` then lead there). A plan of the
+/// sampled-dynamics propagation also records `"propagation":
+/// "sampled-dynamics"` and the `parameters` it assumed; robust plans assume
+/// none and carry neither field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanFile {
     /// Task name.
@@ -69,6 +76,44 @@ pub struct PlanFile {
     /// The pose reached nearest the goal, for unsolved plans.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closest: Option<[f64; 3]>,
+    /// `"sampled-dynamics"` for plans of the prior planners' propagation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propagation: Option<Propagation>,
+    /// The parameters a sampled-dynamics plan assumed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<ParametersRecord>,
+}
+
+/// Mass (kg), grasp force (N) and finger friction a plan assumed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParametersRecord {
+    /// Object mass, kg.
+    pub mass: f64,
+    /// Grasp force, N.
+    pub grasp_force: f64,
+    /// Finger friction coefficient.
+    pub finger_friction: f64,
+}
+
+impl From<PhysicalParameters> for ParametersRecord {
+    fn from(p: PhysicalParameters) -> Self {
+        ParametersRecord {
+            mass: p.mass,
+            grasp_force: p.grasp_force,
+            finger_friction: p.finger_friction,
+        }
+    }
+}
+
+impl From<ParametersRecord> for PhysicalParameters {
+    fn from(p: ParametersRecord) -> Self {
+        PhysicalParameters {
+            mass: p.mass,
+            grasp_force: p.grasp_force,
+            finger_friction: p.finger_friction,
+        }
+    }
 }
 
 impl PlanFile {
@@ -93,7 +138,15 @@ impl PlanFile {
                 .collect(),
             status: (!solved).then(|| outcome.status.as_str().to_string()),
             closest: (!solved).then(|| outcome.closest.to_mm_deg()),
+            propagation: (outcome.propagation == Propagation::SampledDynamics)
+                .then_some(Propagation::SampledDynamics),
+            parameters: outcome.parameters.map(ParametersRecord::from),
         }
+    }
+
+    /// The propagation the plan was made with (robust cones when absent).
+    pub fn propagation(&self) -> Propagation {
+        self.propagation.unwrap_or_default()
     }
 
     /// Reads a plan file; errors name the file.

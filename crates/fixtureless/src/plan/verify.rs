@@ -2,10 +2,15 @@
 //! every step's twist inside its pusher's robust motion cone and the pad on
 //! the object all along the step (both ends included), consecutive steps
 //! joined, the first at the start, the last within tolerance of the goal,
-//! and the recorded cost and switch count right.
+//! and the recorded cost and switch count right. A sampled-dynamics plan is
+//! checked against eq. (7) with the parameters it records and the gripper
+//! upright, instead of the robust cones.
 
 use super::PlanFile;
-use crate::planner::{plan_cost, pusher_switches, MotionValidator};
+use crate::dynamics::PhysicalParameters;
+use crate::planner::{
+    plan_cost, pusher_switches, GravityOrientation, MotionValidator, Propagation,
+};
 use crate::se2::wrap_angle;
 use crate::task::Task;
 
@@ -44,6 +49,11 @@ pub fn verify(task: &Task, plan: &PlanFile) -> VerifyReport {
             plan.status.as_deref().unwrap_or("no status given")
         ));
     }
+    let sampled = plan.propagation() == Propagation::SampledDynamics;
+    let params: Option<PhysicalParameters> = plan.parameters.map(Into::into);
+    if sampled && params.is_none() {
+        faults.push("the plan is a sampled-dynamics plan but records no parameters".to_string());
+    }
     let mut indices = Vec::with_capacity(plan.steps.len());
     for (i, st) in plan.steps.iter().enumerate() {
         let n = i + 1;
@@ -60,7 +70,7 @@ pub fn verify(task: &Task, plan: &PlanFile) -> VerifyReport {
             continue;
         };
         indices.push(j);
-        if !task.balance(j).balanced {
+        if !sampled && !task.balance(j).balanced {
             faults.push(format!(
                 "step {n}: pusher \"{}\" is not gravity-balanced, so it cannot be used robustly",
                 st.pusher
@@ -83,7 +93,20 @@ pub fn verify(task: &Task, plan: &PlanFile) -> VerifyReport {
                 expect.to_array()
             ));
         }
-        if let Err(e) = validator.check_motion(from, twist, &task.pushers[j]) {
+        let checked = match (sampled, params) {
+            (false, _) => validator.check_motion(from, twist, &task.pushers[j]),
+            (true, Some(prm)) => validator
+                .check_stable_push(
+                    from,
+                    twist,
+                    &task.pushers[j],
+                    prm,
+                    GravityOrientation::Upright,
+                )
+                .and_then(|()| validator.check_pad(from, twist)),
+            (true, None) => validator.check_pad(from, twist),
+        };
+        if let Err(e) = checked {
             faults.push(format!("step {n} (pusher \"{}\"): {e}", st.pusher));
         }
         if i == 0 {

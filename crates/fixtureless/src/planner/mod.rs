@@ -7,7 +7,7 @@ pub mod status;
 pub mod trrt_star;
 pub mod validity;
 
-pub use settings::PlannerSettings;
+pub use settings::{PlannerSettings, Propagation};
 pub use status::{plan_cost, pusher_switches, PlanStep, PlannerOutcome, PlannerStatus, TreeNode};
-pub use trrt_star::TrrtStar;
-pub use validity::{MotionFault, MotionValidator};
+pub use trrt_star::{SetupError, TrrtStar};
+pub use validity::{GravityOrientation, MotionFault, MotionValidator, DYNAMICS_RESOLUTION};

@@ -3,11 +3,51 @@
 //! struct with serde defaults).
 
 use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// How the tree is propagated by a unit step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Propagation {
+    /// Robust motion cones (this paper): projection onto the cones of the
+    /// gravity-balanced pushers; plans hold for any mass, grasp force and
+    /// finger friction.
+    #[default]
+    RobustCones,
+    /// The prior planners' propagation (stable prehensile pushing,
+    /// Chavan-Dafle & Rodriguez, ICRA 2018): the gripper stays upright,
+    /// candidate twists are sampled around the desired one and checked with
+    /// eq. (7) for the task's mass, grasp force and finger friction.
+    SampledDynamics,
+}
+
+impl Propagation {
+    /// The name used in files and flags.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Propagation::RobustCones => "robust-cones",
+            Propagation::SampledDynamics => "sampled-dynamics",
+        }
+    }
+}
+
+impl fmt::Display for Propagation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
 
 /// Settings of the T-RRT* planner ([`crate::planner::TrrtStar`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
+    /// Unit-step propagation: `robust-cones` (default) or `sampled-dynamics`.
+    pub propagation: Propagation,
+    /// Sampled dynamics: candidate twists per pusher and step.
+    pub samples_per_pusher: usize,
+    /// Sampled dynamics: half-width of the box of candidates around the
+    /// desired twist, relative to its length.
+    pub sample_spread: f64,
     /// Unit step length in the weighted metric, mm.
     pub step: f64,
     /// Probability of sampling the goal.
@@ -63,6 +103,9 @@ pub struct PlannerSettings {
 impl Default for PlannerSettings {
     fn default() -> Self {
         PlannerSettings {
+            propagation: Propagation::RobustCones,
+            samples_per_pusher: 50,
+            sample_spread: 0.5,
             step: 1.0,
             goal_bias: 0.1,
             max_iterations: 20_000,
@@ -144,6 +187,10 @@ impl PlannerSettings {
                 format!("must be >= 0, got {}", self.theta_band),
             );
         }
+        if self.samples_per_pusher == 0 {
+            return err("samples_per_pusher", "must be at least 1".to_string());
+        }
+        pos("sample_spread", self.sample_spread)?;
         if self.max_iterations == 0 {
             return err("max_iterations", "must be at least 1".to_string());
         }

@@ -89,6 +89,11 @@ pub struct TreeNode {
 pub struct PlannerOutcome {
     /// How it ended.
     pub status: PlannerStatus,
+    /// The propagation used.
+    pub propagation: super::Propagation,
+    /// The mass, grasp force and finger friction the plan assumes
+    /// (sampled dynamics only; robust plans assume none).
+    pub parameters: Option<crate::dynamics::PhysicalParameters>,
     /// The plan when solved; otherwise the pushes to the closest pose.
     pub steps: Vec<PlanStep>,
     /// The plan's cost (DESIGN §6: 1 per pusher change, the first push

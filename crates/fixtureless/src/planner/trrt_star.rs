@@ -25,9 +25,10 @@
 //! Every edge is checked by the exact [`MotionValidator`]: the twist stays in
 //! the pusher's cone and the pad on the object all along the edge.
 
-use super::settings::PlannerSettings;
+use super::settings::{PlannerSettings, Propagation};
 use super::status::{plan_cost, PlanStep, PlannerOutcome, PlannerStatus, TreeNode};
-use super::validity::MotionValidator;
+use super::validity::{GravityOrientation, MotionValidator};
+use crate::dynamics::PhysicalParameters;
 use crate::se2::{Metric, Pose, Twist};
 use crate::task::Task;
 use rand::Rng;
@@ -59,7 +60,27 @@ pub struct TrrtStar<'a> {
     validator: MotionValidator<'a>,
     metric: Metric,
     usable: Vec<usize>,
+    /// The parameters the sampled-dynamics propagation assumes.
+    parameters: Option<PhysicalParameters>,
 }
+
+/// Why a planner cannot be set up for a task (invalid input, not an
+/// algorithmic outcome).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SetupError {
+    /// The missing or invalid field, as a task-file path.
+    pub field: String,
+    /// What is wrong.
+    pub problem: String,
+}
+
+impl std::fmt::Display for SetupError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.field, self.problem)
+    }
+}
+
+impl std::error::Error for SetupError {}
 
 #[inline]
 fn edge_cost(parent_pusher: Option<usize>, pusher: usize) -> f64 {
@@ -83,14 +104,61 @@ struct Search<'p, 'a> {
 
 impl<'a> TrrtStar<'a> {
     /// A planner for `task` with `settings` (validated by the caller, e.g.
-    /// by [`Task`] loading).
-    pub fn new(task: &'a Task, settings: PlannerSettings) -> Self {
-        TrrtStar {
+    /// by [`Task`] loading). The sampled-dynamics propagation needs the
+    /// task's mass, grasp force and finger friction: without them this is
+    /// an error naming the missing field.
+    pub fn new(task: &'a Task, settings: PlannerSettings) -> Result<Self, SetupError> {
+        let (usable, parameters) = match settings.propagation {
+            Propagation::RobustCones => (task.usable_pushers(), None),
+            Propagation::SampledDynamics => {
+                let missing = [
+                    ("object.mass", task.object.mass.is_none()),
+                    ("fingers.grasp_force", task.fingers.grasp_force.is_none()),
+                    ("fingers.friction", task.fingers.friction.is_none()),
+                ];
+                if let Some((field, _)) = missing.iter().find(|m| m.1) {
+                    return Err(SetupError {
+                        field: field.to_string(),
+                        problem: "is required by the sampled-dynamics propagation (it checks eq. (7) with the task's mass, grasp force and finger friction)".to_string(),
+                    });
+                }
+                (
+                    (0..task.pushers.len()).collect(),
+                    task.physical_parameters(),
+                )
+            }
+        };
+        Ok(TrrtStar {
             task,
             validator: MotionValidator::new(task),
             metric: task.metric(),
-            usable: task.usable_pushers(),
+            usable,
+            parameters,
             settings,
+        })
+    }
+
+    fn robust(&self) -> bool {
+        self.parameters.is_none()
+    }
+
+    /// Direct connections and shortcuts rely on exact validation along
+    /// straight pushes: a feature of the robust-cone planner only (the prior
+    /// planners have neither).
+    fn direct(&self) -> bool {
+        self.robust() && self.settings.direct_connection
+    }
+
+    /// Whether pusher `j` holds the motion `from · exp(s w)`, `s ∈ [0, 1]`:
+    /// its robust cone, or eq. (7) with the gripper upright.
+    fn holds(&self, from: Pose, w: Twist, j: usize) -> bool {
+        let pusher = &self.task.pushers[j];
+        match self.parameters {
+            None => self.validator.check_cone(from, w, pusher).is_ok(),
+            Some(params) => self
+                .validator
+                .check_stable_push(from, w, pusher, params, GravityOrientation::Upright)
+                .is_ok(),
         }
     }
 
@@ -145,7 +213,7 @@ impl<'a> TrrtStar<'a> {
             search.best = Some((Vec::new(), 0.0));
             return search.outcome(PlannerStatus::Solved, 0, started);
         }
-        if self.settings.direct_connection {
+        if self.direct() {
             search.connect_goal(0);
         }
         let mut iterations = 0;
@@ -237,11 +305,7 @@ impl<'a> TrrtStar<'a> {
         );
         // The pad's path does not depend on the pusher: check it once, for
         // the first pusher whose cone holds the motion.
-        let j = order.into_iter().find(|&j| {
-            self.validator
-                .check_cone(from, w, &self.task.pushers[j])
-                .is_ok()
-        })?;
+        let j = order.into_iter().find(|&j| self.holds(from, w, j))?;
         self.validator.check_pad(from, w).ok()?;
         Some((j, w, edge_cost(parent_pusher, j)))
     }
@@ -308,7 +372,7 @@ impl<'p, 'a> Search<'p, 'a> {
         };
         let near = self.nearest(q_rand);
         let q_near = self.nodes[near].q;
-        if settings.direct_connection && self.extend_directly(near, q_rand, rng) {
+        if pl.direct() && self.extend_directly(near, q_rand, rng) {
             return;
         }
         // Unit step towards the sample.
@@ -324,7 +388,12 @@ impl<'p, 'a> Search<'p, 'a> {
         if !self.transition_test(near, q_sample, pl.metric.twist_norm(v), rng) {
             return;
         }
-        let Some((j, v_new)) = self.robust_push(near, v) else {
+        let propagated = if pl.robust() {
+            self.robust_push(near, v)
+        } else {
+            self.sampled_push(near, v, q_sample, rng)
+        };
+        let Some((j, v_new)) = propagated else {
             return;
         };
         let q_new = q_near.step(v_new);
@@ -341,7 +410,9 @@ impl<'p, 'a> Search<'p, 'a> {
         let mut parent = (near, j, v, cost);
         let mut neighbours = std::mem::take(&mut self.scratch);
         self.near(q_new, &mut neighbours);
-        for &n in neighbours.iter().chain(std::iter::once(&0)) {
+        // The start joins the candidates through a direct connection.
+        let start = pl.direct().then_some(0);
+        for &n in neighbours.iter().chain(start.iter()) {
             if n == near {
                 continue;
             }
@@ -373,7 +444,7 @@ impl<'p, 'a> Search<'p, 'a> {
         self.scratch = neighbours;
         if pl.reached(q_new) {
             self.record_goal(new);
-        } else if pl.settings.direct_connection {
+        } else if pl.direct() {
             self.connect_goal(new);
         }
     }
@@ -513,6 +584,67 @@ impl<'p, 'a> Search<'p, 'a> {
         None
     }
 
+    /// The prior planners' propagation: `samples_per_pusher` twists per
+    /// pusher drawn around the desired one (the desired twist itself
+    /// first), kept when eq. (7) holds at the parent with the gripper
+    /// upright; the one whose end pose is nearest `q_sample` wins, once it
+    /// holds all along the step with the pad on the object.
+    fn sampled_push<R: Rng>(
+        &self,
+        near: usize,
+        v: Twist,
+        q_sample: Pose,
+        rng: &mut R,
+    ) -> Option<(usize, Twist)> {
+        let pl = self.planner;
+        let params = pl.parameters?;
+        let q = self.nodes[near].q;
+        let len = pl.metric.twist_norm(v);
+        let spread = pl.settings.sample_spread * len;
+        let spread_w = spread / pl.metric.length;
+        let mut passing: Vec<(f64, usize, Twist)> = Vec::new();
+        for &j in &pl.usable {
+            let pusher = &pl.task.pushers[j];
+            for k in 0..pl.settings.samples_per_pusher {
+                let cand = if k == 0 {
+                    v
+                } else {
+                    Twist::new(
+                        v.vx + rng.gen_range(-spread..=spread),
+                        v.vz + rng.gen_range(-spread..=spread),
+                        v.omega + rng.gen_range(-spread_w..=spread_w),
+                    )
+                };
+                let m = pl.validator.push_margin_at(
+                    q,
+                    cand,
+                    0.0,
+                    pusher,
+                    params,
+                    GravityOrientation::Upright,
+                );
+                if m >= -crate::cone::MEMBERSHIP_TOLERANCE {
+                    passing.push((pl.metric.distance(q.step(cand), q_sample), j, cand));
+                }
+            }
+        }
+        passing.sort_by(|a, b| a.0.total_cmp(&b.0));
+        passing.into_iter().take(3).find_map(|(_, j, cand)| {
+            let ok = pl
+                .validator
+                .check_stable_push(
+                    q,
+                    cand,
+                    &pl.task.pushers[j],
+                    params,
+                    GravityOrientation::Upright,
+                )
+                .is_ok()
+                && pl.validator.check_pad(q, cand).is_ok();
+            ok.then_some((j, cand))
+        })
+    }
+
     fn nearest(&self, q: Pose) -> usize {
         let m = &self.planner.metric;
         let mut best = (f64::INFINITY, 0);
@@ -603,7 +735,7 @@ impl<'p, 'a> Search<'p, 'a> {
     fn record_goal(&mut self, g: usize) {
         self.goal_nodes.push(g);
         let steps = self.path_to(g);
-        let steps = if self.planner.settings.shortcut {
+        let steps = if self.planner.settings.shortcut && self.planner.robust() {
             self.planner.shortcut(&steps)
         } else {
             steps
@@ -678,6 +810,8 @@ impl<'p, 'a> Search<'p, 'a> {
         };
         PlannerOutcome {
             status,
+            propagation: self.planner.settings.propagation,
+            parameters: self.planner.parameters,
             cost,
             closest_distance: self
                 .planner

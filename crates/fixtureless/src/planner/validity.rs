@@ -20,6 +20,9 @@
 
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
+use crate::dynamics::{
+    gravity_balancing_direction, stable_push_check, upright_gravity_direction, PhysicalParameters,
+};
 use crate::se2::{Pose, Twist};
 use crate::task::{Task, GEOMETRY_TOLERANCE};
 use std::f64::consts::PI;
@@ -34,6 +37,14 @@ pub enum MotionFault {
         /// Fraction of the motion, in `[0, 1]`.
         s: f64,
         /// Cone margin there (negative).
+        margin: f64,
+    },
+    /// The pusher slips at fraction `s`: the eq. (7) wrench leaves its
+    /// friction cone (margin negative).
+    Slips {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Eq. (7) margin there (negative).
         margin: f64,
     },
     /// The pad leaves the object at fraction `s`, by `-clearance` mm.
@@ -51,6 +62,11 @@ impl fmt::Display for MotionFault {
             MotionFault::OutsideCone { s, margin } => write!(
                 f,
                 "the twist leaves the pusher's robust motion cone at {:.1}% of the step (margin {margin:.3e})",
+                100.0 * s
+            ),
+            MotionFault::Slips { s, margin } => write!(
+                f,
+                "the pusher slips at {:.1}% of the step: the eq. (7) wrench leaves its friction cone (margin {margin:.3e})",
                 100.0 * s
             ),
             MotionFault::PadOff { s, clearance } => write!(
@@ -101,6 +117,21 @@ impl PadPath {
         }
     }
 }
+
+/// Which way gravity points in the object frame during a push.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GravityOrientation {
+    /// The pusher's normal points straight up (robust plans): `ĝ = −n`.
+    Balancing,
+    /// The gripper stays upright (prior planners): `ĝ = R(θ)ᵀ (0, −1)`.
+    Upright,
+}
+
+/// Spacing (mm, in the task's metric) of the points at which eq. (7) is
+/// checked along a motion; eq. (7) is not a cone in twist space, so it is
+/// checked at points (both ends included), the same ones in planning,
+/// `verify` and `sweep`.
+pub const DYNAMICS_RESOLUTION: f64 = 0.25;
 
 /// Checks states and motions of one task.
 #[derive(Debug, Clone, Copy)]
@@ -197,6 +228,76 @@ impl<'a> MotionValidator<'a> {
                 if let Some(s) = fraction_in_interval(phi, w) {
                     at(s)?;
                 }
+            }
+        }
+        Ok(())
+    }
+
+    /// The points `s ∈ [0, 1]` at which eq. (7) is checked along `v`.
+    pub fn dynamics_points(&self, v: Twist) -> impl Iterator<Item = f64> {
+        let len = self.task.metric().twist_norm(v);
+        let n = ((len / DYNAMICS_RESOLUTION).ceil() as usize).clamp(1, 100_000);
+        (0..=n).map(move |k| k as f64 / n as f64)
+    }
+
+    /// Eq. (7) at fraction `s` of the motion: the margin of the pusher
+    /// wrench that balances the finger friction and gravity.
+    pub fn push_margin_at(
+        &self,
+        from: Pose,
+        v: Twist,
+        s: f64,
+        pusher: &Pusher,
+        params: PhysicalParameters,
+        gravity: GravityOrientation,
+    ) -> f64 {
+        let path = PadPath::new(from, v);
+        self.push_margin_on(&path, from, v, s, pusher, params, gravity)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn push_margin_on(
+        &self,
+        path: &PadPath,
+        from: Pose,
+        v: Twist,
+        s: f64,
+        pusher: &Pusher,
+        params: PhysicalParameters,
+        gravity: GravityOrientation,
+    ) -> f64 {
+        let g = match gravity {
+            GravityOrientation::Balancing => gravity_balancing_direction(pusher),
+            GravityOrientation::Upright => upright_gravity_direction(from.theta + s * v.omega),
+        };
+        stable_push_check(
+            pusher,
+            self.fingers,
+            path.at(s),
+            self.task.object.center_of_mass,
+            g,
+            params,
+            v,
+        )
+        .margin
+    }
+
+    /// Eq. (7) along the whole motion, at [`MotionValidator::dynamics_points`]:
+    /// the pusher sticks for the given parameters and orientation.
+    pub fn check_stable_push(
+        &self,
+        from: Pose,
+        v: Twist,
+        pusher: &Pusher,
+        params: PhysicalParameters,
+        gravity: GravityOrientation,
+    ) -> Result<(), MotionFault> {
+        let path = PadPath::new(from, v);
+        // Ends first: most candidates fail there.
+        for s in [0.0, 1.0].into_iter().chain(self.dynamics_points(v)) {
+            let margin = self.push_margin_on(&path, from, v, s, pusher, params, gravity);
+            if margin < -CONE_TOLERANCE {
+                return Err(MotionFault::Slips { s, margin });
             }
         }
         Ok(())

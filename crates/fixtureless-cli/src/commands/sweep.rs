@@ -1,0 +1,95 @@
+//! `fixtureless sweep TASK PLAN.json`.
+
+use anyhow::Result;
+use fixtureless::plan::{sweep, PlanFile, SweepGrid, SweepReport};
+use std::fmt::Write;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// Sweeps the plan over the grid; exit 0 whatever it finds (a slip is a
+/// finding, not an error).
+pub fn run(
+    task_path: &Path,
+    plan_path: &Path,
+    mass: Option<Vec<f64>>,
+    grasp_force: Option<Vec<f64>>,
+    finger_friction: Option<Vec<f64>>,
+    json: bool,
+) -> Result<ExitCode> {
+    let task = super::load_task(task_path)?;
+    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
+    let defaults = || SweepGrid::around_task(&task).map_err(anyhow::Error::msg);
+    let grid = SweepGrid {
+        mass: match mass {
+            Some(v) => v,
+            None => defaults()?.mass,
+        },
+        grasp_force: match grasp_force {
+            Some(v) => v,
+            None => defaults()?.grasp_force,
+        },
+        finger_friction: match finger_friction {
+            Some(v) => v,
+            None => defaults()?.finger_friction,
+        },
+    };
+    let report =
+        sweep(&task, &plan, &grid).map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", human(&report));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn human(r: &SweepReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "sweep of a {} plan of {} ({} orientation), {} steps",
+        r.propagation,
+        r.task,
+        r.orientation,
+        r.steps.len()
+    );
+    let _ = writeln!(
+        s,
+        "grid: mass [{}] kg × grasp force [{}] N × finger friction [{}]",
+        list(&r.grid.mass),
+        list(&r.grid.grasp_force),
+        list(&r.grid.finger_friction)
+    );
+    let _ = writeln!(
+        s,
+        "slipping (step, parameter) pairs: {} of {} ({:.1}%), worst margin {:.4}",
+        r.slipping_pairs,
+        r.pairs,
+        100.0 * r.slip_fraction,
+        r.worst_margin
+    );
+    if let Some(w) = &r.worst {
+        let _ = writeln!(
+            s,
+            "worst: step {} at mass {} kg, grasp force {} N, finger friction {}",
+            w.step, w.mass, w.grasp_force, w.finger_friction
+        );
+    }
+    for st in &r.steps {
+        if st.slipping > 0 {
+            let _ = writeln!(
+                s,
+                "  step {:>3} ({}): slips at {} grid points, margin {:.4}",
+                st.step, st.pusher, st.slipping, st.worst_margin
+            );
+        }
+    }
+    s
+}

@@ -1,0 +1,203 @@
+//! Robustness sweep of a plan: for every step and every point of a grid of
+//! mass, grasp force and finger friction, does the pusher still stick
+//! (eq. 7), in the orientation the plan uses — gravity-balancing for robust
+//! plans, upright for sampled-dynamics plans?
+
+use super::PlanFile;
+use crate::dynamics::PhysicalParameters;
+use crate::planner::{GravityOrientation, MotionValidator, Propagation};
+use crate::task::Task;
+use serde::Serialize;
+
+/// Default multipliers of the task's mass.
+pub const MASS_FACTORS: [f64; 3] = [0.25, 1.0, 4.0];
+/// Default multipliers of the task's grasp force.
+pub const GRASP_FORCE_FACTORS: [f64; 3] = [0.25, 1.0, 4.0];
+/// Default multipliers of the task's finger friction.
+pub const FINGER_FRICTION_FACTORS: [f64; 3] = [0.5, 1.0, 2.0];
+
+/// The parameter grid, in absolute values.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepGrid {
+    /// Masses, kg.
+    pub mass: Vec<f64>,
+    /// Grasp forces, N.
+    pub grasp_force: Vec<f64>,
+    /// Finger friction coefficients.
+    pub finger_friction: Vec<f64>,
+}
+
+impl SweepGrid {
+    /// The default grid around the task's values; the error names the
+    /// missing field.
+    pub fn around_task(task: &Task) -> Result<SweepGrid, String> {
+        let need = |v: Option<f64>, field: &str| {
+            v.ok_or_else(|| {
+                format!("{}: {field}: is required by the sweep's default grid (or give the values as flags)", task.source)
+            })
+        };
+        let m = need(task.object.mass, "object.mass")?;
+        Ok(SweepGrid {
+            mass: MASS_FACTORS.iter().map(|f| f * m).collect(),
+            grasp_force: need(task.fingers.grasp_force, "fingers.grasp_force")
+                .map(|n| GRASP_FORCE_FACTORS.iter().map(|f| f * n).collect())?,
+            finger_friction: need(task.fingers.friction, "fingers.friction")
+                .map(|m| FINGER_FRICTION_FACTORS.iter().map(|f| f * m).collect())?,
+        })
+    }
+
+    /// Checks that every value is positive and finite (friction may be 0).
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, vals, allow_zero) in [
+            ("mass", &self.mass, false),
+            ("grasp force", &self.grasp_force, false),
+            ("finger friction", &self.finger_friction, true),
+        ] {
+            if vals.is_empty() {
+                return Err(format!("the {name} list is empty"));
+            }
+            for v in vals {
+                if !v.is_finite() || *v < 0.0 || (!allow_zero && *v == 0.0) {
+                    return Err(format!("{name} {v} is not a valid value"));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn points(&self) -> impl Iterator<Item = PhysicalParameters> + '_ {
+        self.mass.iter().flat_map(move |&m| {
+            self.grasp_force.iter().flat_map(move |&n| {
+                self.finger_friction
+                    .iter()
+                    .map(move |&mu| PhysicalParameters {
+                        mass: m,
+                        grasp_force: n,
+                        finger_friction: mu,
+                    })
+            })
+        })
+    }
+}
+
+/// One step's results over the grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepStep {
+    /// Step number, from 1.
+    pub step: usize,
+    /// Its pusher.
+    pub pusher: String,
+    /// Grid points at which it slips.
+    pub slipping: usize,
+    /// Its smallest eq. (7) margin over the grid (negative: slips).
+    pub worst_margin: f64,
+}
+
+/// The grid point and step with the smallest margin.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WorstCase {
+    /// Step number, from 1.
+    pub step: usize,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Grasp force, N.
+    pub grasp_force: f64,
+    /// Finger friction.
+    pub finger_friction: f64,
+    /// The margin.
+    pub margin: f64,
+}
+
+/// What `fixtureless sweep` reports (`--json` prints it).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepReport {
+    /// Task name.
+    pub task: String,
+    /// The plan's propagation.
+    pub propagation: String,
+    /// `gravity-balancing` or `upright`.
+    pub orientation: String,
+    /// The grid.
+    pub grid: SweepGrid,
+    /// (step, grid point) pairs evaluated.
+    pub pairs: usize,
+    /// Pairs at which the pusher slips.
+    pub slipping_pairs: usize,
+    /// `slipping_pairs / pairs`.
+    pub slip_fraction: f64,
+    /// The smallest margin of all pairs.
+    pub worst_margin: f64,
+    /// Where it occurs.
+    pub worst: Option<WorstCase>,
+    /// Per step.
+    pub steps: Vec<SweepStep>,
+}
+
+/// Evaluates `plan` over `grid`. Errors name an unknown pusher or an invalid
+/// grid.
+pub fn sweep(task: &Task, plan: &PlanFile, grid: &SweepGrid) -> Result<SweepReport, String> {
+    grid.validate()?;
+    let validator = MotionValidator::new(task);
+    let (orientation, oname) = match plan.propagation() {
+        Propagation::RobustCones => (GravityOrientation::Balancing, "gravity-balancing"),
+        Propagation::SampledDynamics => (GravityOrientation::Upright, "upright"),
+    };
+    let mut steps = Vec::new();
+    let mut pairs = 0;
+    let mut slipping_pairs = 0;
+    let mut worst: Option<WorstCase> = None;
+    for (i, st) in plan.steps.iter().enumerate() {
+        let pusher = task
+            .pushers
+            .iter()
+            .find(|p| p.name() == st.pusher)
+            .ok_or_else(|| format!("step {}: the task has no pusher \"{}\"", i + 1, st.pusher))?;
+        let from = st.from_pose();
+        let v = st.twist();
+        let points: Vec<f64> = validator.dynamics_points(v).collect();
+        let mut row = SweepStep {
+            step: i + 1,
+            pusher: st.pusher.clone(),
+            slipping: 0,
+            worst_margin: f64::INFINITY,
+        };
+        for prm in grid.points() {
+            let margin = points
+                .iter()
+                .map(|&s| validator.push_margin_at(from, v, s, pusher, prm, orientation))
+                .fold(f64::INFINITY, f64::min);
+            pairs += 1;
+            if margin < -crate::cone::MEMBERSHIP_TOLERANCE {
+                row.slipping += 1;
+                slipping_pairs += 1;
+            }
+            row.worst_margin = row.worst_margin.min(margin);
+            if worst.as_ref().is_none_or(|w| margin < w.margin) {
+                worst = Some(WorstCase {
+                    step: i + 1,
+                    mass: prm.mass,
+                    grasp_force: prm.grasp_force,
+                    finger_friction: prm.finger_friction,
+                    margin,
+                });
+            }
+        }
+        steps.push(row);
+    }
+    Ok(SweepReport {
+        task: task.name.clone(),
+        propagation: plan.propagation().as_str().to_string(),
+        orientation: oname.to_string(),
+        grid: grid.clone(),
+        pairs,
+        slipping_pairs,
+        slip_fraction: if pairs == 0 {
+            0.0
+        } else {
+            slipping_pairs as f64 / pairs as f64
+        },
+        worst_margin: worst.as_ref().map(|w| w.margin).unwrap_or(0.0),
+        worst,
+        steps,
+    })
+}

@@ -1,0 +1,202 @@
+//! The prior planners' propagation (sampled dynamics) beside the robust
+//! cones, and the robustness sweep that tells them apart.
+
+use fixtureless::examples::EXAMPLES;
+use fixtureless::plan::{sweep, verify, PlanFile, SweepGrid};
+use fixtureless::planner::{PlannerSettings, PlannerStatus, Propagation, TrrtStar};
+use fixtureless::task::Task;
+
+fn settings(task: &Task, seed: u64, propagation: Propagation) -> PlannerSettings {
+    let mut s = task.planner.clone();
+    s.seed = seed;
+    s.time_limit = 600.0;
+    s.propagation = propagation;
+    s
+}
+
+fn plan(task: &Task, seed: u64, propagation: Propagation) -> PlanFile {
+    let out = TrrtStar::new(task, settings(task, seed, propagation))
+        .unwrap()
+        .solve();
+    PlanFile::from_outcome(task, seed, &out)
+}
+
+#[test]
+fn sampled_dynamics_plans_are_deterministic_and_verify_under_their_parameters() {
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        for seed in [1, 2, 3] {
+            let mut a = plan(&task, seed, Propagation::SampledDynamics);
+            let mut b = plan(&task, seed, Propagation::SampledDynamics);
+            a.stats.plan_time_s = 0.0;
+            b.stats.plan_time_s = 0.0;
+            assert_eq!(a.to_json(), b.to_json(), "{} seed {seed}", ex.file);
+            if !a.solved {
+                continue;
+            }
+            assert_eq!(a.propagation, Some(Propagation::SampledDynamics));
+            let p = a.parameters.unwrap();
+            assert_eq!(Some(p.mass), task.object.mass);
+            assert_eq!(Some(p.grasp_force), task.fingers.grasp_force);
+            assert_eq!(Some(p.finger_friction), task.fingers.friction);
+            let report = verify(&task, &a);
+            assert!(report.ok(), "{} seed {seed}: {:?}", ex.file, report.faults);
+        }
+    }
+}
+
+#[test]
+fn sampled_dynamics_solves_most_seeds() {
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        let solved = (1..=20)
+            .filter(|&s| plan(&task, s, Propagation::SampledDynamics).solved)
+            .count();
+        assert!(solved >= 15, "{}: {solved}/20", ex.file);
+    }
+}
+
+#[test]
+fn robust_plans_carry_no_propagation_fields() {
+    let task = EXAMPLES[0].task().unwrap();
+    let p = plan(&task, 1, Propagation::RobustCones);
+    let json = p.to_json();
+    assert!(!json.contains("propagation") && !json.contains("parameters"));
+}
+
+#[test]
+fn a_sampled_plan_is_not_a_robust_plan() {
+    // Read as a robust plan (its propagation field dropped), a sampled plan
+    // leaves the robust cones somewhere: it relied on the parameters.
+    let mut found = false;
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        let mut p = plan(&task, 1, Propagation::SampledDynamics);
+        if !p.solved {
+            continue;
+        }
+        p.propagation = None;
+        p.parameters = None;
+        if verify(&task, &p)
+            .faults
+            .iter()
+            .any(|f| f.contains("robust motion cone"))
+        {
+            found = true;
+        }
+    }
+    assert!(found);
+}
+
+#[test]
+fn sampled_mode_refuses_a_task_without_mass() {
+    let text = EXAMPLES[0].toml.replace("mass = 0.202", "");
+    let task = Task::from_toml_str(&text, "no-mass.toml").unwrap();
+    let err = TrrtStar::new(&task, settings(&task, 1, Propagation::SampledDynamics)).unwrap_err();
+    assert_eq!(err.field, "object.mass");
+    assert!(
+        err.to_string().contains("object.mass") && err.to_string().contains("sampled-dynamics")
+    );
+    // The robust planner does not need it.
+    let out = TrrtStar::new(&task, settings(&task, 1, Propagation::RobustCones))
+        .unwrap()
+        .solve();
+    assert_eq!(out.status, PlannerStatus::Solved);
+
+    let text = EXAMPLES[0].toml.replace("grasp_force = 15.0", "");
+    let task = Task::from_toml_str(&text, "no-force.toml").unwrap();
+    let err = TrrtStar::new(&task, settings(&task, 1, Propagation::SampledDynamics)).unwrap_err();
+    assert_eq!(err.field, "fingers.grasp_force");
+}
+
+#[test]
+fn robust_plans_slip_nowhere_on_the_grid() {
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        let p = plan(&task, 1, Propagation::RobustCones);
+        let grid = SweepGrid::around_task(&task).unwrap();
+        let r = sweep(&task, &p, &grid).unwrap();
+        assert_eq!(r.orientation, "gravity-balancing");
+        assert_eq!(r.pairs, 27 * p.steps.len());
+        assert_eq!(r.slipping_pairs, 0, "{}: {:?}", ex.file, r.worst);
+        assert_eq!(r.slip_fraction, 0.0);
+        assert!(r.worst_margin >= -1e-9, "{}", r.worst_margin);
+        // Far outside the grid too: the robustness is for any parameters.
+        let wide = SweepGrid {
+            mass: vec![1e-3, 100.0],
+            grasp_force: vec![0.1, 1000.0],
+            finger_friction: vec![0.01, 5.0],
+        };
+        assert_eq!(sweep(&task, &p, &wide).unwrap().slipping_pairs, 0);
+    }
+}
+
+#[test]
+fn sampled_plans_slip_off_their_nominal_parameters() {
+    let mut slipped_somewhere = false;
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        let p = plan(&task, 1, Propagation::SampledDynamics);
+        if !p.solved {
+            continue;
+        }
+        // At the nominal point they hold (that is what they were planned for).
+        let nominal = SweepGrid {
+            mass: vec![task.object.mass.unwrap()],
+            grasp_force: vec![task.fingers.grasp_force.unwrap()],
+            finger_friction: vec![task.fingers.friction.unwrap()],
+        };
+        let r = sweep(&task, &p, &nominal).unwrap();
+        assert_eq!(r.orientation, "upright");
+        assert_eq!(r.slipping_pairs, 0, "{}: {:?}", ex.file, r.worst);
+        let r = sweep(&task, &p, &SweepGrid::around_task(&task).unwrap()).unwrap();
+        if r.slipping_pairs > 0 {
+            slipped_somewhere = true;
+            assert!(r.worst_margin < 0.0);
+            let w = r.worst.unwrap();
+            assert!(r.steps[w.step - 1].slipping > 0);
+        }
+    }
+    assert!(slipped_somewhere);
+}
+
+#[test]
+fn sweep_figures_for_the_square_prism() {
+    // One robust and one sampled plan of the square prism, seed 1: the
+    // robust one holds on the whole default grid; the sampled one slips
+    // (a heavy object held lightly slides down the side faces).
+    let task = EXAMPLES[0].task().unwrap();
+    let grid = SweepGrid::around_task(&task).unwrap();
+    assert_eq!(
+        grid.mass.len() * grid.grasp_force.len() * grid.finger_friction.len(),
+        27
+    );
+    let robust = sweep(&task, &plan(&task, 1, Propagation::RobustCones), &grid).unwrap();
+    assert_eq!((robust.slipping_pairs, robust.pairs), (0, 27));
+    let sampled_plan = plan(&task, 1, Propagation::SampledDynamics);
+    assert!(sampled_plan.solved);
+    let sampled = sweep(&task, &sampled_plan, &grid).unwrap();
+    assert!(sampled.slip_fraction > 0.1, "{}", sampled.slip_fraction);
+    let w = sampled.worst.unwrap();
+    // The worst case is the heaviest object with the weakest grasp.
+    assert_eq!(w.mass, grid.mass[2]);
+    assert_eq!(w.grasp_force, grid.grasp_force[0]);
+}
+
+#[test]
+fn sweep_needs_the_task_values_or_a_grid() {
+    let text = EXAMPLES[0].toml.replace("friction = 0.8\n", "");
+    let task = Task::from_toml_str(&text, "no-mu.toml").unwrap();
+    let err = SweepGrid::around_task(&task).unwrap_err();
+    assert!(
+        err.contains("no-mu.toml") && err.contains("fingers.friction"),
+        "{err}"
+    );
+    let bad = SweepGrid {
+        mass: vec![-1.0],
+        grasp_force: vec![1.0],
+        finger_friction: vec![0.5],
+    };
+    let p = plan(&task, 1, Propagation::RobustCones);
+    assert!(sweep(&task, &p, &bad).unwrap_err().contains("mass"));
+}

@@ -180,7 +180,7 @@ fn bad_planner_flags_and_settings_are_rejected() {
     let dir = tempfile::tempdir().unwrap();
     let task = dir.path().join("t.toml");
     let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/tasks/t-shape.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/tasks/square-prism-offset.toml"),
     )
     .unwrap();
     std::fs::write(&task, format!("{text}\n[planner]\ngoal_bias = 2\n")).unwrap();

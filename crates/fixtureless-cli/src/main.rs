@@ -77,6 +77,18 @@ enum Command {
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
+    /// Turn a plan into the gripper's motion in the world against the ledge.
+    Execute {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// The plan file (JSON).
+        plan: PathBuf,
+        /// Where to write the motion (JSON).
+        #[arg(short = 'o', long = "output", value_name = "MOTION.json")]
+        output: PathBuf,
+        #[command(flatten)]
+        args: commands::execute::ExecuteArgs,
+    },
     /// Robustness sweep: does every step of a plan still stick over a grid
     /// of mass, grasp force and finger friction?
     Sweep {
@@ -124,6 +136,12 @@ fn main() -> ExitCode {
                 commands::bench::run(&tasks, seeds, &planner)
             }
         }
+        Some(Command::Execute {
+            task,
+            plan,
+            output,
+            args,
+        }) => commands::execute::run(&task, &plan, &output, &args),
         Some(Command::Sweep {
             task,
             plan,

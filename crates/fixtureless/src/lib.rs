@@ -42,6 +42,7 @@ pub mod cone;
 pub mod contact;
 pub mod dynamics;
 pub mod examples;
+pub mod execute;
 pub mod geometry;
 pub mod plan;
 pub mod planner;

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod check;
 pub mod cone;
+pub mod execute;
 pub mod plan;
 pub mod sweep;
 pub mod verify;

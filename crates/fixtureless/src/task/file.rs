@@ -22,6 +22,19 @@ pub struct TaskFile {
     /// Planner settings, kept as written for the planner to read.
     #[serde(default)]
     pub planner: Option<toml::Table>,
+    /// The environment feature the plan is executed against.
+    #[serde(default)]
+    pub feature: Option<FeatureSection>,
+}
+
+/// `[feature]`: a horizontal ledge whose top surface is `z = 0` in the world.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeatureSection {
+    /// World position of the ledge's top centre `[x, z]`, mm; default `[0, 0]`.
+    pub position: Option<[f64; 2]>,
+    /// Ledge width, mm; default: wide enough for every line pusher.
+    pub width: Option<f64>,
 }
 
 /// `[object]`.

@@ -83,6 +83,10 @@ pub struct Task {
     pub angle_tolerance: f64,
     /// The `[planner]` settings (defaults where the file is silent).
     pub planner: PlannerSettings,
+    /// The `[feature]` as written: position and width of the ledge.
+    pub feature_position: Option<[f64; 2]>,
+    /// Ledge width, mm, as written.
+    pub feature_width: Option<f64>,
 }
 
 /// Pad fit at one configuration.
@@ -299,6 +303,19 @@ impl Task {
                 settings
             }
         };
+        let (feature_position, feature_width) = match &raw.feature {
+            None => (None, None),
+            Some(f) => {
+                if let Some(p) = f.position {
+                    finite(file, "feature.position", &p)?;
+                }
+                let w = f
+                    .width
+                    .map(|w| positive(file, "feature.width", w, " mm"))
+                    .transpose()?;
+                (f.position, w)
+            }
+        };
         let task = Task {
             name: raw.name,
             source: file.to_string(),
@@ -310,6 +327,8 @@ impl Task {
             position_tolerance,
             angle_tolerance,
             planner,
+            feature_position,
+            feature_width,
         };
         for (field, q) in [("task.start", start), ("task.goal", goal)] {
             let fit = task.pad_fit(q);

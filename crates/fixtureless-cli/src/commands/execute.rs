@@ -1,0 +1,71 @@
+//! `fixtureless execute TASK PLAN.json -o motion.json`.
+
+use anyhow::{Context, Result};
+use fixtureless::execute::{execute, task_feature, ExecuteSettings, MotionFile};
+use fixtureless::plan::PlanFile;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Speeds and clearance from the command line.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ExecuteArgs {
+    /// Gripper origin speed limit, mm/s.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Gripper rotation speed limit, deg/s.
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    pub angular_speed: f64,
+    /// Clearance above the ledge during transfers, mm.
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    pub clearance: f64,
+}
+
+/// Writes the motion and prints a summary with the grasp margins.
+pub fn run(
+    task_path: &Path,
+    plan_path: &Path,
+    output: &PathBuf,
+    args: &ExecuteArgs,
+) -> Result<ExitCode> {
+    let task = super::load_task(task_path)?;
+    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
+    let settings = ExecuteSettings {
+        linear_speed: args.speed,
+        angular_speed: args.angular_speed,
+        clearance: args.clearance,
+        ..ExecuteSettings::default()
+    };
+    let feature = task_feature(&task);
+    let motion = execute(&task, &plan, feature, &settings)
+        .map_err(|e| anyhow::anyhow!("{} with {}: {e}", plan_path.display(), task.source))?;
+    let file = MotionFile::new(&task, &motion);
+    let mut text = serde_json::to_string_pretty(&file)?;
+    text.push('\n');
+    std::fs::write(output, text).with_context(|| format!("cannot write {}", output.display()))?;
+    let last = motion.waypoints.last().expect("a motion has waypoints");
+    println!(
+        "{}: {} waypoints over {:.1} s against a ledge {} mm wide at ({}, {}); written to {}",
+        task.name,
+        motion.waypoints.len(),
+        last.t,
+        motion.feature.width,
+        motion.feature.position[0],
+        motion.feature.position[1],
+        output.display()
+    );
+    for t in &motion.transfers {
+        let grip = match (t.grasp_margin, t.holds) {
+            (Some(m), Some(true)) => format!("the grasp alone holds the weight (margin {m:.3})"),
+            (Some(m), _) => {
+                format!("WARNING: the grasp alone does not hold the weight (margin {m:.3})")
+            }
+            _ => "grasp margin not computed (the task lacks mass, grasp force or finger friction)"
+                .to_string(),
+        };
+        println!(
+            "  transfer {}: lift {:.1} mm; {grip}",
+            t.transfer, t.lift_height
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -39,6 +39,20 @@ enum Command {
         /// Print JSON for other tools.
         #[arg(long)]
         json: bool,
+        /// Draw the cones (the paper's Fig. 3) into this SVG file.
+        #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+        output: Option<PathBuf>,
+    },
+    /// Draw a plan: FILE.svg (the paper's Figs. 4–6) or FILE.html (an
+    /// animated, self-contained page).
+    Render {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// The plan file (JSON).
+        plan: PathBuf,
+        /// The picture to write: .svg or .html.
+        #[arg(short = 'o', long = "output", value_name = "FILE")]
+        output: PathBuf,
     },
     /// Plan a regrasp (T-RRT* over robust motion cones).
     Plan {
@@ -115,7 +129,15 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Check { task }) => commands::check::run(&task),
-        Some(Command::Cone { task, at, json }) => commands::cone::run(&task, at, json),
+        Some(Command::Cone {
+            task,
+            at,
+            json,
+            output,
+        }) => commands::cone::run(&task, at, json, output.as_deref()),
+        Some(Command::Render { task, plan, output }) => {
+            commands::render::run(&task, &plan, &output)
+        }
         Some(Command::Plan {
             task,
             seed,
@@ -150,7 +172,7 @@ fn main() -> ExitCode {
             finger_friction,
             json,
         }) => commands::sweep::run(&task, &plan, mass, grasp_force, finger_friction, json),
-        None => commands::bench::run(&[], 100, &Default::default()),
+        None => commands::bench::default_job(),
     };
     match result {
         Ok(code) => code,

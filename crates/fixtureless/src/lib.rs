@@ -46,6 +46,7 @@ pub mod execute;
 pub mod geometry;
 pub mod plan;
 pub mod planner;
+pub mod render;
 pub mod se2;
 pub mod task;
 

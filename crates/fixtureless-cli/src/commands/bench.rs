@@ -263,3 +263,41 @@ pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode
         ExitCode::from(2)
     })
 }
+
+/// The default job (`cargo run --release`): Table II on the built-in
+/// examples, then the figures of seed 1's plans in `out/figures/`.
+pub fn default_job() -> Result<ExitCode> {
+    let code = run(&[], 100, &PlannerArgs::default())?;
+    let dir = PathBuf::from("out/figures");
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+    for ex in EXAMPLES {
+        let task = ex.task()?;
+        let settings = PlannerArgs::default().apply(&task, Some(1))?;
+        let outcome = TrrtStar::new(&task, settings)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?
+            .solve();
+        let plan = PlanFile::from_outcome(&task, 1, &outcome);
+        let stem = ex.file.trim_end_matches(".toml");
+        let write = |name: String, text: String| -> Result<()> {
+            let p = dir.join(name);
+            std::fs::write(&p, text)
+                .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", p.display()))
+        };
+        write(format!("{stem}.plan.json"), plan.to_json())?;
+        write(
+            format!("{stem}.svg"),
+            fixtureless::render::plan_svg(&task, &plan).map_err(anyhow::Error::msg)?,
+        )?;
+        write(format!("{stem}.html"), super::render::html(&task, &plan)?)?;
+        write(
+            format!("{stem}-cones.svg"),
+            fixtureless::render::cone_svg(&task, task.start.to_mm_deg()),
+        )?;
+    }
+    println!(
+        "figures of seed 1's plans (Figs. 3-6 as SVG, an animated page per regrasp) written to {}/",
+        dir.display()
+    );
+    Ok(code)
+}

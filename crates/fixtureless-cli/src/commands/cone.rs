@@ -1,7 +1,7 @@
 //! `fixtureless cone TASK --at X,Z,THETA [--json]`.
 
 use crate::format;
-use anyhow::Result;
+use anyhow::{Context, Result};
 use fixtureless::cone::MotionCone;
 use fixtureless::se2::Pose;
 use fixtureless::task::Task;
@@ -55,8 +55,15 @@ pub fn cone_report(task: &Task, at: [f64; 3]) -> ConeReport {
 }
 
 /// Prints the cones.
-pub fn run(path: &Path, at: [f64; 3], json: bool) -> Result<ExitCode> {
+pub fn run(path: &Path, at: [f64; 3], json: bool, output: Option<&Path>) -> Result<ExitCode> {
     let task = super::load_task(path)?;
+    if let Some(out) = output {
+        if out.extension().and_then(|e| e.to_str()) != Some("svg") {
+            anyhow::bail!("-o {}: the cone figure is written as .svg", out.display());
+        }
+        std::fs::write(out, fixtureless::render::cone_svg(&task, at))
+            .with_context(|| format!("cannot write {}", out.display()))?;
+    }
     let report = cone_report(&task, at);
     let fit = task.pad_fit(Pose::from_mm_deg(at));
     if !fit.fits() {
@@ -72,6 +79,9 @@ pub fn run(path: &Path, at: [f64; 3], json: bool) -> Result<ExitCode> {
     } else {
         super::print_warnings(&task);
         print!("{}", human(&report));
+        if let Some(out) = output {
+            println!("cone figure written to {}", out.display());
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -5,6 +5,7 @@ pub mod check;
 pub mod cone;
 pub mod execute;
 pub mod plan;
+pub mod render;
 pub mod sweep;
 pub mod verify;
 

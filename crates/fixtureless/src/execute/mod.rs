@@ -88,6 +88,8 @@ pub struct Waypoint {
     pub phase: Phase,
     /// The pusher that motion serves (the next one, during transfers).
     pub pusher: usize,
+    /// The plan step that motion serves (the next one, during transfers).
+    pub step: usize,
     /// Gripper pose in the world (angle continuous).
     pub gripper: Pose,
     /// Where the plan expects the object in the world (angle continuous).
@@ -174,6 +176,7 @@ fn smoothstep(tau: f64) -> f64 {
 struct Segment<'a> {
     phase: Phase,
     pusher: usize,
+    step: usize,
     at: Box<dyn Fn(f64) -> (Pose, Pose) + 'a>,
 }
 
@@ -306,6 +309,7 @@ pub fn execute(
         segments.push(Segment {
             phase: Phase::Approach,
             pusher: j,
+            step: 0,
             at: Box::new(move |s| {
                 let g = Pose::new(start.x, start.z + (g0.z + h - start.z) * s, start.theta);
                 (g, g.compose(q0))
@@ -314,6 +318,7 @@ pub fn execute(
         segments.push(Segment {
             phase: Phase::Descend,
             pusher: j,
+            step: 0,
             at: Box::new(move |s| {
                 let g = up(g0, h * (1.0 - s));
                 (g, g.compose(q0))
@@ -356,6 +361,7 @@ pub fn execute(
             segments.push(Segment {
                 phase: Phase::Lift,
                 pusher: j,
+                step: i,
                 at: Box::new(move |s| {
                     let g = up(a, h * s);
                     (g, g.compose(q))
@@ -364,6 +370,7 @@ pub fn execute(
             segments.push(Segment {
                 phase: Phase::Turn,
                 pusher: j,
+                step: i,
                 at: Box::new(move |s| {
                     let g = up(turn(s), h);
                     (g, g.compose(q))
@@ -372,6 +379,7 @@ pub fn execute(
             segments.push(Segment {
                 phase: Phase::Descend,
                 pusher: j,
+                step: i,
                 at: Box::new(move |s| {
                     let g = up(b, h * (1.0 - s));
                     (g, g.compose(q))
@@ -393,6 +401,7 @@ pub fn execute(
         segments.push(Segment {
             phase: Phase::Push,
             pusher: j,
+            step: i,
             at: Box::new(move |s| (gripper(i, s), g_wo)),
         });
     }
@@ -404,6 +413,7 @@ pub fn execute(
         t: 0.0,
         phase: Phase::Approach,
         pusher: segments[0].pusher,
+        step: 0,
         gripper: g0,
         object: o0,
     });
@@ -437,6 +447,7 @@ pub fn execute(
                 t: t + duration * tau,
                 phase: seg.phase,
                 pusher: seg.pusher,
+                step: seg.step,
                 gripper: g,
                 object: o,
             });

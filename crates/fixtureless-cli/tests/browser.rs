@@ -1,0 +1,194 @@
+//! The animated page in a real headless browser (Debian's chromium, which
+//! `.ci/run` installs): no console errors, the slider moves the object
+//! (two screenshots differ), and a screenshot is not blank.
+//!
+//! Without chromium the test is skipped on a developer machine and fails
+//! under CI (`CI` set), where it must run.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn chromium() -> Option<PathBuf> {
+    if let Ok(p) = std::env::var("FIXTURELESS_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        let found = std::env::var_os("PATH").and_then(|paths| {
+            std::env::split_paths(&paths)
+                .map(|d| d.join(name))
+                .find(|p| p.is_file())
+        });
+        if found.is_some() {
+            return found;
+        }
+    }
+    None
+}
+
+fn fixtureless(args: &[&str]) -> Output {
+    let o = Command::new(env!("CARGO_BIN_EXE_fixtureless"))
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
+/// Runs headless chromium on `url` with a fresh profile.
+fn browse(chrome: &Path, url: &str, extra: &[&str]) -> Output {
+    let profile = tempfile::tempdir().unwrap();
+    Command::new(chrome)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--disable-quic",
+            "--hide-scrollbars",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--virtual-time-budget=4000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .args(extra)
+        .arg(url)
+        .output()
+        .unwrap()
+}
+
+fn attr<'a>(dom: &'a str, id: &str, name: &str) -> &'a str {
+    let at = dom
+        .find(&format!("id=\"{id}\""))
+        .unwrap_or_else(|| panic!("no #{id}"));
+    let tag_start = dom[..at].rfind('<').unwrap();
+    let tag_end = at + dom[at..].find('>').unwrap();
+    let tag = &dom[tag_start..tag_end];
+    let key = format!(" {name}=\"");
+    let s = tag
+        .find(&key)
+        .unwrap_or_else(|| panic!("#{id} has no {name}: {tag}"))
+        + key.len();
+    &tag[s..s + tag[s..].find('"').unwrap()]
+}
+
+fn pixels(png_path: &Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::fs::File::open(png_path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+#[test]
+fn page_runs_in_a_real_browser() {
+    let Some(chrome) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required under CI (.ci/run installs Debian's chromium)"
+        );
+        eprintln!(
+            "skipped: no chromium on this machine (set FIXTURELESS_CHROMIUM or install chromium)"
+        );
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("t.json");
+    let page = dir.path().join("t.html");
+    fixtureless(&[
+        "plan",
+        "examples/tasks/t-shape.toml",
+        "-o",
+        plan.to_str().unwrap(),
+    ]);
+    fixtureless(&[
+        "render",
+        "examples/tasks/t-shape.toml",
+        plan.to_str().unwrap(),
+        "-o",
+        page.to_str().unwrap(),
+    ]);
+    let url = format!("file://{}", page.display());
+
+    // The DOM after the scripts ran, at the first and the last frame.
+    let mut doms = Vec::new();
+    for frame in ["0", "end"] {
+        let o = browse(
+            &chrome,
+            &format!("{url}#frame={frame}&tree"),
+            &["--dump-dom"],
+        );
+        let dom = String::from_utf8_lossy(&o.stdout).into_owned();
+        let log = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(
+            dom.contains("data-ready=\"1\""),
+            "the page's script did not finish:\n{log}"
+        );
+        assert!(
+            !dom.contains("data-errors="),
+            "errors on the page: {}",
+            attr(&dom, "errors", "id")
+        );
+        for line in log.lines() {
+            assert!(
+                !line.contains("Uncaught") && !line.contains(":CONSOLE"),
+                "console message: {line}"
+            );
+        }
+        doms.push(dom);
+    }
+    // The slider moved the object in the grasp and the gripper in the world.
+    assert_ne!(
+        attr(&doms[0], "grasp-object", "points"),
+        attr(&doms[1], "grasp-object", "points")
+    );
+    assert_ne!(
+        attr(&doms[0], "world-pad", "cx"),
+        attr(&doms[1], "world-pad", "cx")
+    );
+    assert_eq!(attr(&doms[1], "tree", "visibility"), "visible");
+
+    // Screenshots: not blank, and different for two slider positions.
+    let mut shots = Vec::new();
+    for frame in ["0", "end"] {
+        let png = dir.path().join(format!("shot-{frame}.png"));
+        let o = browse(
+            &chrome,
+            &format!("{url}#frame={frame}"),
+            &[
+                "--window-size=1000,1100",
+                &format!("--screenshot={}", png.display()),
+            ],
+        );
+        assert!(
+            png.is_file(),
+            "no screenshot: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        shots.push(pixels(&png));
+    }
+    let (w, h, a) = &shots[0];
+    assert!(*w >= 900 && *h >= 1000);
+    let non_white = a
+        .chunks(4)
+        .filter(|p| p[0] < 240 || p[1] < 240 || p[2] < 240)
+        .count();
+    let share = non_white as f64 / (*w as f64 * *h as f64);
+    assert!(
+        share > 0.02,
+        "the screenshot is nearly blank ({share:.4} non-white)"
+    );
+    let differing = a
+        .chunks(4)
+        .zip(shots[1].2.chunks(4))
+        .filter(|(p, q)| p != q)
+        .count();
+    assert!(
+        differing > 500,
+        "the two screenshots barely differ ({differing} pixels)"
+    );
+}

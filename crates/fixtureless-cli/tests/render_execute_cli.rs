@@ -1,0 +1,121 @@
+//! `render`, `cone -o` and `execute` from the shell.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fixtureless"))
+        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn planned(dir: &tempfile::TempDir, task: &str) -> String {
+    let p = dir.path().join("plan.json");
+    let o = run(&["plan", task, "-o", p.to_str().unwrap()]);
+    assert!(o.status.success());
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn render_writes_svg_and_html_and_refuses_other_extensions() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = "examples/tasks/t-shape.toml";
+    let plan = planned(&dir, task);
+    for ext in ["svg", "html"] {
+        let out = dir.path().join(format!("fig.{ext}"));
+        let o = run(&["render", task, &plan, "-o", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert!(text.contains("t-shape"));
+        if ext == "svg" {
+            roxmltree::Document::parse(&text).unwrap();
+        } else {
+            assert!(
+                text.contains("search tree:"),
+                "the re-run should reproduce the tree"
+            );
+        }
+    }
+    let o = run(&[
+        "render",
+        task,
+        &plan,
+        "-o",
+        dir.path().join("fig.pdf").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains(".svg"));
+}
+
+#[test]
+fn cone_writes_the_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cones.svg");
+    let o = run(&[
+        "cone",
+        "examples/tasks/rectangular-prism-general.toml",
+        "--at=5,-3,20",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let doc_text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&doc_text).unwrap();
+    let panels = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("cone-panel"))
+        .count();
+    assert_eq!(panels, 3);
+}
+
+#[test]
+fn execute_writes_exactly_the_motion_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = "examples/tasks/t-shape.toml";
+    let plan = planned(&dir, task);
+    let out = dir.path().join("motion.json");
+    let o = run(&["execute", task, &plan, "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("the grasp alone holds the weight"),
+        "{stdout}"
+    );
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(keys, ["task", "feature", "waypoints"]);
+    let fk: Vec<&str> = v["feature"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(fk, ["position", "width"]);
+    let wps = v["waypoints"].as_array().unwrap();
+    assert_eq!(wps[0]["t"], 0.0);
+    for w in wps {
+        let k: Vec<&str> = w.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(k, ["t", "phase", "pusher", "gripper", "object"]);
+        let phase = w["phase"].as_str().unwrap();
+        assert!(["approach", "descend", "push", "lift", "turn"].contains(&phase));
+    }
+    // A ledge too narrow for the plan's pushers is refused.
+    let narrow = dir.path().join("narrow.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/tasks/t-shape.toml"
+    ))
+    .unwrap();
+    std::fs::write(&narrow, format!("{text}\n[feature]\nwidth = 20\n")).unwrap();
+    let o = run(&[
+        "execute",
+        narrow.to_str().unwrap(),
+        &plan,
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("ledge is 20.000 mm wide"));
+}

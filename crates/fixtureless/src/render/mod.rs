@@ -1,0 +1,13 @@
+//! Pictures of tasks and plans, as files that open anywhere with no network:
+//! the paper's Figs. 4–6 as SVG ([`plan_svg`]), its Fig. 3 as SVG
+//! ([`cone_svg`]), and an animated, self-contained HTML page
+//! ([`plan_html`]).
+
+mod cone_figure;
+mod page;
+mod plan_figure;
+pub mod svg;
+
+pub use cone_figure::cone_svg;
+pub use page::{plan_html, TreeView};
+pub use plan_figure::{plan_svg, segments};

@@ -1,0 +1,132 @@
+//! The pictures parse as XML and contain what a user looks for.
+
+use fixtureless::examples::EXAMPLES;
+use fixtureless::execute::{execute, task_feature, ExecuteSettings};
+use fixtureless::plan::PlanFile;
+use fixtureless::planner::TrrtStar;
+use fixtureless::render::{cone_svg, plan_html, plan_svg, segments, TreeView};
+use fixtureless::task::Task;
+
+fn plan(k: usize) -> (Task, PlanFile, Vec<fixtureless::planner::TreeNode>) {
+    let task = EXAMPLES[k].task().unwrap();
+    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
+    let file = PlanFile::from_outcome(&task, 1, &out);
+    (task, file, out.tree)
+}
+
+fn count(doc: &roxmltree::Document, tag: &str, class: &str) -> usize {
+    doc.descendants()
+        .filter(|n| n.has_tag_name(tag) && n.attribute("class") == Some(class))
+        .count()
+}
+
+#[test]
+fn plan_svg_has_a_panel_per_push_segment_with_pad_pusher_gravity_and_caption() {
+    for k in 0..3 {
+        let (task, file, _) = plan(k);
+        let svg = plan_svg(&task, &file).unwrap();
+        let doc = roxmltree::Document::parse(&svg).expect("valid XML");
+        assert!(doc.root_element().has_tag_name("svg"));
+        let panels = segments(&file).len();
+        assert_eq!(panels, file.pusher_switches + 1);
+        assert_eq!(count(&doc, "g", "panel"), panels);
+        assert_eq!(count(&doc, "circle", "pad"), panels);
+        assert!(count(&doc, "polygon", "snapshot") >= 2 * panels);
+        assert!(count(&doc, "line", "pusher") >= 2 * panels);
+        assert_eq!(count(&doc, "line", "gravity"), panels);
+        for pad in doc
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("pad"))
+        {
+            assert_eq!(pad.attribute("fill"), Some("#2ca02c"));
+        }
+        for p in doc
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("pusher"))
+        {
+            assert_eq!(p.attribute("stroke"), Some("#d000d0"));
+        }
+        let caption = doc
+            .descendants()
+            .find(|n| n.attribute("class") == Some("caption"))
+            .and_then(|n| n.text())
+            .unwrap();
+        assert!(caption.contains(&task.name) && caption.contains("goal"));
+        assert!(caption.contains(&format!("{} pusher switch", file.pusher_switches)));
+        // Axes in mm.
+        assert!(svg.contains("x (mm)") && svg.contains("z (mm)"));
+    }
+}
+
+#[test]
+fn snapshots_move_across_the_panel() {
+    let (task, file, _) = plan(0);
+    let svg = plan_svg(&task, &file).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let shots: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("snapshot"))
+        .map(|n| n.attribute("points").unwrap())
+        .collect();
+    assert!(shots.len() >= 2);
+    assert_ne!(shots.first(), shots.last());
+}
+
+#[test]
+fn cone_svg_draws_every_usable_pusher_with_axes_and_the_desired_twist() {
+    for ex in EXAMPLES {
+        let task = ex.task().unwrap();
+        let svg = cone_svg(&task, [3.0, -1.0, 5.0]);
+        let doc = roxmltree::Document::parse(&svg).expect("valid XML");
+        let n = task.usable_pushers().len();
+        assert_eq!(count(&doc, "g", "cone-panel"), n);
+        assert_eq!(count(&doc, "line", "generator"), 4 * n);
+        assert_eq!(count(&doc, "polygon", "cone-face"), 4 * n);
+        assert_eq!(count(&doc, "line", "desired-twist"), n);
+        for label in ["v_x", "v_z", "L·ω"] {
+            let found = doc
+                .descendants()
+                .filter(|t| t.is_element() && t.text() == Some(label))
+                .count();
+            assert_eq!(found, n, "{label}");
+        }
+    }
+}
+
+#[test]
+fn page_is_self_contained_and_carries_the_motion() {
+    let (task, file, tree) = plan(2);
+    let motion = execute(
+        &task,
+        &file,
+        task_feature(&task),
+        &ExecuteSettings::default(),
+    )
+    .unwrap();
+    let html = plan_html(&task, &file, &motion, TreeView::Nodes(&tree));
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    // No external requests: no src/href attributes, no stylesheets, no
+    // URLs other than the SVG namespace name.
+    for bad in [" src=", " href=", "<link", "@import", "https://"] {
+        assert!(!html.contains(bad), "{bad}");
+    }
+    let urls = html.matches("http://").count();
+    assert_eq!(urls, html.matches("http://www.w3.org/2000/svg").count());
+    assert_eq!(html.matches("</script>").count(), 1);
+    // The data is valid JSON with one frame per waypoint.
+    let start = html.find("const DATA = ").unwrap() + "const DATA = ".len();
+    let end = start + html[start..].find(";\nconst NS").unwrap();
+    let data: serde_json::Value = serde_json::from_str(&html[start..end]).unwrap();
+    assert_eq!(
+        data["frames"].as_array().unwrap().len(),
+        motion.waypoints.len()
+    );
+    assert_eq!(data["tree"]["nodes"].as_array().unwrap().len(), tree.len());
+    assert_eq!(
+        data["cones"].as_array().unwrap().len(),
+        segments(&file).len()
+    );
+    for k in ["play", "slider", "show-tree", "grasp", "world"] {
+        assert!(html.contains(&format!("id=\"{k}\"")), "{k}");
+    }
+}

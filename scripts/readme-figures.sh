@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Regenerates the README's PNGs: runs the default job (which writes the
+# figures of seed 1's plans to out/figures/) and screenshots them in headless
+# chromium. Needs Debian's chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo run --release --quiet > /dev/null
+profile=$(mktemp -d)
+shot() { # URL OUT WIDTH HEIGHT
+  chromium --headless --no-sandbox --disable-gpu --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$profile" --hide-scrollbars --virtual-time-budget=3000 \
+    --window-size="$3,$4" --screenshot="$2" "$1" 2>/dev/null
+}
+fig="$PWD/out/figures"
+shot "file://$fig/t-shape.svg" docs/figures/t-shape-plan.png 860 500
+shot "file://$fig/rectangular-prism-general.svg" docs/figures/rectangular-prism-plan.png 820 500
+shot "file://$fig/t-shape-cones.svg" docs/figures/t-shape-cones.png 1400 430
+shot "file://$fig/t-shape.html#frame=60&tree" docs/figures/t-shape-page.png 960 1000
+rm -rf "$profile"
+ls -l docs/figures

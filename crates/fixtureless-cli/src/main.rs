@@ -125,7 +125,19 @@ enum Command {
     },
 }
 
+/// Output piped into `head` and the like ends quietly, as in other Unix
+/// tools, instead of panicking on a closed pipe.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal disposition to its default before any other
+    // thread exists has no memory-safety preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    restore_default_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Check { task }) => commands::check::run(&task),

@@ -91,6 +91,12 @@ pub struct PlannerSettings {
     /// Half-width of the box sampled around a beacon, mm (angles: divided
     /// by the characteristic length).
     pub beacon_radius: f64,
+    /// Safety margin inside the robust cones: every push keeps the required
+    /// pusher wrench at least this far inside the friction cone (normalised
+    /// facet distance, see `Pusher::wrench_margin`), so model error
+    /// (compliance, tracking lag) does not tip it out. 0 allows the
+    /// boundary.
+    pub cone_margin: f64,
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,
     /// Try a straight single-pusher push to the goal from every new node
@@ -123,6 +129,7 @@ impl Default for PlannerSettings {
             theta_band: 30.0,
             beacon_bias: 0.8,
             beacon_radius: 5.0,
+            cone_margin: 0.0,
             min_step_fraction: 0.1,
             direct_connection: true,
             shortcut: true,
@@ -185,6 +192,12 @@ impl PlannerSettings {
             return err(
                 "theta_band",
                 format!("must be >= 0, got {}", self.theta_band),
+            );
+        }
+        if !(self.cone_margin.is_finite() && (0.0..0.5).contains(&self.cone_margin)) {
+            return err(
+                "cone_margin",
+                format!("must be in [0, 0.5), got {}", self.cone_margin),
             );
         }
         if self.samples_per_pusher == 0 {

@@ -130,7 +130,7 @@ impl<'a> TrrtStar<'a> {
         };
         Ok(TrrtStar {
             task,
-            validator: MotionValidator::new(task),
+            validator: MotionValidator::new(task).with_cone_margin(settings.cone_margin),
             metric: task.metric(),
             usable,
             parameters,

@@ -138,6 +138,9 @@ pub const DYNAMICS_RESOLUTION: f64 = 0.25;
 pub struct MotionValidator<'a> {
     task: &'a Task,
     fingers: FingerLimitSurface,
+    /// Margin (the pusher's normalised wrench margin) a twist must keep
+    /// inside the cone all along a motion; 0 for plain membership.
+    cone_margin: f64,
 }
 
 /// Relative tolerance of cone checks along motions.
@@ -151,7 +154,16 @@ impl<'a> MotionValidator<'a> {
         MotionValidator {
             task,
             fingers: task.limit_surface(),
+            cone_margin: 0.0,
         }
+    }
+
+    /// The same validator demanding that twists keep `margin` inside the
+    /// cones (a safety margin against model error: the planner's
+    /// `cone_margin`); `verify` uses plain membership.
+    pub fn with_cone_margin(mut self, margin: f64) -> Self {
+        self.cone_margin = margin;
+        self
     }
 
     /// The task.
@@ -197,7 +209,7 @@ impl<'a> MotionValidator<'a> {
         let path = PadPath::new(from, v);
         let at = |s: f64| -> Result<(), MotionFault> {
             let margin = pusher.wrench_margin(self.fingers.h(path.at(s), v));
-            if margin >= -CONE_TOLERANCE {
+            if margin >= self.cone_margin - CONE_TOLERANCE {
                 Ok(())
             } else {
                 Err(MotionFault::OutsideCone { s, margin })

@@ -1,0 +1,161 @@
+"""fixtureless-sim: replay a motion.json open loop in MuJoCo.
+
+    fixtureless-sim TASK.toml MOTION.json [--point | --grid ...] [--json] [--plot FILE.png]
+    fixtureless-sim TASK.toml MOTION.json --repeat 20 [--seed 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+
+from . import replay as rp
+from . import task as tk
+
+GRASP_FORCE_FACTORS = (0.5, 1.0, 2.0)
+FINGER_FRICTION_FACTORS = (0.75, 1.25)
+MASS_FACTORS = (1.0, 2.0)
+
+
+def _factors(text, name):
+    try:
+        vals = tuple(float(x) for x in text.split(","))
+    except ValueError:
+        raise SystemExit(f"--{name}: expected comma-separated numbers, got '{text}'") from None
+    if not vals or any(not (v > 0) for v in vals):
+        raise SystemExit(f"--{name}: every factor must be > 0, got '{text}'")
+    return vals
+
+
+def table(results):
+    lines = [
+        f"{'mass kg':>8} {'force N':>8} {'mu_c':>6} | {'push':<12} {'max|dX| mm':>10} {'max|dZ| mm':>10} {'max|dθ| °':>9} |"
+        f" {'final err mm':>12} {'final err °':>11} {'lost':>5}"
+    ]
+    for r in results:
+        first = True
+        for s in r.segments or [None]:
+            head = f"{r.mass:>8.3f} {r.grasp_force:>8.2f} {r.finger_friction:>6.2f}" if first else " " * 24
+            seg = (
+                f"{s.pusher:<12} {s.max_dx_mm:>10.4f} {s.max_dz_mm:>10.4f} {s.max_dtheta_deg:>9.4f}"
+                if s
+                else f"{'-':<12} {'':>10} {'':>10} {'':>9}"
+            )
+            tail = (
+                f" {r.final_error_mm:>12.4f} {r.final_error_deg:>11.4f} {str(r.grasp_lost).lower():>5}"
+                if first
+                else ""
+            )
+            lines.append(f"{head} | {seg} |{tail}")
+            first = False
+    return "\n".join(lines)
+
+
+def plot(results, path, title):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for r in results:
+        tr = r.trace
+        if not len(tr.get("t", [])):
+            continue
+        # Displacement relative to the ledge from the start of each push.
+        dx, dz = [], []
+        base = None
+        for i, ph in enumerate(tr["phase"]):
+            if ph == "push":
+                if base is None:
+                    base = (tr["x"][i], tr["z"][i])
+                dx.append(tr["x"][i] - base[0])
+                dz.append(tr["z"][i] - base[1])
+            else:
+                base = None
+                dx.append(float("nan"))
+                dz.append(float("nan"))
+        label = f"grasp force {r.grasp_force:g} N"
+        axes[0].plot(tr["t"], dx, label=label)
+        axes[1].plot(tr["t"], dz, label=label)
+    axes[0].set_ylabel("ΔX (mm)")
+    axes[1].set_ylabel("ΔZ (mm)")
+    axes[1].set_xlabel("time (s)")
+    for a in axes:
+        a.axhline(0.2, color="0.7", lw=0.8, ls="--")
+        a.axhline(-0.2, color="0.7", lw=0.8, ls="--")
+        a.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="fixtureless-sim", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("task", help="the task file (TOML)")
+    ap.add_argument("motion", help="motion.json from `fixtureless execute`")
+    ap.add_argument("--point", action="store_true", help="only the task's nominal parameters")
+    ap.add_argument("--grasp-force", default=",".join(map(str, GRASP_FORCE_FACTORS)),
+                    help="grasp force factors of the task's value (default 0.5,1,2)")
+    ap.add_argument("--finger-friction", default=",".join(map(str, FINGER_FRICTION_FACTORS)),
+                    help="finger friction factors (default 0.75,1.25)")
+    ap.add_argument("--mass", default=",".join(map(str, MASS_FACTORS)),
+                    help="mass factors (default 1,2)")
+    ap.add_argument("--upright-gripper", action="store_true",
+                    help="gravity follows the gripper (how a sampled-dynamics plan is executed)")
+    ap.add_argument("--repeat", type=int, default=0,
+                    help="replay N times in a row with grasp force and finger friction drawn per run")
+    ap.add_argument("--seed", type=int, default=1, help="seed of --repeat's draws")
+    ap.add_argument("--json", action="store_true", help="print JSON")
+    ap.add_argument("--plot", help="PNG of displacement against time per grasp force")
+    args = ap.parse_args(argv)
+
+    task = tk.load(args.task)
+    motion = rp.load_motion(args.motion)
+    if motion.get("task") != task.name:
+        raise SystemExit(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")
+    points = []
+    if args.repeat:
+        rng = random.Random(args.seed)
+        for _ in range(args.repeat):
+            points.append((task.mass, task.grasp_force * rng.uniform(0.5, 2.0),
+                           task.finger_friction * rng.uniform(0.75, 1.25)))
+    elif args.point:
+        points.append((task.mass, task.grasp_force, task.finger_friction))
+    else:
+        for fm in _factors(args.mass, "mass"):
+            for fn in _factors(args.grasp_force, "grasp-force"):
+                for fmu in _factors(args.finger_friction, "finger-friction"):
+                    points.append((task.mass * fm, task.grasp_force * fn, task.finger_friction * fmu))
+    results = []
+    for m, n, mu in points:
+        results.append(rp.replay(task, args.task, motion, mass=m, grasp_force=n, finger_friction=mu,
+                                 keep_trace=bool(args.plot), upright_gripper=args.upright_gripper))
+    ok = [
+        not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
+        and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)
+        for r in results
+    ]
+    if args.json:
+        print(json.dumps({"task": task.name, "runs": [r.summary() for r in results],
+                          "successes": sum(ok), "of": len(ok)}, indent=1))
+    else:
+        print(f"{task.name}: {len(results)} replay{'s' if len(results) != 1 else ''} in MuJoCo"
+              f"{' (gravity follows the upright gripper)' if args.upright_gripper else ''}")
+        print(table(results))
+        print(f"successes (no grasp lost, final pose within 1 mm and 1°, push drift under 0.2 mm X and 0.1 mm Z): "
+              f"{sum(ok)} of {len(ok)}")
+    if args.plot:
+        nominal = [r for r in results if abs(r.mass - task.mass) < 1e-12
+                   and abs(r.finger_friction - min(p[2] for p in points)) < 1e-12] or results
+        plot(nominal, args.plot, f"{task.name}: object displacement relative to the ledge during pushes")
+        print(f"plot written to {args.plot}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

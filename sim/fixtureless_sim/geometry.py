@@ -1,0 +1,92 @@
+"""Plane geometry: convex decomposition of a simple polygon."""
+
+from __future__ import annotations
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def area(poly):
+    """Signed area (positive for counter-clockwise vertices)."""
+    s = 0.0
+    for i in range(len(poly)):
+        x0, z0 = poly[i]
+        x1, z1 = poly[(i + 1) % len(poly)]
+        s += x0 * z1 - x1 * z0
+    return 0.5 * s
+
+
+def _inside_triangle(p, a, b, c):
+    d1, d2, d3 = _cross(a, b, p), _cross(b, c, p), _cross(c, a, p)
+    return d1 >= -1e-12 and d2 >= -1e-12 and d3 >= -1e-12
+
+
+def triangulate(poly):
+    """Ear clipping of a simple counter-clockwise polygon: triangles as
+    index triples."""
+    idx = list(range(len(poly)))
+    tris = []
+    guard = 0
+    while len(idx) > 3 and guard < 10000:
+        guard += 1
+        n = len(idx)
+        for k in range(n):
+            i, j, l = idx[(k - 1) % n], idx[k], idx[(k + 1) % n]
+            a, b, c = poly[i], poly[j], poly[l]
+            if _cross(a, b, c) <= 1e-12:
+                continue  # reflex or degenerate
+            if any(_inside_triangle(poly[m], a, b, c) for m in idx if m not in (i, j, l)):
+                continue
+            tris.append((i, j, l))
+            idx.pop(k)
+            break
+        else:
+            raise ValueError("polygon could not be triangulated (is it simple and counter-clockwise?)")
+    tris.append(tuple(idx))
+    return tris
+
+
+def is_convex(poly):
+    n = len(poly)
+    return all(_cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n]) >= -1e-9 for i in range(n))
+
+
+def convex_pieces(poly):
+    """Splits a simple counter-clockwise polygon into convex pieces: ear
+    clipping, then Hertel-Mehlhorn merging of neighbouring pieces while the
+    union stays convex. Returns lists of vertices."""
+    poly = [tuple(map(float, p)) for p in poly]
+    if is_convex(poly):
+        return [poly]
+    pieces = [list(t) for t in triangulate(poly)]
+    merged = True
+    while merged:
+        merged = False
+        for a in range(len(pieces)):
+            for b in range(a + 1, len(pieces)):
+                pa, pb = pieces[a], pieces[b]
+                shared = [v for v in pa if v in pb]
+                if len(shared) != 2:
+                    continue
+                # Rotate pa so that it ends with the shared edge (u -> v).
+                u, v = None, None
+                for k in range(len(pa)):
+                    if pa[k] in shared and pa[(k + 1) % len(pa)] in shared:
+                        u, v = pa[k], pa[(k + 1) % len(pa)]
+                        ka = k
+                        break
+                if u is None:
+                    continue
+                ra = pa[ka + 1:] + pa[: ka + 1]  # starts at v, ends at u
+                kb = pb.index(u)
+                rb = pb[kb:] + pb[:kb]  # starts at u, ends at v
+                union = ra[:-1] + rb[:-1]  # v ... (before u), u ... (before v)
+                if is_convex([poly[i] for i in union]):
+                    pieces[a] = union
+                    pieces.pop(b)
+                    merged = True
+                    break
+            if merged:
+                break
+    return [[poly[i] for i in piece] for piece in pieces]

@@ -1,0 +1,126 @@
+"""The MJCF scene of a task (SI units: metres, kilograms, newtons).
+
+World: x right, z up, the grasp plane XZ. A rotation θ about +y maps x to
+(cos θ, 0, −sin θ), which is the project's θ_y convention, so poses map one
+to one: (x, z, θ) ↦ pos (x, 0, z), quat (cos θ/2, 0, sin θ/2, 0).
+
+What makes the contacts trustworthy here (each measured while setting this
+up): stiff object-ledge contacts (solref 1 ms, solimp 0.999/0.9999: at 0.99 a 30 N grasp tilted and crept the rectangle 0.2 mm), elliptic cones,
+impratio 100 (10 let the object creep 1.4 mm under a 30 N grasp), noslip iterations and a 0.2 ms timestep; pad contacts a little
+softer (solimp 0.9/0.95); pads as large spheres tangent to the pad face so
+the contact sits at the pad centre; torsional friction (condim 4, third
+coefficient c·r·μ_c) gives the patch its limit surface; the pads ride on a
+dynamic, gravity-compensated palm welded to the mocap target (pads fixed
+directly to a mocap body drag nothing).
+"""
+
+from __future__ import annotations
+
+import math
+
+from .geometry import area, convex_pieces
+from .task import Task, polar_moment_per_area
+
+MM = 1e-3
+PAD_SPHERE = 0.2  # m: a large sphere tangent to the pad face
+LEDGE_DEPTH = 0.02  # m below the ledge top
+TIMESTEP = 2e-4
+
+
+def quat_y(theta):
+    return (math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0)
+
+
+def _fmt(v):
+    return " ".join(f"{x:.9g}" for x in v)
+
+
+def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force=None,
+          finger_friction=None, ledge_friction=0.5):
+    """MJCF text for the task with the object at `object_pose` and the
+    gripper at `gripper_pose` (world, mm and radians)."""
+    mass = task.mass if mass is None else mass
+    mu_c = task.finger_friction if finger_friction is None else finger_friction
+    t = task.thickness * MM
+    pieces = convex_pieces(task.polygon)
+    meshes = []
+    for k, piece in enumerate(pieces):
+        if area(piece) <= 0:
+            raise ValueError("a convex piece has no area")
+        verts = []
+        for x, z in piece:
+            verts += [x * MM, -t / 2, z * MM, x * MM, t / 2, z * MM]
+        meshes.append(f'<mesh name="piece{k}" vertex="{_fmt(verts)}"/>')
+    cx, cz = task.center_of_mass
+    iyy = mass * polar_moment_per_area(task.polygon, (cx, cz)) * MM * MM
+    inertia = max(iyy, 1e-9)
+    torsion = task.pressure_constant * task.pad_radius * MM * mu_c
+    fx, fz = feature["position"]
+    w = feature["width"] * MM
+    ox, oz, oth = object_pose
+    gx, gz, gth = gripper_pose
+    geoms = "\n".join(
+        f'      <geom name="obj{k}" type="mesh" mesh="piece{k}" contype="0" conaffinity="0" rgba="0.75 0.8 0.88 1"/>'
+        for k in range(len(pieces))
+    )
+    pairs = []
+    for k in range(len(pieces)):
+        pairs.append(
+            f'    <pair name="ledge{k}" geom1="obj{k}" geom2="ledge" condim="3" '
+            f'friction="{ledge_friction} {ledge_friction} 0.001 0.0001 0.0001" '
+            'solref="0.001 1" solimp="0.999 0.9999 0.0001"/>'
+        )
+        for side in ("l", "r"):
+            pairs.append(
+                f'    <pair name="pad{side}{k}" geom1="obj{k}" geom2="pad_{side}" condim="4" '
+                f'friction="{mu_c} {mu_c} {torsion:.9g} 0.0001 0.0001" '
+                'solref="0.002 1" solimp="0.9 0.95 0.0001"/>'
+            )
+    r = PAD_SPHERE
+    return f"""<mujoco model="fixtureless {task.name}">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="{TIMESTEP}" gravity="0 0 -9.81" cone="elliptic" impratio="100"
+          noslip_iterations="20" integrator="implicitfast">
+    <flag multiccd="enable"/>
+  </option>
+  <asset>
+    {chr(10).join('    ' + m for m in meshes).strip()}
+  </asset>
+  <worldbody>
+    <geom name="ledge" type="box" pos="{fx * MM} 0 {fz * MM - LEDGE_DEPTH / 2}"
+          size="{w / 2} 0.05 {LEDGE_DEPTH / 2}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+    <body name="target" mocap="true" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}"/>
+    <body name="palm" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}" gravcomp="1">
+      <freejoint name="palm"/>
+      <inertial pos="0 0 0" mass="1.0" diaginertia="0.002 0.002 0.002"/>
+      <body name="finger_l" pos="0 0 0" gravcomp="1">
+        <joint name="slide_l" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
+        <inertial pos="0 {t / 2 + 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
+        <geom name="pad_l" type="sphere" size="{r}" pos="0 {t / 2 + r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>
+      </body>
+      <body name="finger_r" pos="0 0 0" gravcomp="1">
+        <joint name="slide_r" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
+        <inertial pos="0 {-t / 2 - 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
+        <geom name="pad_r" type="sphere" size="{r}" pos="0 {-t / 2 - r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>
+      </body>
+    </body>
+    <body name="object" pos="{ox * MM} 0 {oz * MM}" quat="{_fmt(quat_y(oth))}">
+      <joint name="obj_x" type="slide" axis="1 0 0"/>
+      <joint name="obj_z" type="slide" axis="0 0 1"/>
+      <joint name="obj_th" type="hinge" axis="0 1 0"/>
+      <inertial pos="{cx * MM} 0 {cz * MM}" mass="{mass}" diaginertia="{inertia} {inertia} {inertia}"/>
+{geoms}
+    </body>
+  </worldbody>
+  <contact>
+{chr(10).join(pairs)}
+  </contact>
+  <equality>
+    <weld body1="target" body2="palm" solref="0.002 1" solimp="0.99 0.99 0.0001"/>
+  </equality>
+  <actuator>
+    <motor name="squeeze_l" joint="slide_l" gear="1"/>
+    <motor name="squeeze_r" joint="slide_r" gear="1"/>
+  </actuator>
+</mujoco>
+"""

@@ -1,0 +1,42 @@
+import math
+import pathlib
+
+import mujoco
+import pytest
+
+from fixtureless_sim import scene, task
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def load(name):
+    return task.load(ROOT / "examples" / "tasks" / f"{name}.toml")
+
+
+def test_scene_compiles_with_one_geom_per_convex_piece():
+    t = load("t-shape")
+    xml = scene.build(t, {"position": [0, 0], "width": 70}, (0, 50, 0), (0, 50, 0))
+    m = mujoco.MjModel.from_xml_string(xml)
+    obj = m.body("object").id
+    assert sum(1 for g in range(m.ngeom) if m.geom_bodyid[g] == obj) == 2
+    assert m.body_mass[obj] == pytest.approx(t.mass)
+    assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+
+
+def test_theta_y_convention_maps_to_mujoco():
+    # +θ about +y turns x towards −z: clockwise as drawn, the project's θ_y.
+    m = mujoco.MjModel.from_xml_string(
+        f'<mujoco><worldbody><body name="b" quat="{" ".join(map(str, scene.quat_y(math.pi / 2)))}">'
+        '<geom size="0.1"/></body></worldbody></mujoco>')
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    x_axis = d.xmat[m.body("b").id].reshape(3, 3)[:, 0]
+    assert x_axis == pytest.approx([0, 0, -1], abs=1e-12)
+
+
+def test_missing_thickness_is_named(tmp_path):
+    text = (ROOT / "examples" / "tasks" / "t-shape.toml").read_text().replace("thickness = 25\n", "")
+    p = tmp_path / "t.toml"
+    p.write_text(text)
+    with pytest.raises(SystemExit, match="object.thickness"):
+        task.load(p)

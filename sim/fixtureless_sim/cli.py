@@ -83,9 +83,9 @@ def plot(results, path, title):
     axes[0].set_ylabel("ΔX (mm)")
     axes[1].set_ylabel("ΔZ (mm)")
     axes[1].set_xlabel("time (s)")
-    for a in axes:
-        a.axhline(0.2, color="0.7", lw=0.8, ls="--")
-        a.axhline(-0.2, color="0.7", lw=0.8, ls="--")
+    for a, lim in zip(axes, (0.2, 0.1)):  # the paper's bounds: 0.2 mm in X, 0.1 mm in Z
+        a.axhline(lim, color="0.6", lw=0.8, ls="--")
+        a.axhline(-lim, color="0.6", lw=0.8, ls="--")
         a.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
     axes[0].set_title(title)

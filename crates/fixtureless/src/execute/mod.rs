@@ -637,5 +637,14 @@ mod tests {
         };
         let e = execute(&task, &plan, narrow, &ExecuteSettings::default()).unwrap_err();
         assert!(e.0.contains("long but the ledge is 10.000 mm wide"), "{e}");
+
+        // A point pusher needs a narrow feature, not a flat ledge.
+        let text = EXAMPLES[0].toml.to_string()
+            + "\n[[pusher]]\nname = \"tip\"\npoint = [0, -12.5]\nnormal = [0, 1]\nfriction = 0.5\n";
+        let task = Task::from_toml_str(&text, "tip.toml").unwrap();
+        let mut plan = plan.clone();
+        plan.steps[0].pusher = "tip".into();
+        let e = execute(&task, &plan, task_feature(&task), &ExecuteSettings::default()).unwrap_err();
+        assert!(e.0.contains("point pusher") && e.0.contains("narrow feature"), "{e}");
     }
 }

@@ -180,6 +180,28 @@ struct Segment<'a> {
     at: Box<dyn Fn(f64) -> (Pose, Pose) + 'a>,
 }
 
+impl<'a> Segment<'a> {
+    /// A segment in which the gripper carries the object in a fixed grasp
+    /// `q` along `gripper(s)`: the object is at `gripper(s) · q`.
+    fn carried(
+        phase: Phase,
+        pusher: usize,
+        step: usize,
+        q: Pose,
+        gripper: impl Fn(f64) -> Pose + 'a,
+    ) -> Self {
+        Segment {
+            phase,
+            pusher,
+            step,
+            at: Box::new(move |s| {
+                let g = gripper(s);
+                (g, g.compose(q))
+            }),
+        }
+    }
+}
+
 /// Turns `plan` into the gripper's motion against the task's ledge.
 pub fn execute(
     task: &Task,
@@ -306,24 +328,12 @@ pub fn execute(
         let h = settings.clearance;
         let start = up(g0, 2.0 * h);
         let j = idx[0];
-        segments.push(Segment {
-            phase: Phase::Approach,
-            pusher: j,
-            step: 0,
-            at: Box::new(move |s| {
-                let g = Pose::new(start.x, start.z + (g0.z + h - start.z) * s, start.theta);
-                (g, g.compose(q0))
-            }),
-        });
-        segments.push(Segment {
-            phase: Phase::Descend,
-            pusher: j,
-            step: 0,
-            at: Box::new(move |s| {
-                let g = up(g0, h * (1.0 - s));
-                (g, g.compose(q0))
-            }),
-        });
+        segments.push(Segment::carried(Phase::Approach, j, 0, q0, move |s| {
+            Pose::new(start.x, start.z + (g0.z + h - start.z) * s, start.theta)
+        }));
+        segments.push(Segment::carried(Phase::Descend, j, 0, q0, move |s| {
+            up(g0, h * (1.0 - s))
+        }));
         let margin = grip_margin(start, q0);
         transfers.push(TransferGrip {
             transfer: "approach".to_string(),
@@ -358,33 +368,15 @@ pub fn execute(
                 }
             }
             let h = (settings.clearance - low).max(settings.clearance);
-            segments.push(Segment {
-                phase: Phase::Lift,
-                pusher: j,
-                step: i,
-                at: Box::new(move |s| {
-                    let g = up(a, h * s);
-                    (g, g.compose(q))
-                }),
-            });
-            segments.push(Segment {
-                phase: Phase::Turn,
-                pusher: j,
-                step: i,
-                at: Box::new(move |s| {
-                    let g = up(turn(s), h);
-                    (g, g.compose(q))
-                }),
-            });
-            segments.push(Segment {
-                phase: Phase::Descend,
-                pusher: j,
-                step: i,
-                at: Box::new(move |s| {
-                    let g = up(b, h * (1.0 - s));
-                    (g, g.compose(q))
-                }),
-            });
+            segments.push(Segment::carried(Phase::Lift, j, i, q, move |s| {
+                up(a, h * s)
+            }));
+            segments.push(Segment::carried(Phase::Turn, j, i, q, move |s| {
+                up(turn(s), h)
+            }));
+            segments.push(Segment::carried(Phase::Descend, j, i, q, move |s| {
+                up(b, h * (1.0 - s))
+            }));
             transfers.push(TransferGrip {
                 transfer: format!(
                     "{} → {}",
@@ -644,7 +636,16 @@ mod tests {
         let task = Task::from_toml_str(&text, "tip.toml").unwrap();
         let mut plan = plan.clone();
         plan.steps[0].pusher = "tip".into();
-        let e = execute(&task, &plan, task_feature(&task), &ExecuteSettings::default()).unwrap_err();
-        assert!(e.0.contains("point pusher") && e.0.contains("narrow feature"), "{e}");
+        let e = execute(
+            &task,
+            &plan,
+            task_feature(&task),
+            &ExecuteSettings::default(),
+        )
+        .unwrap_err();
+        assert!(
+            e.0.contains("point pusher") && e.0.contains("narrow feature"),
+            "{e}"
+        );
     }
 }

@@ -257,7 +257,7 @@ fn line_pusher_across_two_edges() {
             "a = [-50, 12.5]\nb = [-50, -12.5]",
             "a = [-50, 12.5]\nb = [0, -12.5]",
         ),
-        &["pusher[0] \"left\"", "not on the same edge"],
+        &["pusher[0] \"left\"", "leaves the boundary"],
     );
 }
 

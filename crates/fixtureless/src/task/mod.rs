@@ -432,6 +432,33 @@ pub fn describe_balance(p: &Pusher, b: GravityBalance) -> String {
     }
 }
 
+/// Whether edges of `polygon` on the line of `a → b`, running the same way
+/// (or the opposite way), cover the whole segment within `tol` mm.
+fn segment_coverage(polygon: &Polygon, a: [f64; 2], b: [f64; 2], tol: f64, same_way: bool) -> bool {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let u = [d[0] / len, d[1] / len];
+    let along = |p: [f64; 2]| (p[0] - a[0]) * u[0] + (p[1] - a[1]) * u[1];
+    let off = |p: [f64; 2]| ((p[0] - a[0]) * u[1] - (p[1] - a[1]) * u[0]).abs();
+    let mut spans: Vec<(f64, f64)> = polygon
+        .edges()
+        .filter(|(e0, e1)| off(*e0) <= tol && off(*e1) <= tol)
+        .filter_map(|(e0, e1)| {
+            let (t0, t1) = (along(e0), along(e1));
+            (if same_way { t1 > t0 } else { t1 < t0 }).then(|| (t0.min(t1), t0.max(t1)))
+        })
+        .collect();
+    spans.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut reached = 0.0;
+    for (lo, hi) in spans {
+        if lo > reached + tol {
+            break;
+        }
+        reached = f64::max(reached, hi);
+    }
+    reached >= len - tol
+}
+
 fn validate_pusher(
     file: &str,
     i: usize,
@@ -476,28 +503,16 @@ fn validate_pusher(
                     ));
                 }
             }
-            // Both endpoints on one edge, in the polygon's order.
-            let mut reversed = false;
-            let mut along = false;
-            for (e0, e1) in polygon.edges() {
-                let da = crate::geometry::segment_distance(a, e0, e1);
-                let db = crate::geometry::segment_distance(b, e0, e1);
-                if da <= tol && db <= tol {
-                    let dir = [e1[0] - e0[0], e1[1] - e0[1]];
-                    let ab = [b[0] - a[0], b[1] - a[1]];
-                    if dir[0] * ab[0] + dir[1] * ab[1] > 0.0 {
-                        along = true;
-                    } else {
-                        reversed = true;
-                    }
-                }
-            }
-            if !along {
-                let problem = if reversed {
+            // The segment must lie along the boundary, in the polygon's
+            // order: covered by edges on its line (one edge, or several
+            // collinear ones) running the same way.
+            let coverage = |same_way: bool| segment_coverage(polygon, a, b, tol, same_way);
+            if !coverage(true) {
+                let problem = if coverage(false) {
                     "the normal points out of the object: a → b runs against the polygon's counter-clockwise order; swap a and b"
                         .to_string()
                 } else {
-                    "a and b are not on the same edge; a line pusher must lie along one edge of the polygon".to_string()
+                    "the segment a → b leaves the boundary; a line pusher must lie along an edge of the polygon (or along collinear neighbouring edges)".to_string()
                 };
                 return Err(TaskError::new(file, label.clone(), problem));
             }
@@ -559,5 +574,54 @@ fn validate_pusher(
             label.clone(),
             "give either a and b (a line pusher) or point and normal (a point pusher)",
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SPLIT_FACE: &str = r#"
+name = "split-face"
+[object]
+polygon = [[-50,-12.5],[0,-12.5],[50,-12.5],[50,12.5],[-50,12.5]]
+[fingers]
+radius = 8.0
+[[pusher]]
+name = "bottom"
+a = [-50, -12.5]
+b = [50, -12.5]
+friction = 0.2
+[task]
+start = [0, 0, 0]
+goal = [0, 3, 0]
+"#;
+
+    #[test]
+    fn line_pusher_may_span_collinear_edges() {
+        let t = Task::from_toml_str(SPLIT_FACE, "split.toml").unwrap();
+        assert_eq!(t.pushers[0].normal(), [0.0, 1.0]);
+    }
+
+    #[test]
+    fn line_pusher_must_stay_on_the_boundary() {
+        let text = SPLIT_FACE.replace("b = [50, -12.5]", "b = [50, 12.5]");
+        let e = Task::from_toml_str(&text, "x.toml").unwrap_err();
+        assert!(e.problem.contains("leaves the boundary"), "{e}");
+        let text = SPLIT_FACE.replace(
+            "a = [-50, -12.5]\nb = [50, -12.5]",
+            "a = [50, -12.5]\nb = [-50, -12.5]",
+        );
+        let e = Task::from_toml_str(&text, "x.toml").unwrap_err();
+        assert!(e.problem.contains("swap a and b"), "{e}");
+    }
+
+    #[test]
+    fn default_centre_of_mass_and_length_follow_the_polygon() {
+        let t = Task::from_toml_str(SPLIT_FACE, "split.toml").unwrap();
+        assert!(!t.object.center_of_mass_given && !t.object.characteristic_length_given);
+        let k = ((100.0f64.powi(2) + 25.0f64.powi(2)) / 12.0).sqrt();
+        assert!((t.object.characteristic_length - k).abs() < 1e-9);
+        assert_eq!(t.planner, PlannerSettings::default());
     }
 }

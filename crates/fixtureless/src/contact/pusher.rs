@@ -1,7 +1,6 @@
 //! Pushers and their generalized friction cones (paper eq. 3, Fig. 2).
 
 use crate::cone::{PolyCone, Vec3};
-use std::fmt;
 
 /// Where a pusher touches the object, in the object frame O.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,32 +21,21 @@ pub enum PusherGeometry {
 }
 
 /// Why a pusher cannot be built.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PusherError {
     /// A coordinate, the normal or the friction is not finite.
+    #[error("{0} is not a finite number")]
     NonFinite(&'static str),
     /// The friction coefficient is negative.
+    #[error("friction is negative ({0}); it must be >= 0")]
     NegativeFriction(f64),
     /// A line pusher with `a = b`.
+    #[error("a and b coincide (zero-length line pusher)")]
     ZeroLength,
     /// A point pusher whose normal is the zero vector.
+    #[error("normal is the zero vector")]
     ZeroNormal,
 }
-
-impl fmt::Display for PusherError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PusherError::NonFinite(what) => write!(f, "{what} is not a finite number"),
-            PusherError::NegativeFriction(mu) => {
-                write!(f, "friction is negative ({mu}); it must be >= 0")
-            }
-            PusherError::ZeroLength => write!(f, "a and b coincide (zero-length line pusher)"),
-            PusherError::ZeroNormal => write!(f, "normal is the zero vector"),
-        }
-    }
-}
-
-impl std::error::Error for PusherError {}
 
 /// Whether gravity, with the pusher's normal turned straight up in the world,
 /// is carried by the pusher alone (DESIGN §1, condition 1).

@@ -25,7 +25,6 @@ use crate::se2::{Pose, Twist};
 use crate::task::Task;
 use serde::Serialize;
 use std::f64::consts::PI;
-use std::fmt;
 
 /// The phase of motion arriving at a waypoint.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -124,16 +123,9 @@ pub struct Motion {
 }
 
 /// Why a plan cannot be executed against the feature.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
 pub struct ExecuteError(pub String);
-
-impl fmt::Display for ExecuteError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for ExecuteError {}
 
 /// The ledge of a task: `[feature]` values, else position `[0, 0]` and a
 /// width equal to the longest line pusher.

@@ -1,49 +1,29 @@
 //! A simple polygon, counter-clockwise as drawn (`x` right, `z` up).
 
-use std::fmt;
-
 /// Why a vertex list is not a valid object polygon.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PolygonError {
     /// Fewer than three vertices.
+    #[error("needs at least 3 vertices, got {0}")]
     TooFewVertices(usize),
     /// A coordinate is NaN or infinite.
+    #[error("vertex {0} is not a finite number")]
     NonFinite(usize),
     /// Two consecutive vertices coincide (a zero-length edge).
+    #[error("vertex {0} repeats the previous vertex (zero-length edge)")]
     RepeatedVertex(usize),
     /// The enclosed area is zero (all vertices collinear).
+    #[error("encloses zero area")]
     ZeroArea,
     /// Two edges cross or overlap.
+    #[error(
+        "is self-intersecting: edge {0} and edge {1} cross (edge k runs from vertex k to k+1)"
+    )]
     SelfIntersecting(usize, usize),
     /// The vertices run clockwise as drawn.
+    #[error("runs clockwise; list the vertices counter-clockwise as drawn (x right, z up)")]
     Clockwise,
 }
-
-impl fmt::Display for PolygonError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PolygonError::TooFewVertices(n) => {
-                write!(f, "needs at least 3 vertices, got {n}")
-            }
-            PolygonError::NonFinite(i) => write!(f, "vertex {i} is not a finite number"),
-            PolygonError::RepeatedVertex(i) => write!(
-                f,
-                "vertex {i} repeats the previous vertex (zero-length edge)"
-            ),
-            PolygonError::ZeroArea => write!(f, "encloses zero area"),
-            PolygonError::SelfIntersecting(i, j) => write!(
-                f,
-                "is self-intersecting: edge {i} and edge {j} cross (edge k runs from vertex k to k+1)"
-            ),
-            PolygonError::Clockwise => write!(
-                f,
-                "runs clockwise; list the vertices counter-clockwise as drawn (x right, z up)"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for PolygonError {}
 
 /// A validated simple polygon with counter-clockwise vertices.
 #[derive(Debug, Clone, PartialEq)]

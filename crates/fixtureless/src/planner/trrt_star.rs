@@ -66,21 +66,14 @@ pub struct TrrtStar<'a> {
 
 /// Why a planner cannot be set up for a task (invalid input, not an
 /// algorithmic outcome).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{field}: {problem}")]
 pub struct SetupError {
     /// The missing or invalid field, as a task-file path.
     pub field: String,
     /// What is wrong.
     pub problem: String,
 }
-
-impl std::fmt::Display for SetupError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.field, self.problem)
-    }
-}
-
-impl std::error::Error for SetupError {}
 
 #[inline]
 fn edge_cost(parent_pusher: Option<usize>, pusher: usize) -> f64 {

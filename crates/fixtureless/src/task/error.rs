@@ -1,10 +1,9 @@
 //! Errors for invalid task files: one message naming the file, the field and
 //! the problem.
 
-use std::fmt;
-
 /// An invalid task: `{file}: {field}: {problem}`.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{}", self.render())]
 pub struct TaskError {
     /// The file (or source name) the task came from.
     pub file: String,
@@ -23,16 +22,12 @@ impl TaskError {
             problem: problem.into(),
         }
     }
-}
 
-impl fmt::Display for TaskError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+    fn render(&self) -> String {
         if self.field.is_empty() {
-            write!(f, "{}: {}", self.file, self.problem)
+            format!("{}: {}", self.file, self.problem)
         } else {
-            write!(f, "{}: {}: {}", self.file, self.field, self.problem)
+            format!("{}: {}: {}", self.file, self.field, self.problem)
         }
     }
 }
-
-impl std::error::Error for TaskError {}

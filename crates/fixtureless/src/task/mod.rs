@@ -1,4 +1,4 @@
-//! Task files: the TOML format ([`file`]) and its validation into a [`Task`]
+//! Task files: the TOML format ([`mod@file`]) and its validation into a [`Task`]
 //! that the mechanics and the planner can trust.
 
 mod error;

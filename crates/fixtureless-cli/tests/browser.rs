@@ -5,6 +5,9 @@
 //! Without chromium the test is skipped on a developer machine and fails
 //! under CI (`CI` set), where it must run.
 
+mod common;
+
+use common::run_ok as fixtureless;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -23,16 +26,6 @@ fn chromium() -> Option<PathBuf> {
         }
     }
     None
-}
-
-fn fixtureless(args: &[&str]) -> Output {
-    let o = Command::new(env!("CARGO_BIN_EXE_fixtureless"))
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    o
 }
 
 /// Runs headless chromium on `url` with a fresh profile.

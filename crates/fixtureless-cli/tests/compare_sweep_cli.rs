@@ -1,16 +1,10 @@
 //! `bench --compare`, `plan --propagation sampled-dynamics` and `sweep` from
 //! the shell.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fixtureless"))
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::{example, run};
+use serde_json::Value;
 
 #[test]
 fn compare_prints_both_propagations_and_the_paper() {
@@ -89,12 +83,7 @@ fn robust_plan_sweeps_clean() {
 fn sampled_mode_without_mass_names_the_field() {
     let dir = tempfile::tempdir().unwrap();
     let t = dir.path().join("nomass.toml");
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/tasks/t-shape.toml"
-    ))
-    .unwrap()
-    .replace("mass = 0.062\n", "");
+    let text = example("t-shape").replace("mass = 0.062\n", "");
     std::fs::write(&t, text).unwrap();
     let o = run(&[
         "plan",

@@ -1,18 +1,10 @@
 //! `plan`, `verify`, `bench` and the default job, as a user runs them.
 
+mod common;
+
+use common::{bin, example, run};
 use serde_json::Value;
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_fixtureless"));
-    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
-    c
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
-}
+use std::process::Output;
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
@@ -132,17 +124,13 @@ fn unsolved_plan_exits_2_with_status_and_closest() {
     let task = dir.path().join("stuck.toml");
     std::fs::write(
         &task,
-        std::fs::read_to_string(
-            Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../../examples/tasks/square-prism-offset.toml"),
-        )
-        .unwrap()
-        .replace("goal = [20, 0, 0]", "goal = [20, 0, 0]\n")
-        .replace("name = \"left\"", "name = \"left-unused\"")
-        .replace(
-            "a = [-50, 12.5]\nb = [-50, -12.5]\nfriction = 0.2\n",
-            "a = [-50, 12.5]\nb = [-50, 2.5]\nfriction = 0.2\n",
-        ),
+        example("square-prism-offset")
+            .replace("goal = [20, 0, 0]", "goal = [20, 0, 0]\n")
+            .replace("name = \"left\"", "name = \"left-unused\"")
+            .replace(
+                "a = [-50, 12.5]\nb = [-50, -12.5]\nfriction = 0.2\n",
+                "a = [-50, 12.5]\nb = [-50, 2.5]\nfriction = 0.2\n",
+            ),
     )
     .unwrap();
     // Only the right and bottom faces can push, and neither moves the
@@ -179,10 +167,7 @@ fn bad_planner_flags_and_settings_are_rejected() {
 
     let dir = tempfile::tempdir().unwrap();
     let task = dir.path().join("t.toml");
-    let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/tasks/square-prism-offset.toml"),
-    )
-    .unwrap();
+    let text = example("square-prism-offset");
     std::fs::write(&task, format!("{text}\n[planner]\ngoal_bias = 2\n")).unwrap();
     let o = run(&["check", task.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));

@@ -1,15 +1,9 @@
 //! `render`, `cone -o` and `execute` from the shell.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fixtureless"))
-        .current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::{example, run};
+use serde_json::Value;
 
 fn planned(dir: &tempfile::TempDir, task: &str) -> String {
     let p = dir.path().join("plan.json");
@@ -103,11 +97,7 @@ fn execute_writes_exactly_the_motion_shape() {
     }
     // A ledge too narrow for the plan's pushers is refused.
     let narrow = dir.path().join("narrow.toml");
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/tasks/t-shape.toml"
-    ))
-    .unwrap();
+    let text = example("t-shape");
     std::fs::write(&narrow, format!("{text}\n[feature]\nwidth = 20\n")).unwrap();
     let o = run(&[
         "execute",

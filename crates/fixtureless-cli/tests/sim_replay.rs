@@ -3,13 +3,12 @@
 //! acceptance figures. `.ci/run` installs the package in `sim/.venv`; on a
 //! machine without it the test is skipped, under CI (`CI` set) it fails.
 
+mod common;
+
+use common::{repo, run_ok as fixtureless};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Command;
-
-fn repo() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
-}
 
 fn python() -> Option<PathBuf> {
     if let Ok(p) = std::env::var("FIXTURELESS_SIM_PYTHON") {
@@ -17,15 +16,6 @@ fn python() -> Option<PathBuf> {
     }
     let venv = repo().join("sim/.venv/bin/python");
     venv.is_file().then_some(venv)
-}
-
-fn fixtureless(args: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_fixtureless"))
-        .current_dir(repo())
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 #[test]

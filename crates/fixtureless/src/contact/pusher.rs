@@ -35,6 +35,10 @@ pub enum PusherError {
     /// A point pusher whose normal is the zero vector.
     #[error("normal is the zero vector")]
     ZeroNormal,
+    /// The friction cone cannot be represented (a friction coefficient so
+    /// large that its edges are numerically opposite).
+    #[error("friction {0} is too large to represent its friction cone; use a value below 1e6")]
+    FrictionTooLarge(f64),
 }
 
 /// Whether gravity, with the pusher's normal turned straight up in the world,
@@ -170,8 +174,12 @@ impl Pusher {
             .iter()
             .map(|g| [g[0], g[1], g[2] / scale])
             .collect();
-        // Every generator has a unit component along n, so W is pointed.
-        let cone_scaled = PolyCone::new(&scaled).expect("pusher cones are pointed");
+        // Every generator has a unit component along n, so W is pointed,
+        // unless μ is so large that the edges are numerically opposite.
+        let cone_scaled = match PolyCone::new(&scaled) {
+            Some(c) if friction < 1e6 => c,
+            _ => return Err(PusherError::FrictionTooLarge(friction)),
+        };
         Ok(Pusher {
             name,
             geometry,
@@ -343,5 +351,14 @@ mod tests {
             Pusher::line("x", [0.0, 0.0], [1.0, 0.0], -0.1, 1.0).unwrap_err(),
             PusherError::NegativeFriction(_)
         ));
+        for mu in [1e6, 1e12, 1e300] {
+            assert_eq!(
+                Pusher::line("x", [0.0, 0.0], [1.0, 0.0], mu, 1.0).unwrap_err(),
+                PusherError::FrictionTooLarge(mu)
+            );
+            assert!(Pusher::point("x", [0.0, 0.0], [0.0, 1.0], mu, 1.0).is_err());
+        }
+        // Large but representable.
+        assert!(Pusher::line("x", [0.0, 0.0], [1.0, 0.0], 1e4, 1.0).is_ok());
     }
 }

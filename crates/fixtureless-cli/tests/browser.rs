@@ -145,6 +145,17 @@ fn page_runs_in_a_real_browser() {
     );
     assert_eq!(attr(&doms[1], "tree", "visibility"), "visible");
 
+    // The play button advances the animation.
+    let o = browse(&chrome, &format!("{url}#play"), &["--dump-dom"]);
+    let dom = String::from_utf8_lossy(&o.stdout);
+    let frame: usize = dom
+        .split("data-frame=\"")
+        .nth(1)
+        .and_then(|r| r.split('"').next())
+        .and_then(|v| v.parse().ok())
+        .expect("a frame index on the body");
+    assert!(frame > 0, "playing did not advance the slider");
+
     // Screenshots: not blank, and different for two slider positions.
     let mut shots = Vec::new();
     for frame in ["0", "end"] {

@@ -63,8 +63,9 @@ pub struct PlannerSettings {
     /// (the default accepts any plan without a pusher change).
     pub cost_threshold: f64,
     /// After the first solution, give up improving once this many
-    /// iterations (or as many as the first solution took, if more) have
-    /// passed without a cheaper plan.
+    /// iterations (or as many as the first solution took, if more), times
+    /// one plus the best plan's pusher switches, have passed without a
+    /// cheaper plan.
     pub improvement_iterations: u64,
     /// Initial temperature of the T-RRT transition test.
     pub initial_temperature: f64,

@@ -223,7 +223,13 @@ impl<'a> TrrtStar<'a> {
                 if c < *best {
                     (*last, *best) = (iterations, c);
                 }
-                let patience = self.settings.improvement_iterations.max(*first);
+                // More pusher changes, more room to improve: the patience
+                // grows with the plan's switch count.
+                let switches = search.best.as_ref().map_or(0, |(steps, _)| {
+                    super::pusher_switches(steps.iter().map(|s| s.pusher))
+                });
+                let patience =
+                    self.settings.improvement_iterations.max(*first) * (1 + switches as u64);
                 if iterations - *last >= patience {
                     break;
                 }

@@ -29,6 +29,16 @@ def _factors(text, name):
     return vals
 
 
+def plan_is_sampled(path):
+    """Whether a plan file records the sampled-dynamics propagation."""
+    try:
+        with open(path) as f:
+            plan = json.load(f)
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"{path}: not a plan file: {e}") from None
+    return plan.get("propagation") == "sampled-dynamics"
+
+
 def table(results):
     lines = [
         f"{'mass kg':>8} {'force N':>8} {'mu_c':>6} | {'push':<12} {'max|dX| mm':>10} {'max|dZ| mm':>10} {'max|dθ| °':>9} |"
@@ -107,6 +117,8 @@ def main(argv=None):
                     help="mass factors (default 1,2)")
     ap.add_argument("--upright-gripper", action="store_true",
                     help="gravity follows the gripper (how a sampled-dynamics plan is executed)")
+    ap.add_argument("--plan", help="the plan the motion came from: a sampled-dynamics plan "
+                    "turns --upright-gripper on")
     ap.add_argument("--repeat", type=int, default=0,
                     help="replay N times in a row with grasp force and finger friction drawn per run")
     ap.add_argument("--seed", type=int, default=1, help="seed of --repeat's draws")
@@ -116,6 +128,8 @@ def main(argv=None):
 
     task = tk.load(args.task)
     motion = rp.load_motion(args.motion)
+    if args.plan and plan_is_sampled(args.plan):
+        args.upright_gripper = True
     if motion.get("task") != task.name:
         raise SystemExit(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")
     points = []

@@ -151,24 +151,21 @@ impl PlannerSettings {
             }
             Ok(())
         };
+        let probability = |f: &str, v: f64| -> Result<(), (String, String)> {
+            if v.is_finite() && (0.0..=1.0).contains(&v) {
+                Ok(())
+            } else {
+                err(f, format!("must be in [0, 1], got {v}"))
+            }
+        };
         pos("step", self.step)?;
         pos("time_limit", self.time_limit)?;
         pos("cost_threshold", self.cost_threshold)?;
         pos("initial_temperature", self.initial_temperature)?;
         pos("neighbour_radius", self.neighbour_radius)?;
         pos("beacon_radius", self.beacon_radius)?;
-        if !(self.beacon_bias.is_finite() && (0.0..=1.0).contains(&self.beacon_bias)) {
-            return err(
-                "beacon_bias",
-                format!("must be in [0, 1], got {}", self.beacon_bias),
-            );
-        }
-        if !(self.goal_bias.is_finite() && (0.0..=1.0).contains(&self.goal_bias)) {
-            return err(
-                "goal_bias",
-                format!("must be in [0, 1], got {}", self.goal_bias),
-            );
-        }
+        probability("beacon_bias", self.beacon_bias)?;
+        probability("goal_bias", self.goal_bias)?;
         if !(self.temperature_factor.is_finite() && self.temperature_factor > 1.0) {
             return err(
                 "temperature_factor",
@@ -181,14 +178,7 @@ impl PlannerSettings {
                 format!("must be in [0, 1), got {}", self.min_step_fraction),
             );
         }
-        if !(self.theta_band_probability.is_finite()
-            && (0.0..=1.0).contains(&self.theta_band_probability))
-        {
-            return err(
-                "theta_band_probability",
-                format!("must be in [0, 1], got {}", self.theta_band_probability),
-            );
-        }
+        probability("theta_band_probability", self.theta_band_probability)?;
         if !(self.theta_band.is_finite() && self.theta_band >= 0.0) {
             return err(
                 "theta_band",

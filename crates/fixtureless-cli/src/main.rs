@@ -27,6 +27,10 @@ enum Command {
     Check {
         /// The task file (TOML).
         task: PathBuf,
+        /// Print the validated, resolved task as JSON (defaults filled in),
+        /// for other tools.
+        #[arg(long)]
+        json: bool,
     },
     /// Print the robust motion cone of every pusher at a configuration.
     Cone {
@@ -88,6 +92,9 @@ enum Command {
         /// the same seeds and compare.
         #[arg(long)]
         compare: bool,
+        /// Worker threads (default: all cores).
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        threads: Option<u64>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -140,7 +147,7 @@ fn main() -> ExitCode {
     restore_default_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
-        Some(Command::Check { task }) => commands::check::run(&task),
+        Some(Command::Check { task, json }) => commands::check::run(&task, json),
         Some(Command::Cone {
             task,
             at,
@@ -162,12 +169,14 @@ fn main() -> ExitCode {
             tasks,
             seeds,
             compare,
+            threads,
             planner,
         }) => {
+            let threads = Some(commands::bench::threads_used(threads.map(|t| t as usize)));
             if compare {
-                commands::bench::compare(&tasks, seeds, &planner)
+                commands::bench::compare(&tasks, seeds, &planner, threads)
             } else {
-                commands::bench::run(&tasks, seeds, &planner)
+                commands::bench::run(&tasks, seeds, &planner, threads)
             }
         }
         Some(Command::Execute {

@@ -1,23 +1,26 @@
-//! Criterion benchmark of the planner on the paper's three regrasps
-//! (Table II). Each iteration plans with the next seed of a fixed cycle, so
-//! the figure is a mean over seeds 1–20.
+//! Criterion benchmarks of the planner on the paper's three regrasps
+//! (Table II). In `table_ii` each iteration plans with the next seed of a
+//! fixed cycle, so the figure is a mean over seeds 1–20; `batch` plans
+//! seeds 1–20 of the T-shape at once with `plan_many` on 1 and 2 threads.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fixtureless::examples::EXAMPLES;
-use fixtureless::planner::TrrtStar;
+use fixtureless::planner::{plan_many, BatchOptions, Query, TrrtStar};
+use std::sync::Arc;
 
 fn planner(c: &mut Criterion) {
     let mut g = c.benchmark_group("table_ii");
     for ex in EXAMPLES {
-        let task = ex.task().unwrap();
+        let loaded = ex.load().unwrap();
+        let task = Arc::new(loaded.task);
         let name = ex.file.trim_end_matches(".toml");
         let mut seed = 0u64;
         g.bench_function(name, |b| {
             b.iter(|| {
                 seed = seed % 20 + 1;
-                let mut s = task.planner.clone();
+                let mut s = loaded.settings.clone();
                 s.seed = seed;
-                let out = TrrtStar::new(&task, s).unwrap().solve();
+                let out = TrrtStar::new(Arc::clone(&task), s).unwrap().solve();
                 assert!(out.status.is_solved());
                 out
             })
@@ -26,5 +29,22 @@ fn planner(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planner);
+fn batch(c: &mut Criterion) {
+    let loaded = EXAMPLES[2].load().unwrap();
+    let task = Arc::new(loaded.task);
+    let queries: Vec<Query> = (1..=20).map(Query::seed).collect();
+    let mut g = c.benchmark_group("batch_t_shape_20_seeds");
+    for threads in [1, 2] {
+        let options = BatchOptions {
+            threads: Some(threads),
+            cancel: None,
+        };
+        g.bench_function(format!("{threads}_threads"), |b| {
+            b.iter(|| plan_many(&task, &loaded.settings, &queries, &options).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planner, batch);
 criterion_main!(benches);

@@ -1,8 +1,9 @@
 //! The parameter-dependent check of stable prehensile pushing (paper eq. 7,
 //! DESIGN §5), which the prior-work planner and the robustness sweeps run.
 
-use crate::cone::{Vec3, MEMBERSHIP_TOLERANCE};
+use crate::cone::MEMBERSHIP_TOLERANCE;
 use crate::contact::{FingerLimitSurface, Pusher};
+use crate::polycone::Vec3;
 use crate::se2::Twist;
 
 /// Standard gravity, m/s².

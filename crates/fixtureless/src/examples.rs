@@ -1,13 +1,17 @@
 //! The paper's three regrasps (Table II), built into the library so that the
-//! default job and the tests run anywhere. The same files are in the
-//! repository's `examples/tasks/`.
+//! default job and the tests run anywhere. The files live in the crate's
+//! `tasks/` folder (so the crate packages on its own); the repository's
+//! `examples/tasks/` links to it.
 
-use crate::task::{Task, TaskError};
+use crate::error::Error;
+use crate::io::LoadedTask;
+use crate::model::Task;
+use crate::planner::PlannerSettings;
 
 /// A built-in example task.
 #[derive(Debug, Clone, Copy)]
 pub struct Example {
-    /// The file name under `examples/tasks/`.
+    /// The file name under `tasks/` (and the repository's `examples/tasks/`).
     pub file: &'static str,
     /// The TOML text.
     pub toml: &'static str,
@@ -20,9 +24,19 @@ pub struct Example {
 }
 
 impl Example {
-    /// Parses and validates the example.
-    pub fn task(&self) -> Result<Task, TaskError> {
-        Task::from_toml_str(self.toml, self.file)
+    /// Parses and validates the example's task.
+    pub fn task(&self) -> Result<Task, Error> {
+        self.load().map(|l| l.task)
+    }
+
+    /// The example's planner settings (its `[planner]` table).
+    pub fn settings(&self) -> Result<PlannerSettings, Error> {
+        self.load().map(|l| l.settings)
+    }
+
+    /// Parses and validates the example: task and settings.
+    pub fn load(&self) -> Result<LoadedTask, Error> {
+        LoadedTask::from_toml_str(self.toml, self.file)
     }
 }
 
@@ -30,21 +44,21 @@ impl Example {
 pub const EXAMPLES: [Example; 3] = [
     Example {
         file: "square-prism-offset.toml",
-        toml: include_str!("../../../examples/tasks/square-prism-offset.toml"),
+        toml: include_str!("../tasks/square-prism-offset.toml"),
         paper_time_s: 0.39,
         paper_prior_time_s: 2.83,
         paper_switches: 0,
     },
     Example {
         file: "rectangular-prism-general.toml",
-        toml: include_str!("../../../examples/tasks/rectangular-prism-general.toml"),
+        toml: include_str!("../tasks/rectangular-prism-general.toml"),
         paper_time_s: 0.65,
         paper_prior_time_s: 2.54,
         paper_switches: 0,
     },
     Example {
         file: "t-shape.toml",
-        toml: include_str!("../../../examples/tasks/t-shape.toml"),
+        toml: include_str!("../tasks/t-shape.toml"),
         paper_time_s: 0.60,
         paper_prior_time_s: 0.82,
         paper_switches: 1,

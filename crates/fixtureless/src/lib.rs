@@ -7,48 +7,70 @@
 //! slide over it. Plans built from robust motion cones hold whatever the
 //! object's mass, the grasp force and the finger friction are.
 //!
-//! The flow, one module each:
+//! The modules in layers (docs/design.md §9); a module uses only its own
+//! layer's and those below, and no two folders use each other:
 //!
-//! 1. [`task`]: the TOML task file and its validation into a [`task::Task`];
-//! 2. [`geometry`] and [`se2`]: the object's polygon and planar rigid motions
-//!    in the paper's `θ_y` convention;
-//! 3. [`contact`]: the finger limit surface map `H(p)` and the pushers'
-//!    generalized friction cones `W`;
-//! 4. [`cone`]: robust motion cones `V_j(q) = cone{H(p)⁻¹ w_i}` —
-//!    generation, membership, projection;
-//! 5. [`dynamics`]: the parameter-dependent check of eq. (7);
-//! 6. [`planner`]: T-RRT* over robust motion cones (the paper's Alg. 1),
-//!    with exact motion validation and a status for every outcome;
-//! 7. [`plan`]: the plan file format and its independent verification.
+//! 0. **Mechanics**: [`se2`] (poses, body twists, the metric),
+//!    [`geometry`] (the object's polygon), [`polycone`] (the small cone
+//!    kernel), [`contact`] (the pads' limit surface `H(p)`, the pushers'
+//!    friction cones `W`), [`cone`] (robust motion cones
+//!    `V_j(q) = cone{H(p)⁻¹ w_i}`), [`dynamics`] (eq. 7); and [`error`],
+//!    the one error type everything returns.
+//! 1. **Model**: [`model`]: the validated task, the goal test, the
+//!    in-memory plan with its cost and switch rules, state and motion
+//!    validity.
+//! 2. **Algorithms**: [`planner`] (T-RRT* over robust motion cones, the
+//!    paper's Alg. 1, with a status for every outcome, cancellable, and
+//!    batch planning in parallel), [`verify`], [`sweep`], [`execute`].
+//! 3. **Presentation and files**: [`render`] (the paper's figures, an
+//!    animated page), [`io`] (task, plan and motion files, the resolved
+//!    task) and the built-in [`examples`].
 //!
 //! ```
 //! use fixtureless::examples::EXAMPLES;
+//! use fixtureless::io::PlanFile;
 //! use fixtureless::planner::{PlannerStatus, TrrtStar};
+//! use std::sync::Arc;
 //!
-//! let task = EXAMPLES[0].task().unwrap(); // the square prism, goal [20, 0, 0]
-//! let outcome = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
+//! let loaded = EXAMPLES[0].load().unwrap(); // the square prism, goal [20, 0, 0]
+//! let task = Arc::new(loaded.task);
+//! let outcome = TrrtStar::new(Arc::clone(&task), loaded.settings).unwrap().solve();
 //! assert_eq!(outcome.status, PlannerStatus::Solved);
-//! let plan = fixtureless::plan::PlanFile::from_outcome(&task, 1, &outcome);
-//! assert!(fixtureless::plan::verify(&task, &plan).ok());
+//! assert!(fixtureless::verify::verify(&task, &outcome.plan).ok());
+//! let file = PlanFile::from_outcome(&task, 1, &outcome);
+//! assert!(file.verify(&task).ok());
 //! ```
 //!
-//! Conventions are those of the project's DESIGN notes: lengths in mm,
-//! angles about `+Y` (clockwise as drawn with `x` right and `z` up), degrees
-//! in files, radians inside.
+//! Conventions are the paper's (docs/design.md §2): lengths in mm, angles
+//! about `+Y` (clockwise as drawn with `x` right and `z` up), degrees in
+//! files, radians inside.
 
 #![warn(missing_docs)]
 
+// Layer 0: mechanics.
 pub mod cone;
 pub mod contact;
 pub mod dynamics;
-pub mod examples;
-pub mod execute;
+pub mod error;
 pub mod geometry;
-pub mod plan;
-pub mod planner;
-pub mod render;
+pub mod polycone;
 pub mod se2;
-pub mod task;
+
+// Layer 1: model.
+pub mod model;
+
+// Layer 2: algorithms.
+pub mod execute;
+pub mod planner;
+pub mod sweep;
+pub mod verify;
+
+// Layer 3: presentation and files.
+pub mod examples;
+pub mod io;
+pub mod render;
+
+pub use error::{Error, ErrorKind};
 
 #[cfg(test)]
 mod testing;

@@ -3,14 +3,37 @@
 //! limits set far away) so results never depend on the machine's speed.
 
 use fixtureless::examples::EXAMPLES;
-use fixtureless::plan::{verify, PlanFile, StepRecord};
-use fixtureless::planner::{
-    pusher_switches, MotionValidator, PlannerSettings, PlannerStatus, TrrtStar,
-};
-use fixtureless::task::Task;
+use fixtureless::io::{PlanFile, StepRecord};
+use fixtureless::model::{pusher_switches, MotionValidator, Task};
+use fixtureless::planner::{PlannerSettings, PlannerStatus, TrrtStar};
+
+/// Parses a task file's text: the task and its `[planner]` settings.
+#[allow(dead_code)]
+fn load(text: &str, name: &str) -> (Task, PlannerSettings) {
+    let l =
+        fixtureless::io::LoadedTask::from_toml_str(text, name).unwrap_or_else(|e| panic!("{e}"));
+    (l.task, l.settings)
+}
+
+/// The `[planner]` settings of a built-in example's file.
+#[allow(dead_code)]
+fn example_settings(task: &Task) -> PlannerSettings {
+    fixtureless::examples::EXAMPLES
+        .iter()
+        .find(|e| e.file == task.source)
+        .expect("a built-in example")
+        .settings()
+        .unwrap()
+}
+
+/// Verifies a plan file against its task.
+#[allow(dead_code)]
+fn verify(task: &Task, file: &PlanFile) -> fixtureless::verify::VerifyReport {
+    file.verify(task)
+}
 
 fn settings(task: &Task, seed: u64) -> PlannerSettings {
-    let mut s = task.planner.clone();
+    let mut s = example_settings(task);
     s.seed = seed;
     s.time_limit = 600.0;
     s
@@ -22,7 +45,9 @@ fn paper_regrasps_solve_for_every_seed_and_verify() {
         let task = ex.task().unwrap();
         let mut at_paper_switches = 0;
         for seed in 1..=100 {
-            let out = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
+            let out = TrrtStar::new(task.clone(), settings(&task, seed))
+                .unwrap()
+                .solve();
             assert_eq!(out.status, PlannerStatus::Solved, "{} seed {seed}", ex.file);
             let file = PlanFile::from_outcome(&task, seed, &out);
             let report = verify(&task, &file);
@@ -45,8 +70,12 @@ fn same_task_and_seed_give_the_same_plan() {
     for ex in EXAMPLES {
         let task = ex.task().unwrap();
         for seed in [3, 17] {
-            let a = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
-            let b = TrrtStar::new(&task, settings(&task, seed)).unwrap().solve();
+            let a = TrrtStar::new(task.clone(), settings(&task, seed))
+                .unwrap()
+                .solve();
+            let b = TrrtStar::new(task.clone(), settings(&task, seed))
+                .unwrap()
+                .solve();
             let mut fa = PlanFile::from_outcome(&task, seed, &a);
             let mut fb = PlanFile::from_outcome(&task, seed, &b);
             // Wall-clock time is the one field that may differ.
@@ -62,8 +91,12 @@ fn same_task_and_seed_give_the_same_plan() {
 #[test]
 fn different_seeds_explore_differently() {
     let task = EXAMPLES[2].task().unwrap();
-    let a = TrrtStar::new(&task, settings(&task, 1)).unwrap().solve();
-    let b = TrrtStar::new(&task, settings(&task, 2)).unwrap().solve();
+    let a = TrrtStar::new(task.clone(), settings(&task, 1))
+        .unwrap()
+        .solve();
+    let b = TrrtStar::new(task.clone(), settings(&task, 2))
+        .unwrap()
+        .solve();
     assert_ne!(a.tree, b.tree);
     for (seed, out) in [(1, &a), (2, &b)] {
         assert!(verify(&task, &PlanFile::from_outcome(&task, seed, out)).ok());
@@ -93,10 +126,10 @@ max_iterations = 400
 
 #[test]
 fn unreachable_goal_ends_with_a_budget_status_and_the_closest_pose() {
-    let task = Task::from_toml_str(BOTTOM_ONLY, "bottom-only.toml").unwrap();
-    let mut s = task.planner.clone();
+    let (task, planner) = load(BOTTOM_ONLY, "bottom-only.toml");
+    let mut s = planner.clone();
     s.time_limit = 600.0;
-    let out = TrrtStar::new(&task, s).unwrap().solve();
+    let out = TrrtStar::new(task.clone(), s).unwrap().solve();
     assert_eq!(out.status, PlannerStatus::IterationBudgetSpent);
     assert_eq!(out.iterations, 400);
     assert!(out.closest_distance > 1.0, "{}", out.closest_distance);
@@ -118,8 +151,10 @@ fn unreachable_goal_ends_with_a_budget_status_and_the_closest_pose() {
 fn time_limit_is_honoured() {
     let mut text = BOTTOM_ONLY.replace("max_iterations = 400", "max_iterations = 100000000");
     text.push_str("time_limit = 0.05\n");
-    let task = Task::from_toml_str(&text, "t.toml").unwrap();
-    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
+    let (task, planner) = load(&text, "t.toml");
+    let out = TrrtStar::new(task.clone(), planner.clone())
+        .unwrap()
+        .solve();
     assert_eq!(out.status, PlannerStatus::TimeBudgetSpent);
     assert!(out.iterations < 100_000_000);
     // Generous: the budget is checked every iteration.
@@ -135,17 +170,21 @@ fn no_balanced_pusher_is_a_status() {
             "point = [30, -12.5]\nnormal = [0, 1]",
         )
         .replace("goal = [0, -3, 0]", "goal = [3, 0, 0]");
-    let task = Task::from_toml_str(&text, "t.toml").unwrap();
+    let (task, planner) = load(&text, "t.toml");
     assert!(task.usable_pushers().is_empty());
     assert_eq!(task.warnings().len(), 1);
-    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
+    let out = TrrtStar::new(task.clone(), planner.clone())
+        .unwrap()
+        .solve();
     assert_eq!(out.status, PlannerStatus::NoUsablePusher);
-    assert!(out.steps.is_empty());
+    assert!(out.plan.steps.is_empty());
 }
 
 fn solved_t_plan() -> (Task, PlanFile) {
     let task = EXAMPLES[2].task().unwrap();
-    let out = TrrtStar::new(&task, settings(&task, 1)).unwrap().solve();
+    let out = TrrtStar::new(task.clone(), settings(&task, 1))
+        .unwrap()
+        .solve();
     let file = PlanFile::from_outcome(&task, 1, &out);
     assert!(verify(&task, &file).ok());
     assert!(file.steps.len() >= 2);
@@ -219,7 +258,7 @@ fn verify_reports_the_pad_leaving_the_object() {
         task: task.name.clone(),
         solved: false,
         seed: 1,
-        stats: fixtureless::plan::PlanStats {
+        stats: fixtureless::io::PlanStats {
             plan_time_s: 0.0,
             iterations: 0,
             nodes: 1,

@@ -2,12 +2,35 @@
 //! cones, and the robustness sweep that tells them apart.
 
 use fixtureless::examples::EXAMPLES;
-use fixtureless::plan::{sweep, verify, PlanFile, SweepGrid};
+use fixtureless::io::PlanFile;
+use fixtureless::model::Task;
 use fixtureless::planner::{PlannerSettings, PlannerStatus, Propagation, TrrtStar};
-use fixtureless::task::Task;
+use fixtureless::sweep::{SweepGrid, SweepReport};
+
+/// Sweeps a plan file (resolved against its task).
+fn sweep(task: &Task, file: &PlanFile, grid: &SweepGrid) -> Result<SweepReport, String> {
+    let plan = file.resolve(task, "plan.json").map_err(|e| e.to_string())?;
+    fixtureless::sweep::sweep(task, &plan, grid).map_err(|e| e.to_string())
+}
+
+/// Verifies a plan file against its task.
+fn verify(task: &Task, file: &PlanFile) -> fixtureless::verify::VerifyReport {
+    file.verify(task)
+}
+
+/// Parses a task file's text.
+fn load(text: &str, name: &str) -> (Task, PlannerSettings) {
+    let l =
+        fixtureless::io::LoadedTask::from_toml_str(text, name).unwrap_or_else(|e| panic!("{e}"));
+    (l.task, l.settings)
+}
 
 fn settings(task: &Task, seed: u64, propagation: Propagation) -> PlannerSettings {
-    let mut s = task.planner.clone();
+    let mut s = EXAMPLES
+        .iter()
+        .find(|e| e.file == task.source)
+        .map(|e| e.settings().unwrap())
+        .unwrap_or_default();
     s.seed = seed;
     s.time_limit = 600.0;
     s.propagation = propagation;
@@ -15,7 +38,7 @@ fn settings(task: &Task, seed: u64, propagation: Propagation) -> PlannerSettings
 }
 
 fn plan(task: &Task, seed: u64, propagation: Propagation) -> PlanFile {
-    let out = TrrtStar::new(task, settings(task, seed, propagation))
+    let out = TrrtStar::new(task.clone(), settings(task, seed, propagation))
         .unwrap()
         .solve();
     PlanFile::from_outcome(task, seed, &out)
@@ -91,22 +114,30 @@ fn a_sampled_plan_is_not_a_robust_plan() {
 #[test]
 fn sampled_mode_refuses_a_task_without_mass() {
     let text = EXAMPLES[0].toml.replace("mass = 0.202", "");
-    let task = Task::from_toml_str(&text, "no-mass.toml").unwrap();
-    let err = TrrtStar::new(&task, settings(&task, 1, Propagation::SampledDynamics)).unwrap_err();
-    assert_eq!(err.field, "object.mass");
+    let (task, _) = load(&text, "no-mass.toml");
+    let err = TrrtStar::new(
+        task.clone(),
+        settings(&task, 1, Propagation::SampledDynamics),
+    )
+    .unwrap_err();
+    assert_eq!(err.field(), "object.mass");
     assert!(
         err.to_string().contains("object.mass") && err.to_string().contains("sampled-dynamics")
     );
     // The robust planner does not need it.
-    let out = TrrtStar::new(&task, settings(&task, 1, Propagation::RobustCones))
+    let out = TrrtStar::new(task.clone(), settings(&task, 1, Propagation::RobustCones))
         .unwrap()
         .solve();
     assert_eq!(out.status, PlannerStatus::Solved);
 
     let text = EXAMPLES[0].toml.replace("grasp_force = 15.0", "");
-    let task = Task::from_toml_str(&text, "no-force.toml").unwrap();
-    let err = TrrtStar::new(&task, settings(&task, 1, Propagation::SampledDynamics)).unwrap_err();
-    assert_eq!(err.field, "fingers.grasp_force");
+    let (task, _) = load(&text, "no-force.toml");
+    let err = TrrtStar::new(
+        task.clone(),
+        settings(&task, 1, Propagation::SampledDynamics),
+    )
+    .unwrap_err();
+    assert_eq!(err.field(), "fingers.grasp_force");
 }
 
 #[test]
@@ -186,8 +217,8 @@ fn sweep_figures_for_the_square_prism() {
 #[test]
 fn sweep_needs_the_task_values_or_a_grid() {
     let text = EXAMPLES[0].toml.replace("friction = 0.8\n", "");
-    let task = Task::from_toml_str(&text, "no-mu.toml").unwrap();
-    let err = SweepGrid::around_task(&task).unwrap_err();
+    let (task, _) = load(&text, "no-mu.toml");
+    let err = SweepGrid::around_task(&task).unwrap_err().to_string();
     assert!(
         err.contains("no-mu.toml") && err.contains("fingers.friction"),
         "{err}"

@@ -1,8 +1,8 @@
 //! The README's task-format example is a valid task, with every planner
 //! setting spelled as the planner reads it.
 
+use fixtureless::io::LoadedTask;
 use fixtureless::planner::PlannerSettings;
-use fixtureless::task::Task;
 
 #[test]
 fn readme_task_format_parses_and_lists_every_planner_setting() {
@@ -12,11 +12,12 @@ fn readme_task_format_parses_and_lists_every_planner_setting() {
     let open = block.find("```toml\n").expect("toml block") + "```toml\n".len();
     let close = open + block[open..].find("```").unwrap();
     let text = &block[open..close];
-    let task = Task::from_toml_str(text, "README.md").unwrap_or_else(|e| panic!("{e}"));
+    let LoadedTask { task, settings } =
+        LoadedTask::from_toml_str(text, "README.md").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(task.name, "square-prism-offset");
     assert_eq!(task.pushers.len(), 2);
     // Every field of the settings appears, with its default value.
-    assert_eq!(task.planner, PlannerSettings::default());
+    assert_eq!(settings, PlannerSettings::default());
     let defaults = toml::Value::try_from(PlannerSettings::default()).unwrap();
     for key in defaults.as_table().unwrap().keys() {
         assert!(

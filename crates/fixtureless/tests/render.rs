@@ -1,17 +1,23 @@
 //! The pictures parse as XML and contain what a user looks for.
 
 use fixtureless::examples::EXAMPLES;
-use fixtureless::execute::{execute, task_feature, ExecuteSettings};
-use fixtureless::plan::PlanFile;
+use fixtureless::execute::{execute, ExecuteSettings};
+use fixtureless::model::{Plan, Segment, Task};
 use fixtureless::planner::TrrtStar;
-use fixtureless::render::{cone_svg, plan_html, plan_svg, segments, TreeView};
-use fixtureless::task::Task;
+use fixtureless::render::{cone_svg, plan_html, plan_svg, TreeView};
 
-fn plan(k: usize) -> (Task, PlanFile, Vec<fixtureless::planner::TreeNode>) {
-    let task = EXAMPLES[k].task().unwrap();
-    let out = TrrtStar::new(&task, task.planner.clone()).unwrap().solve();
-    let file = PlanFile::from_outcome(&task, 1, &out);
-    (task, file, out.tree)
+fn plan(k: usize) -> (Task, Plan, Vec<fixtureless::planner::TreeNode>) {
+    let loaded = EXAMPLES[k].load().unwrap();
+    let task = loaded.task;
+    let out = TrrtStar::new(task.clone(), loaded.settings)
+        .unwrap()
+        .solve();
+    (task, out.plan, out.tree)
+}
+
+/// Pushes grouped by pusher.
+fn segments(plan: &Plan) -> Vec<Segment> {
+    plan.segments()
 }
 
 fn count(doc: &roxmltree::Document, tag: &str, class: &str) -> usize {
@@ -28,7 +34,7 @@ fn plan_svg_has_a_panel_per_push_segment_with_pad_pusher_gravity_and_caption() {
         let doc = roxmltree::Document::parse(&svg).expect("valid XML");
         assert!(doc.root_element().has_tag_name("svg"));
         let panels = segments(&file).len();
-        assert_eq!(panels, file.pusher_switches + 1);
+        assert_eq!(panels, file.pusher_switches() + 1);
         assert_eq!(count(&doc, "g", "panel"), panels);
         assert_eq!(count(&doc, "circle", "pad"), panels);
         assert!(count(&doc, "polygon", "snapshot") >= 2 * panels);
@@ -52,7 +58,7 @@ fn plan_svg_has_a_panel_per_push_segment_with_pad_pusher_gravity_and_caption() {
             .and_then(|n| n.text())
             .unwrap();
         assert!(caption.contains(&task.name) && caption.contains("goal"));
-        assert!(caption.contains(&format!("{} pusher switch", file.pusher_switches)));
+        assert!(caption.contains(&format!("{} pusher switch", file.pusher_switches())));
         // Axes in mm.
         assert!(svg.contains("x (mm)") && svg.contains("z (mm)"));
     }
@@ -96,13 +102,7 @@ fn cone_svg_draws_every_usable_pusher_with_axes_and_the_desired_twist() {
 #[test]
 fn page_is_self_contained_and_carries_the_motion() {
     let (task, file, tree) = plan(2);
-    let motion = execute(
-        &task,
-        &file,
-        task_feature(&task),
-        &ExecuteSettings::default(),
-    )
-    .unwrap();
+    let motion = execute(&task, &file, task.feature(), &ExecuteSettings::default()).unwrap();
     let html = plan_html(&task, &file, &motion, TreeView::Nodes(&tree));
     assert!(html.starts_with("<!DOCTYPE html>"));
     // No external requests: no src/href attributes, no stylesheets, no

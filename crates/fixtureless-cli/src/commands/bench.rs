@@ -3,12 +3,14 @@
 use super::plan::PlannerArgs;
 use anyhow::Result;
 use fixtureless::examples::EXAMPLES;
-use fixtureless::plan::{verify, PlanFile};
-use fixtureless::planner::{pusher_switches, TrrtStar};
-use fixtureless::task::Task;
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::planner::{plan_many, BatchOptions, Query, TrrtStar};
+use fixtureless::verify::verify;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::time::Instant;
 
 /// One row of the table.
 #[derive(Debug, Clone)]
@@ -42,33 +44,38 @@ fn percentile<T: Copy + PartialOrd>(sorted: &[T], p: f64) -> T {
     sorted[i.min(sorted.len() - 1)]
 }
 
-/// Plans `task` for seeds `1..=seeds`, verifying every plan.
+/// Plans `task` for seeds `1..=seeds` in parallel on `threads` threads
+/// (all cores when `None`), verifying every plan.
 pub fn bench_task(
-    task: &Task,
+    loaded: &LoadedTask,
     seeds: u64,
     args: &PlannerArgs,
+    threads: Option<usize>,
     paper: Option<(f64, usize)>,
 ) -> Result<BenchRow> {
+    let task = Arc::new(loaded.task.clone());
+    let settings = args.apply(&loaded.settings, &task.source, None)?;
+    let queries: Vec<Query> = (1..=seeds).map(Query::seed).collect();
+    let options = BatchOptions {
+        threads,
+        cancel: None,
+    };
+    let outcomes = plan_many(&task, &settings, &queries, &options)?;
     let mut times = Vec::new();
     let mut switches = Vec::new();
     let mut steps = Vec::new();
     let mut solved = 0;
     let mut unverified = Vec::new();
-    for seed in 1..=seeds {
-        let settings = args.apply(task, Some(seed))?;
-        let outcome = TrrtStar::new(task, settings)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?
-            .solve();
+    for (q, outcome) in queries.iter().zip(&outcomes) {
         times.push(outcome.plan_time_s);
         if outcome.status.is_solved() {
-            let file = PlanFile::from_outcome(task, seed, &outcome);
-            if verify(task, &file).ok() {
+            if verify(&task, &outcome.plan).ok() {
                 solved += 1;
             } else {
-                unverified.push(seed);
+                unverified.push(q.seed);
             }
-            switches.push(pusher_switches(outcome.steps.iter().map(|s| s.pusher)));
-            steps.push(outcome.steps.len());
+            switches.push(outcome.plan.pusher_switches());
+            steps.push(outcome.plan.steps.len());
         }
     }
     let paper_switches = paper.map(|(_, k)| (k, switches.iter().filter(|&&n| n == k).count()));
@@ -144,18 +151,23 @@ pub fn table(rows: &[BenchRow]) -> String {
 }
 
 /// `bench --compare`: both propagations over the same seeds.
-pub fn compare(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode> {
+pub fn compare(
+    tasks: &[PathBuf],
+    seeds: u64,
+    args: &PlannerArgs,
+    threads: Option<usize>,
+) -> Result<ExitCode> {
     if seeds == 0 {
         anyhow::bail!("--seeds: must be at least 1");
     }
-    let mut list: Vec<(Task, Option<(f64, f64)>)> = Vec::new();
+    let mut list: Vec<(LoadedTask, Option<(f64, f64)>)> = Vec::new();
     if tasks.is_empty() {
         for ex in EXAMPLES {
-            list.push((ex.task()?, Some((ex.paper_time_s, ex.paper_prior_time_s))));
+            list.push((ex.load()?, Some((ex.paper_time_s, ex.paper_prior_time_s))));
         }
     } else {
         for t in tasks {
-            list.push((super::load_task(t)?, None));
+            list.push((super::load(t)?, None));
         }
     }
     let mut robust_args = args.clone();
@@ -183,9 +195,10 @@ pub fn compare(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<Exit
         "ratio"
     );
     let mut ok = true;
-    for (task, paper) in &list {
-        let r = bench_task(task, seeds, &robust_args, None)?;
-        let d = bench_task(task, seeds, &sampled_args, None)?;
+    for (loaded, paper) in &list {
+        let task = &loaded.task;
+        let r = bench_task(loaded, seeds, &robust_args, threads, None)?;
+        let d = bench_task(loaded, seeds, &sampled_args, threads, None)?;
         let pct = |row: &BenchRow| format!("{:.0}%", 100.0 * row.solved as f64 / row.runs as f64);
         let _ = writeln!(
             s,
@@ -231,31 +244,47 @@ pub fn compare(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<Exit
     })
 }
 
-/// Runs the benchmark on `tasks` (default: the built-in examples).
-pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode> {
+/// Runs the benchmark on `tasks` (default: the built-in examples) on
+/// `threads` threads (all cores when `None`).
+pub fn run(
+    tasks: &[PathBuf],
+    seeds: u64,
+    args: &PlannerArgs,
+    threads: Option<usize>,
+) -> Result<ExitCode> {
     if seeds == 0 {
         anyhow::bail!("--seeds: must be at least 1");
     }
+    let wall = Instant::now();
     let mut rows = Vec::new();
     if tasks.is_empty() {
         for ex in EXAMPLES {
             rows.push(bench_task(
-                &ex.task()?,
+                &ex.load()?,
                 seeds,
                 args,
+                threads,
                 Some((ex.paper_time_s, ex.paper_switches)),
             )?);
         }
     } else {
         for t in tasks {
-            let task = super::load_task(t)?;
-            rows.push(bench_task(&task, seeds, args, None)?);
+            let loaded = super::load(t)?;
+            rows.push(bench_task(&loaded, seeds, args, threads, None)?);
         }
     }
+    let wall = wall.elapsed().as_secs_f64();
     println!("Table II on this machine: {seeds} seeds (1..={seeds}) per task, every plan verified");
     print!("{}", table(&rows));
     println!("goal: [x mm, z mm, θ deg]; switches and pushes: medians over the solved seeds");
     println!("paper s: the paper's median plan time (10 trials, MATLAB, Intel i7 2.8 GHz); paper switches: its plan's count (seeds matching it)");
+    println!(
+        "wall clock: {:.3} s for {} plans on {} thread{}",
+        wall,
+        rows.iter().map(|r| r.runs).sum::<usize>(),
+        threads_used(threads),
+        if threads_used(threads) == 1 { "" } else { "s" }
+    );
     let all_ok = rows.iter().all(|r| r.solved == r.runs);
     Ok(if all_ok {
         ExitCode::SUCCESS
@@ -267,16 +296,15 @@ pub fn run(tasks: &[PathBuf], seeds: u64, args: &PlannerArgs) -> Result<ExitCode
 /// The default job (`cargo run --release`): Table II on the built-in
 /// examples, then the figures of seed 1's plans in `out/figures/`.
 pub fn default_job() -> Result<ExitCode> {
-    let code = run(&[], 100, &PlannerArgs::default())?;
+    let code = run(&[], 100, &PlannerArgs::default(), None)?;
     let dir = PathBuf::from("out/figures");
     std::fs::create_dir_all(&dir)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
     for ex in EXAMPLES {
-        let task = ex.task()?;
-        let settings = PlannerArgs::default().apply(&task, Some(1))?;
-        let outcome = TrrtStar::new(&task, settings)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?
-            .solve();
+        let loaded = ex.load()?;
+        let task = Arc::new(loaded.task.clone());
+        let settings = PlannerArgs::default().apply(&loaded.settings, &task.source, Some(1))?;
+        let outcome = TrrtStar::new(Arc::clone(&task), settings)?.solve();
         let plan = PlanFile::from_outcome(&task, 1, &outcome);
         let stem = ex.file.trim_end_matches(".toml");
         let write = |name: String, text: String| -> Result<()> {
@@ -287,9 +315,12 @@ pub fn default_job() -> Result<ExitCode> {
         write(format!("{stem}.plan.json"), plan.to_json())?;
         write(
             format!("{stem}.svg"),
-            fixtureless::render::plan_svg(&task, &plan).map_err(anyhow::Error::msg)?,
+            fixtureless::render::plan_svg(&task, &outcome.plan)?,
         )?;
-        write(format!("{stem}.html"), super::render::html(&task, &plan)?)?;
+        write(
+            format!("{stem}.html"),
+            super::render::html(&loaded, &plan, &outcome.plan)?,
+        )?;
         write(
             format!("{stem}-cones.svg"),
             fixtureless::render::cone_svg(&task, task.start.to_mm_deg()),
@@ -300,4 +331,13 @@ pub fn default_job() -> Result<ExitCode> {
         dir.display()
     );
     Ok(code)
+}
+
+/// The number of threads a batch with `threads` runs on.
+pub fn threads_used(threads: Option<usize>) -> usize {
+    threads.unwrap_or_else(rayon_threads)
+}
+
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }

@@ -3,16 +3,25 @@
 use crate::format;
 use anyhow::Result;
 use fixtureless::contact::PusherGeometry;
-use fixtureless::task::{describe_balance, Task};
+use fixtureless::io::ResolvedTask;
+use fixtureless::model::{describe_balance, Task};
 use std::fmt::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-/// Validates the task and prints it.
-pub fn run(path: &Path) -> Result<ExitCode> {
-    let task = super::load_task(path)?;
-    super::print_warnings(&task);
-    print!("{}", report(&task));
+/// Validates the task and prints it: for people, or with `json` the
+/// resolved task for other tools (warnings are then part of the JSON).
+pub fn run(path: &Path, json: bool) -> Result<ExitCode> {
+    let loaded = super::load(path)?;
+    if json {
+        print!(
+            "{}",
+            ResolvedTask::new(&loaded.task, &loaded.settings).to_json()
+        );
+    } else {
+        super::print_warnings(&loaded.task);
+        print!("{}", report(&loaded.task));
+    }
     Ok(ExitCode::SUCCESS)
 }
 

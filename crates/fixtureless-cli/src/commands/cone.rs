@@ -3,8 +3,8 @@
 use crate::format;
 use anyhow::{Context, Result};
 use fixtureless::cone::MotionCone;
+use fixtureless::model::Task;
 use fixtureless::se2::Pose;
-use fixtureless::task::Task;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

@@ -1,8 +1,8 @@
 //! `fixtureless execute TASK PLAN.json -o motion.json`.
 
 use anyhow::{Context, Result};
-use fixtureless::execute::{execute, task_feature, ExecuteSettings, MotionFile};
-use fixtureless::plan::PlanFile;
+use fixtureless::execute::{execute, ExecuteSettings};
+use fixtureless::io::MotionFile;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -28,19 +28,18 @@ pub fn run(
     args: &ExecuteArgs,
 ) -> Result<ExitCode> {
     let task = super::load_task(task_path)?;
-    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
+    let file = super::load_plan(plan_path)?;
+    let context = format!("{} with {}", plan_path.display(), task.source);
     let settings = ExecuteSettings {
         linear_speed: args.speed,
         angular_speed: args.angular_speed,
         clearance: args.clearance,
         ..ExecuteSettings::default()
     };
-    let feature = task_feature(&task);
-    let motion = execute(&task, &plan, feature, &settings)
-        .map_err(|e| anyhow::anyhow!("{} with {}: {e}", plan_path.display(), task.source))?;
-    let file = MotionFile::new(&task, &motion);
-    let mut text = serde_json::to_string_pretty(&file)?;
-    text.push('\n');
+    let plan = super::resolve(&file, &task, &context)?;
+    let motion = execute(&task, &plan, task.feature(), &settings)
+        .map_err(|e| anyhow::anyhow!("{context}: {e}"))?;
+    let text = MotionFile::new(&task, &motion).to_json();
     std::fs::write(output, text).with_context(|| format!("cannot write {}", output.display()))?;
     let last = motion.waypoints.last().expect("a motion has waypoints");
     println!(

@@ -10,12 +10,31 @@ pub mod sweep;
 pub mod verify;
 
 use anyhow::Result;
-use fixtureless::task::Task;
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::model::{Plan, Task};
 use std::path::Path;
 
-/// Loads and validates a task file; the error names file, field and problem.
+/// Loads and validates a task file with its `[planner]` settings; the error
+/// names file, field and problem.
+pub fn load(path: &Path) -> Result<LoadedTask> {
+    Ok(LoadedTask::load(path)?)
+}
+
+/// Loads and validates a task file.
 pub fn load_task(path: &Path) -> Result<Task> {
-    Ok(Task::load(path)?)
+    Ok(load(path)?.task)
+}
+
+/// Loads a plan file; the error names the file.
+pub fn load_plan(path: &Path) -> Result<PlanFile> {
+    Ok(PlanFile::load(path)?)
+}
+
+/// The plan file resolved against its task (pusher names to indices);
+/// `context` prefixes the message of a step the task cannot resolve.
+pub fn resolve(plan: &PlanFile, task: &Task, context: &str) -> Result<Plan> {
+    plan.resolve(task, context)
+        .map_err(|e| anyhow::anyhow!("{context}: {}", e.problem()))
 }
 
 /// Prints the task's warnings to stderr.

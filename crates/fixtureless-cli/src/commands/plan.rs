@@ -3,12 +3,13 @@
 use crate::format;
 use anyhow::{Context, Result};
 use clap::Args;
-use fixtureless::plan::PlanFile;
+use fixtureless::io::PlanFile;
+use fixtureless::model::Task;
 use fixtureless::planner::{PlannerOutcome, PlannerSettings, Propagation, TrrtStar};
-use fixtureless::task::Task;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 
 /// Planner settings from the command line; each overrides the task file's
 /// `[planner]` value.
@@ -51,9 +52,15 @@ pub struct PlannerArgs {
 }
 
 impl PlannerArgs {
-    /// The task's settings with these overrides, validated.
-    pub fn apply(&self, task: &Task, seed: Option<u64>) -> Result<PlannerSettings> {
-        let mut s = task.planner.clone();
+    /// `settings` (a task file's, read from `source`) with these
+    /// overrides, validated.
+    pub fn apply(
+        &self,
+        settings: &PlannerSettings,
+        source: &str,
+        seed: Option<u64>,
+    ) -> Result<PlannerSettings> {
+        let mut s = settings.clone();
         macro_rules! set {
             ($($f:ident),*) => { $(if let Some(v) = self.$f { s.$f = v; })* };
         }
@@ -80,9 +87,10 @@ impl PlannerArgs {
         if let Some(k) = self.samples {
             s.samples_per_pusher = k;
         }
-        s.validate().map_err(|(field, problem)| {
+        s.validate().map_err(|e| {
+            let field = e.field();
             let flag = field.trim_start_matches("planner.").replace('_', "-");
-            anyhow::anyhow!("--{flag} (or {field} in {}): {problem}", task.source)
+            anyhow::anyhow!("--{flag} (or {field} in {source}): {}", e.problem())
         })?;
         Ok(s)
     }
@@ -96,13 +104,12 @@ pub fn run(
     json: bool,
     args: &PlannerArgs,
 ) -> Result<ExitCode> {
-    let task = super::load_task(path)?;
+    let loaded = super::load(path)?;
+    let task = Arc::new(loaded.task);
     super::print_warnings(&task);
-    let settings = args.apply(&task, seed)?;
+    let settings = args.apply(&loaded.settings, &task.source, seed)?;
     let seed = settings.seed;
-    let outcome = TrrtStar::new(&task, settings)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?
-        .solve();
+    let outcome = TrrtStar::new(Arc::clone(&task), settings)?.solve();
     let file = PlanFile::from_outcome(&task, seed, &outcome);
     if let Some(out) = output {
         std::fs::write(out, file.to_json())
@@ -135,7 +142,7 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
         o.plan_time_s * 1e3,
         o.iterations,
         o.nodes,
-        match o.parameters {
+        match o.plan.parameters {
             None => "robust cones".to_string(),
             Some(p) => format!(
                 "sampled dynamics for {} kg, {} N, μ_c {}",
@@ -143,22 +150,23 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
             ),
         }
     );
-    let switches = fixtureless::planner::pusher_switches(o.steps.iter().map(|x| x.pusher));
+    let steps = &o.plan.steps;
+    let switches = o.plan.pusher_switches();
     let _ = writeln!(
         s,
         "cost {:.1}, {} pusher switch{}, {} push{}",
         o.cost,
         switches,
         if switches == 1 { "" } else { "es" },
-        o.steps.len(),
-        if o.steps.len() == 1 { "" } else { "es" }
+        steps.len(),
+        if steps.len() == 1 { "" } else { "es" }
     );
     let mut i = 0;
     let mut group = 0;
-    while i < o.steps.len() {
-        let j = o.steps[i].pusher;
+    while i < steps.len() {
+        let j = steps[i].pusher;
         let mut k = i;
-        while k + 1 < o.steps.len() && o.steps[k + 1].pusher == j {
+        while k + 1 < steps.len() && steps[k + 1].pusher == j {
             k += 1;
         }
         group += 1;
@@ -168,8 +176,8 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
             "  {group}. {:<12} {n:>3} push{}  {} → {}",
             task.pushers[j].name(),
             if n == 1 { " " } else { "es" },
-            format::config(o.steps[i].from.to_mm_deg()),
-            format::config(o.steps[k].to.to_mm_deg())
+            format::config(steps[i].from.to_mm_deg()),
+            format::config(steps[k].to.to_mm_deg())
         );
         i = k + 1;
     }

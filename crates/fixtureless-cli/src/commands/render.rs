@@ -1,21 +1,25 @@
 //! `fixtureless render TASK PLAN.json -o FILE.svg|FILE.html`.
 
 use anyhow::{bail, Context, Result};
-use fixtureless::execute::{execute, task_feature, ExecuteSettings};
-use fixtureless::plan::PlanFile;
+use fixtureless::execute::{execute, ExecuteSettings};
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::model::Plan;
 use fixtureless::planner::{TreeNode, TrrtStar};
 use fixtureless::render::{plan_html, plan_svg, TreeView};
-use fixtureless::task::Task;
 use std::path::Path;
 use std::process::ExitCode;
 
 /// Re-runs the planner with the plan's seed and propagation: when it
 /// reproduces the plan (planning is deterministic), its tree is the plan's.
-pub fn replan_tree(task: &Task, plan: &PlanFile) -> std::result::Result<Vec<TreeNode>, String> {
-    let mut settings = task.planner.clone();
+pub fn replan_tree(
+    loaded: &LoadedTask,
+    plan: &PlanFile,
+) -> std::result::Result<Vec<TreeNode>, String> {
+    let task = &loaded.task;
+    let mut settings = loaded.settings.clone();
     settings.seed = plan.seed;
     settings.propagation = plan.propagation();
-    let planner = TrrtStar::new(task, settings).map_err(|e| e.to_string())?;
+    let planner = TrrtStar::new(task.clone(), settings).map_err(|e| e.to_string())?;
     let out = planner.solve();
     let again = PlanFile::from_outcome(task, plan.seed, &out);
     if again.steps == plan.steps {
@@ -28,11 +32,12 @@ pub fn replan_tree(task: &Task, plan: &PlanFile) -> std::result::Result<Vec<Tree
     }
 }
 
-/// The HTML page of a plan.
-pub fn html(task: &Task, plan: &PlanFile) -> Result<String> {
-    let motion = execute(task, plan, task_feature(task), &ExecuteSettings::default())
+/// The HTML page of a plan (`file`, resolved as `plan`).
+pub fn html(loaded: &LoadedTask, file: &PlanFile, plan: &Plan) -> Result<String> {
+    let task = &loaded.task;
+    let motion = execute(task, plan, task.feature(), &ExecuteSettings::default())
         .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?;
-    let tree = replan_tree(task, plan);
+    let tree = replan_tree(loaded, file);
     let view = match &tree {
         Ok(nodes) => TreeView::Nodes(nodes),
         Err(why) => TreeView::Unavailable(why.clone()),
@@ -42,12 +47,25 @@ pub fn html(task: &Task, plan: &PlanFile) -> Result<String> {
 
 /// Renders by the output's extension.
 pub fn run(task_path: &Path, plan_path: &Path, output: &Path) -> Result<ExitCode> {
-    let task = super::load_task(task_path)?;
-    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
+    let loaded = super::load(task_path)?;
+    let task = &loaded.task;
+    let file = super::load_plan(plan_path)?;
+    let shown = plan_path.display().to_string();
     let text = match output.extension().and_then(|e| e.to_str()) {
-        Some("svg") => plan_svg(&task, &plan)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?,
-        Some("html") => html(&task, &plan)?,
+        Some("svg") => {
+            if file.steps.is_empty() {
+                bail!("{shown}: the plan has no steps to draw");
+            }
+            if let Some(st) = file.steps.iter().find(|s| task.pusher_index(&s.pusher).is_none()) {
+                bail!("{shown}: the task has no pusher \"{}\"", st.pusher);
+            }
+            let plan = super::resolve(&file, task, &shown)?;
+            plan_svg(task, &plan).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?
+        }
+        Some("html") => {
+            let plan = super::resolve(&file, task, &task.source)?;
+            html(&loaded, &file, &plan)?
+        }
         _ => bail!(
             "-o {}: the output must end in .svg (the paper's Figs. 4–6) or .html (the animated page)",
             output.display()

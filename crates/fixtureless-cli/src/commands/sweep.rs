@@ -1,7 +1,7 @@
 //! `fixtureless sweep TASK PLAN.json`.
 
 use anyhow::Result;
-use fixtureless::plan::{sweep, PlanFile, SweepGrid, SweepReport};
+use fixtureless::sweep::{sweep, SweepGrid, SweepReport};
 use std::fmt::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -17,8 +17,8 @@ pub fn run(
     json: bool,
 ) -> Result<ExitCode> {
     let task = super::load_task(task_path)?;
-    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
-    let defaults = || SweepGrid::around_task(&task).map_err(anyhow::Error::msg);
+    let file = super::load_plan(plan_path)?;
+    let defaults = || SweepGrid::around_task(&task).map_err(anyhow::Error::from);
     let grid = SweepGrid {
         mass: match mass {
             Some(v) => v,
@@ -33,8 +33,11 @@ pub fn run(
             None => defaults()?.finger_friction,
         },
     };
-    let report =
-        sweep(&task, &plan, &grid).map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?;
+    let shown = plan_path.display().to_string();
+    grid.validate()
+        .map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
+    let plan = super::resolve(&file, &task, &shown)?;
+    let report = sweep(&task, &plan, &grid).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

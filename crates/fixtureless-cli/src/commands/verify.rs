@@ -1,15 +1,14 @@
 //! `fixtureless verify TASK PLAN.json`.
 
 use anyhow::Result;
-use fixtureless::plan::{verify, PlanFile};
 use std::path::Path;
 use std::process::ExitCode;
 
 /// Re-checks every invariant of the plan; exit 0 only when all hold.
 pub fn run(task_path: &Path, plan_path: &Path) -> Result<ExitCode> {
     let task = super::load_task(task_path)?;
-    let plan = PlanFile::load(plan_path).map_err(anyhow::Error::msg)?;
-    let report = verify(&task, &plan);
+    let plan = super::load_plan(plan_path)?;
+    let report = plan.verify(&task);
     if report.ok() {
         println!(
             "plan verified: {} step{}, {} pusher switch{}, cost {}",

@@ -1,8 +1,9 @@
-//! Robust motion cones (the paper's §IV-D, DESIGN §4) and the small cone
-//! kernel they share with the friction cones.
+//! Robust motion cones (the paper's §IV-D, docs/design.md §4), built on
+//! the small cone kernel of [`crate::polycone`].
 
 mod motion_cone;
-mod polycone;
 
-pub use motion_cone::{MotionCone, MEMBERSHIP_TOLERANCE};
-pub use polycone::{Constraint, PolyCone, Projection, Vec3, MAX_CONSTRAINTS, MAX_GENERATORS};
+pub use crate::polycone::{
+    Constraint, PolyCone, Projection, Vec3, MAX_CONSTRAINTS, MAX_GENERATORS,
+};
+pub use motion_cone::{ConeProjection, MotionCone, MEMBERSHIP_TOLERANCE};

@@ -1,8 +1,8 @@
 //! The robust motion cone `V_j(q) = cone{ H(p)⁻¹ w_i }` of a pusher at a
 //! configuration (DESIGN §4).
 
-use super::polycone::{norm3, scale3, PolyCone, Projection, Vec3, MAX_GENERATORS};
 use crate::contact::{FingerLimitSurface, Pusher};
+use crate::polycone::{norm3, scale3, PolyCone, Projection, Vec3, MAX_GENERATORS};
 use crate::se2::{Metric, Twist};
 
 /// Relative tolerance of cone membership (DESIGN §4).

@@ -1,6 +1,6 @@
 //! The two finger pads as one ellipsoidal limit surface (paper eqs. 1–2).
 
-use crate::cone::Vec3;
+use crate::polycone::Vec3;
 use crate::se2::Twist;
 
 /// The finger pads' limit surface, reduced to what the robust mechanics
@@ -9,7 +9,7 @@ use crate::se2::Twist;
 ///
 /// For the pads centred at `p` (in the object frame O) and a body twist `v`
 /// of the object relative to the gripper, the pusher must supply the wrench
-/// direction `H(p) v` against the finger friction (DESIGN §3):
+/// direction `H(p) v` against the finger friction (docs/design.md §3):
 ///
 /// ```text
 /// u      = ( v_x + ω p_z,  v_z − ω p_x )     velocity of the object at p
@@ -91,6 +91,19 @@ impl FingerLimitSurface {
         let u = Self::pad_velocity(p, v);
         let t = self.rc * v.omega;
         (u[0] * u[0] + u[1] * u[1] + t * t).sqrt()
+    }
+}
+
+impl FingerLimitSurface {
+    /// How well the pads alone hold a load (docs/design.md §7, "what
+    /// robustness covers"): `1 − sqrt((f / f_max)² + (τ / τ_max)²)` for a
+    /// force `f` (N) and a torque `τ` (N·mm) about the pads, with
+    /// `f_max = 2 μ_c N` (both pads) and `τ_max = f_max r c`. Positive: the
+    /// load is inside the limit surface and the grasp holds.
+    pub fn holding_margin(&self, force: f64, torque: f64, friction: f64, grasp_force: f64) -> f64 {
+        let f_max = 2.0 * friction * grasp_force;
+        let t_max = f_max * self.rc;
+        1.0 - ((force / f_max).powi(2) + (torque / t_max).powi(2)).sqrt()
     }
 }
 

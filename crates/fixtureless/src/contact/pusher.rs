@@ -1,6 +1,6 @@
 //! Pushers and their generalized friction cones (paper eq. 3, Fig. 2).
 
-use crate::cone::{PolyCone, Vec3};
+use crate::polycone::{PolyCone, Vec3};
 
 /// Where a pusher touches the object, in the object frame O.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -251,7 +251,7 @@ impl Pusher {
 
     /// The H-description of `W` in scaled coordinates
     /// `(f_x, f_z, m / moment_scale)` (see [`Pusher::scale_wrench`]).
-    pub fn scaled_constraints(&self) -> &[crate::cone::Constraint] {
+    pub fn scaled_constraints(&self) -> &[crate::polycone::Constraint] {
         self.cone_scaled.constraints()
     }
 

@@ -1,13 +1,27 @@
-//! Regrasp planning over robust motion cones (DESIGN §6): the planning
-//! vocabulary of OMPL — settings, a state validity checker and motion
-//! validator, the planner, its termination conditions and its status.
+//! Regrasp planning over robust motion cones (docs/design.md §6), in OMPL's
+//! vocabulary: the settings, the space information ([`space`]: task, goal
+//! region, validator, usable pushers), a state sampler, a nearest-neighbour
+//! structure behind a trait, the tree, one propagator per mode, path
+//! simplification, the termination condition, the planner loop, its
+//! status, and batch planning in parallel.
 
+pub mod batch;
+pub mod nearest;
+mod propagation;
+mod sampler;
+mod search;
 pub mod settings;
+mod simplify;
+mod space;
 pub mod status;
+pub mod termination;
+mod transition;
+mod tree;
 pub mod trrt_star;
-pub mod validity;
 
+pub use batch::{plan_many, BatchOptions, Query};
+pub use nearest::{LinearNearest, NearestNeighbors};
 pub use settings::{PlannerSettings, Propagation};
-pub use status::{plan_cost, pusher_switches, PlanStep, PlannerOutcome, PlannerStatus, TreeNode};
-pub use trrt_star::{SetupError, TrrtStar};
-pub use validity::{GravityOrientation, MotionFault, MotionValidator, DYNAMICS_RESOLUTION};
+pub use status::{PlannerOutcome, PlannerStatus, TreeNode};
+pub use termination::{CancelToken, Termination};
+pub use trrt_star::{plan, TrrtStar};

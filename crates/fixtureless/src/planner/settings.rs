@@ -2,40 +2,9 @@
 //! the command line. Every field has a default (Clarabel-style settings
 //! struct with serde defaults).
 
+use crate::error::Error;
+pub use crate::model::Propagation;
 use serde::{Deserialize, Serialize};
-use std::fmt;
-
-/// How the tree is propagated by a unit step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum Propagation {
-    /// Robust motion cones (this paper): projection onto the cones of the
-    /// gravity-balanced pushers; plans hold for any mass, grasp force and
-    /// finger friction.
-    #[default]
-    RobustCones,
-    /// The prior planners' propagation (stable prehensile pushing,
-    /// Chavan-Dafle & Rodriguez, ICRA 2018): the gripper stays upright,
-    /// candidate twists are sampled around the desired one and checked with
-    /// eq. (7) for the task's mass, grasp force and finger friction.
-    SampledDynamics,
-}
-
-impl Propagation {
-    /// The name used in files and flags.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Propagation::RobustCones => "robust-cones",
-            Propagation::SampledDynamics => "sampled-dynamics",
-        }
-    }
-}
-
-impl fmt::Display for Propagation {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
 
 /// Settings of the T-RRT* planner ([`crate::planner::TrrtStar`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -101,7 +70,7 @@ pub struct PlannerSettings {
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,
     /// Try a straight single-pusher push to the goal from every new node
-    /// (DESIGN §6, "direct connection").
+    /// (docs/design.md, "direct connection").
     pub direct_connection: bool,
     /// Shorten each solution by merging steps into straight pushes.
     pub shortcut: bool,
@@ -140,9 +109,9 @@ impl Default for PlannerSettings {
 
 impl PlannerSettings {
     /// Checks every value; the error names the field (`planner.step`, …).
-    pub fn validate(&self) -> Result<(), (String, String)> {
-        let err = |f: &str, p: String| Err((format!("planner.{f}"), p));
-        let pos = |f: &str, v: f64| -> Result<(), (String, String)> {
+    pub fn validate(&self) -> Result<(), Error> {
+        let err = |f: &str, p: String| Err(Error::setting(format!("planner.{f}"), p));
+        let pos = |f: &str, v: f64| -> Result<(), Error> {
             if !v.is_finite() {
                 return err(f, format!("{v} is not a finite number"));
             }
@@ -151,7 +120,7 @@ impl PlannerSettings {
             }
             Ok(())
         };
-        let probability = |f: &str, v: f64| -> Result<(), (String, String)> {
+        let probability = |f: &str, v: f64| -> Result<(), Error> {
             if v.is_finite() && (0.0..=1.0).contains(&v) {
                 Ok(())
             } else {

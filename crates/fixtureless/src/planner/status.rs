@@ -1,7 +1,8 @@
 //! The planner's outcome: a status (OMPL's `PlannerStatus`), never an error
 //! or a panic for an algorithmic result.
 
-use crate::se2::{Pose, Twist};
+use crate::model::Plan;
+use crate::se2::Pose;
 use std::fmt;
 
 /// How a planning run ended.
@@ -19,6 +20,9 @@ pub enum PlannerStatus {
     InvalidStart,
     /// The pad does not fit on the object at the goal.
     InvalidGoal,
+    /// The caller cancelled the run (a [`super::CancelToken`]) before the
+    /// goal was reached.
+    Cancelled,
 }
 
 impl PlannerStatus {
@@ -31,6 +35,7 @@ impl PlannerStatus {
             PlannerStatus::NoUsablePusher => "no_usable_pusher",
             PlannerStatus::InvalidStart => "invalid_start",
             PlannerStatus::InvalidGoal => "invalid_goal",
+            PlannerStatus::Cancelled => "cancelled",
         }
     }
 
@@ -55,22 +60,10 @@ impl fmt::Display for PlannerStatus {
                 "invalid start: the finger pad does not fit on the object"
             }
             PlannerStatus::InvalidGoal => "invalid goal: the finger pad does not fit on the object",
+            PlannerStatus::Cancelled => "cancelled before reaching the goal",
         };
         f.write_str(s)
     }
-}
-
-/// One push of a plan: a constant body twist with one pusher.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PlanStep {
-    /// Index of the pusher in the task.
-    pub pusher: usize,
-    /// Configuration before the push.
-    pub from: Pose,
-    /// Configuration after it, `from · exp(twist)`.
-    pub to: Pose,
-    /// The body twist `log(from⁻¹ · to)`.
-    pub twist: Twist,
 }
 
 /// A node of the search tree, for pictures of the search.
@@ -84,20 +77,15 @@ pub struct TreeNode {
     pub pusher: Option<usize>,
 }
 
-/// What a planning run returns.
+/// What a planning run returns; it owns all its data.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerOutcome {
     /// How it ended.
     pub status: PlannerStatus,
-    /// The propagation used.
-    pub propagation: super::Propagation,
-    /// The mass, grasp force and finger friction the plan assumes
-    /// (sampled dynamics only; robust plans assume none).
-    pub parameters: Option<crate::dynamics::PhysicalParameters>,
-    /// The plan when solved; otherwise the pushes to the closest pose.
-    pub steps: Vec<PlanStep>,
-    /// The plan's cost (DESIGN §6: 1 per pusher change, the first push
-    /// included, 0.1 per push with the same pusher).
+    /// The plan when solved; otherwise the pushes to the closest pose. It
+    /// records the propagation and the parameters it assumes.
+    pub plan: Plan,
+    /// The plan's cost ([`crate::model::plan_cost`]).
     pub cost: f64,
     /// The configuration reached nearest the goal.
     pub closest: Pose,
@@ -111,28 +99,4 @@ pub struct PlannerOutcome {
     pub plan_time_s: f64,
     /// The search tree.
     pub tree: Vec<TreeNode>,
-}
-
-/// Cost of a sequence of pushes (DESIGN §6).
-pub fn plan_cost(pushers: impl IntoIterator<Item = usize>) -> f64 {
-    let mut cost = 0.0;
-    let mut prev = None;
-    for j in pushers {
-        cost += if prev == Some(j) { 0.1 } else { 1.0 };
-        prev = Some(j);
-    }
-    cost
-}
-
-/// Number of changes between consecutive pushes.
-pub fn pusher_switches(pushers: impl IntoIterator<Item = usize>) -> usize {
-    let mut n = 0;
-    let mut prev = None;
-    for j in pushers {
-        if prev.is_some_and(|p| p != j) {
-            n += 1;
-        }
-        prev = Some(j);
-    }
-    n
 }

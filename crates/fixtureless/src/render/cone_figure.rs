@@ -8,8 +8,8 @@
 
 use super::svg::{num, Svg};
 use crate::cone::MotionCone;
+use crate::model::Task;
 use crate::se2::{Pose, Twist};
-use crate::task::Task;
 
 type V3 = [f64; 3];
 
@@ -85,7 +85,11 @@ impl Camera {
 /// The SVG of the robust motion cones at configuration `at` (`[x mm, z mm,
 /// θ deg]`), one panel per usable pusher.
 pub fn cone_svg(task: &Task, at: [f64; 3]) -> String {
-    let q = Pose::from_mm_deg(at);
+    cone_svg_at(task, Pose::from_mm_deg(at), at)
+}
+
+/// [`cone_svg`] at configuration `q`, labelled `at` (`[x mm, z mm, θ deg]`).
+pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
     let p = q.finger_center();
     let l = task.object.characteristic_length;
     let fingers = task.limit_surface();

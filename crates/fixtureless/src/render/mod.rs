@@ -10,4 +10,4 @@ pub mod svg;
 
 pub use cone_figure::cone_svg;
 pub use page::{plan_html, TreeView};
-pub use plan_figure::{plan_svg, segments};
+pub use plan_figure::plan_svg;

@@ -3,12 +3,10 @@
 //! play button and a timeline slider, the robust motion cones of each push
 //! segment, and the search tree on request.
 
-use super::cone_figure::cone_svg;
-use super::plan_figure::segments;
+use super::cone_figure::cone_svg_at;
 use crate::execute::Motion;
-use crate::plan::PlanFile;
+use crate::model::{Plan, Task};
 use crate::planner::TreeNode;
-use crate::task::Task;
 use serde::Serialize;
 
 const TEMPLATE: &str = include_str!("page.html");
@@ -69,8 +67,8 @@ struct PageData<'a> {
 }
 
 /// The page of a plan and its motion in the world.
-pub fn plan_html(task: &Task, plan: &PlanFile, motion: &Motion, tree: TreeView<'_>) -> String {
-    let segs = segments(plan);
+pub fn plan_html(task: &Task, plan: &Plan, motion: &Motion, tree: TreeView<'_>) -> String {
+    let segs = plan.segments();
     let frames: Vec<Frame> = motion
         .waypoints
         .iter()
@@ -83,7 +81,7 @@ pub fn plan_html(task: &Task, plan: &PlanFile, motion: &Motion, tree: TreeView<'
                 step: w.step,
                 cone: segs
                     .iter()
-                    .position(|(_, a, b)| (*a..=*b).contains(&w.step))
+                    .position(|g| (g.first..=g.last).contains(&w.step))
                     .unwrap_or(0),
                 q: [q.x, q.z, q.theta],
                 gripper: [w.gripper.x, w.gripper.z, w.gripper.theta],
@@ -111,7 +109,10 @@ pub fn plan_html(task: &Task, plan: &PlanFile, motion: &Motion, tree: TreeView<'
     };
     let cones = segs
         .iter()
-        .map(|(_, a, _)| cone_svg(task, plan.steps[*a].from))
+        .map(|g| {
+            let q = plan.steps[g.first].from;
+            cone_svg_at(task, q, q.to_mm_deg())
+        })
         .collect();
     let goal = task.goal.to_mm_deg();
     let data = PageData {
@@ -123,9 +124,13 @@ pub fn plan_html(task: &Task, plan: &PlanFile, motion: &Motion, tree: TreeView<'
             goal[2],
             plan.steps.len(),
             if plan.steps.len() == 1 { "" } else { "es" },
-            plan.pusher_switches,
-            if plan.pusher_switches == 1 { "" } else { "es" },
-            plan.propagation().as_str()
+            plan.pusher_switches(),
+            if plan.pusher_switches() == 1 {
+                ""
+            } else {
+                "es"
+            },
+            plan.propagation.as_str()
         ),
         task: PageTask {
             name: &task.name,

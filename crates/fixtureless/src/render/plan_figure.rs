@@ -8,41 +8,27 @@
 //! successive poses (faint to solid) with its active pusher in magenta.
 
 use super::svg::{axes, num, Svg, View};
-use crate::plan::PlanFile;
-use crate::se2::{Pose, Twist};
-use crate::task::Task;
-
-/// Pushes grouped by pusher: `(pusher name, first step, last step)`.
-pub fn segments(plan: &PlanFile) -> Vec<(String, usize, usize)> {
-    let mut out: Vec<(String, usize, usize)> = Vec::new();
-    for (i, s) in plan.steps.iter().enumerate() {
-        match out.last_mut() {
-            Some(last) if last.0 == s.pusher => last.2 = i,
-            _ => out.push((s.pusher.clone(), i, i)),
-        }
-    }
-    out
-}
+use crate::error::Error;
+use crate::model::{Plan, Segment, Task};
+use crate::se2::Pose;
 
 /// Configurations along steps `first..=last`, `per_step` samples each.
-fn poses(plan: &PlanFile, first: usize, last: usize, per_step: usize) -> Vec<Pose> {
-    let mut out = vec![plan.steps[first].from_pose()];
+fn poses(plan: &Plan, first: usize, last: usize, per_step: usize) -> Vec<Pose> {
+    let mut out = vec![plan.steps[first].from];
     for st in &plan.steps[first..=last] {
-        let from = st.from_pose();
-        let v = Twist::from_array(st.twist);
         for k in 1..=per_step {
-            out.push(from.step(v.scale(k as f64 / per_step as f64)));
+            out.push(st.at(k as f64 / per_step as f64));
         }
     }
     out
 }
 
 /// The SVG of a plan (the paper's Figs. 4–6).
-pub fn plan_svg(task: &Task, plan: &PlanFile) -> Result<String, String> {
+pub fn plan_svg(task: &Task, plan: &Plan) -> Result<String, Error> {
     if plan.steps.is_empty() {
-        return Err("the plan has no steps to draw".into());
+        return Err(Error::plan("steps", "the plan has no steps to draw"));
     }
-    let segs = segments(plan);
+    let segs = plan.segments();
     let panel = 340.0;
     let margin = 60.0;
     let top = 50.0;
@@ -56,8 +42,12 @@ pub fn plan_svg(task: &Task, plan: &PlanFile) -> Result<String, String> {
         num(goal[0]),
         num(goal[1]),
         num(goal[2]),
-        plan.pusher_switches,
-        if plan.pusher_switches == 1 { "" } else { "es" }
+        plan.pusher_switches(),
+        if plan.pusher_switches() == 1 {
+            ""
+        } else {
+            "es"
+        }
     );
     svg.text(
         [margin, 24.0],
@@ -66,12 +56,18 @@ pub fn plan_svg(task: &Task, plan: &PlanFile) -> Result<String, String> {
     );
     let polygon = task.object.polygon.vertices();
     let r = task.fingers.radius;
-    for (k, (name, first, last)) in segs.iter().enumerate() {
-        let Some(j) = task.pushers.iter().position(|p| p.name() == *name) else {
-            return Err(format!("the task has no pusher \"{name}\""));
-        };
+    for (
+        k,
+        &Segment {
+            pusher: j,
+            first,
+            last,
+        },
+    ) in segs.iter().enumerate()
+    {
         let pusher = &task.pushers[j];
-        let qs = poses(plan, *first, *last, 8);
+        let name = pusher.name();
+        let qs = poses(plan, first, last, 8);
         // Turn the gripper frame so the pusher's normal points up at the
         // segment's start: ψ = φ_j − θ_start.
         let n = pusher.normal();

@@ -18,105 +18,22 @@
 //!   constant speed `|u|`; intervals are bisected until the Lipschitz bound
 //!   proves the clearance non-negative or a sample shows it negative.
 
+mod fault;
+mod pad_path;
+
+pub use fault::MotionFault;
+
+use super::plan::Propagation;
+use super::task::{Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
 use crate::dynamics::{
     gravity_balancing_direction, stable_push_check, upright_gravity_direction, PhysicalParameters,
 };
-use crate::se2::{Pose, Twist};
-use crate::task::{Task, GEOMETRY_TOLERANCE};
+use crate::geometry::Polygon;
+use crate::se2::{Metric, Pose, Twist};
+use pad_path::{fraction_in_interval, PadPath};
 use std::f64::consts::PI;
-use std::fmt;
-
-/// Why a motion is invalid.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum MotionFault {
-    /// The twist leaves the pusher's robust motion cone at fraction `s` of
-    /// the motion, with the given (negative) margin.
-    OutsideCone {
-        /// Fraction of the motion, in `[0, 1]`.
-        s: f64,
-        /// Cone margin there (negative).
-        margin: f64,
-    },
-    /// The pusher slips at fraction `s`: the eq. (7) wrench leaves its
-    /// friction cone (margin negative).
-    Slips {
-        /// Fraction of the motion, in `[0, 1]`.
-        s: f64,
-        /// Eq. (7) margin there (negative).
-        margin: f64,
-    },
-    /// The pad leaves the object at fraction `s`, by `-clearance` mm.
-    PadOff {
-        /// Fraction of the motion, in `[0, 1]`.
-        s: f64,
-        /// Pad clearance there, mm (negative).
-        clearance: f64,
-    },
-}
-
-impl fmt::Display for MotionFault {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            MotionFault::OutsideCone { s, margin } => write!(
-                f,
-                "the twist leaves the pusher's robust motion cone at {:.1}% of the step (margin {margin:.3e})",
-                100.0 * s
-            ),
-            MotionFault::Slips { s, margin } => write!(
-                f,
-                "the pusher slips at {:.1}% of the step: the eq. (7) wrench leaves its friction cone (margin {margin:.3e})",
-                100.0 * s
-            ),
-            MotionFault::PadOff { s, clearance } => write!(
-                f,
-                "the finger pad leaves the object at {:.1}% of the step (by {:.4} mm)",
-                100.0 * s,
-                -clearance
-            ),
-        }
-    }
-}
-
-/// The pads' centre in O along `q(s) = from · exp(s v)`: a turn about the
-/// twist's instantaneous centre, or a straight line for a translation.
-#[derive(Debug, Clone, Copy)]
-struct PadPath {
-    start: [f64; 2],
-    /// `Some((c₀, ω))` for a turn, `None` for a translation.
-    turn: Option<([f64; 2], f64)>,
-    v: [f64; 2],
-}
-
-/// Below this |ω| (rad) a motion is treated as a translation.
-const TURN_EPS: f64 = 1e-9;
-
-impl PadPath {
-    fn new(from: Pose, v: Twist) -> Self {
-        let turn =
-            (v.omega.abs() >= TURN_EPS).then(|| ([v.vz / v.omega, -v.vx / v.omega], v.omega));
-        PadPath {
-            start: from.finger_center(),
-            turn,
-            v: [v.vx, v.vz],
-        }
-    }
-
-    /// `p(s) = c₀ + R(−sω)(p_a − c₀)`, or `p_a − s (v_x, v_z)`.
-    #[inline]
-    fn at(&self, s: f64) -> [f64; 2] {
-        match self.turn {
-            None => [self.start[0] - s * self.v[0], self.start[1] - s * self.v[1]],
-            Some((c0, w)) => {
-                let (sn, cs) = (s * w).sin_cos();
-                let d = [self.start[0] - c0[0], self.start[1] - c0[1]];
-                // R(−φ) = [[cos φ, −sin φ], [sin φ, cos φ]].
-                [c0[0] + cs * d[0] - sn * d[1], c0[1] + sn * d[0] + cs * d[1]]
-            }
-        }
-    }
-}
 
 /// Which way gravity points in the object frame during a push.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -127,16 +44,61 @@ pub enum GravityOrientation {
     Upright,
 }
 
+impl GravityOrientation {
+    /// The orientation a plan of `propagation` pushes in.
+    pub fn of(propagation: Propagation) -> Self {
+        match propagation {
+            Propagation::RobustCones => GravityOrientation::Balancing,
+            Propagation::SampledDynamics => GravityOrientation::Upright,
+        }
+    }
+
+    /// `gravity-balancing` or `upright`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            GravityOrientation::Balancing => "gravity-balancing",
+            GravityOrientation::Upright => "upright",
+        }
+    }
+}
+
+/// What makes a push valid: the one rule per propagation that the planner,
+/// `verify` and `sweep` all apply.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PushModel {
+    /// The twist stays in the pusher's robust motion cone (robust plans).
+    RobustCone,
+    /// Eq. (7) holds along the push for these parameters with the gripper
+    /// upright (the prior planners' sampled dynamics).
+    StablePush(PhysicalParameters),
+}
+
+impl PushModel {
+    /// The model of a plan of `propagation` that assumes `parameters`;
+    /// `None` for a sampled-dynamics plan without parameters (which cannot
+    /// be checked).
+    pub fn of(propagation: Propagation, parameters: Option<PhysicalParameters>) -> Option<Self> {
+        match propagation {
+            Propagation::RobustCones => Some(PushModel::RobustCone),
+            Propagation::SampledDynamics => parameters.map(PushModel::StablePush),
+        }
+    }
+}
+
 /// Spacing (mm, in the task's metric) of the points at which eq. (7) is
 /// checked along a motion; eq. (7) is not a cone in twist space, so it is
 /// checked at points (both ends included), the same ones in planning,
 /// `verify` and `sweep`.
 pub const DYNAMICS_RESOLUTION: f64 = 0.25;
 
-/// Checks states and motions of one task.
-#[derive(Debug, Clone, Copy)]
-pub struct MotionValidator<'a> {
-    task: &'a Task,
+/// Checks states and motions of one task. It owns what it needs of the
+/// task (`Send + Sync + 'static`).
+#[derive(Debug, Clone)]
+pub struct MotionValidator {
+    polygon: Polygon,
+    pad_radius: f64,
+    center_of_mass: [f64; 2],
+    metric: Metric,
     fingers: FingerLimitSurface,
     /// Margin (the pusher's normalised wrench margin) a twist must keep
     /// inside the cone all along a motion; 0 for plain membership.
@@ -148,11 +110,14 @@ const CONE_TOLERANCE: f64 = crate::cone::MEMBERSHIP_TOLERANCE;
 /// Bisection depth limit of the pad check.
 const MAX_DEPTH: u32 = 48;
 
-impl<'a> MotionValidator<'a> {
+impl MotionValidator {
     /// A validator for `task`.
-    pub fn new(task: &'a Task) -> Self {
+    pub fn new(task: &Task) -> Self {
         MotionValidator {
-            task,
+            polygon: task.object.polygon.clone(),
+            pad_radius: task.fingers.radius,
+            center_of_mass: task.object.center_of_mass,
+            metric: task.metric(),
             fingers: task.limit_surface(),
             cone_margin: 0.0,
         }
@@ -166,18 +131,11 @@ impl<'a> MotionValidator<'a> {
         self
     }
 
-    /// The task.
-    pub fn task(&self) -> &'a Task {
-        self.task
-    }
-
     /// Pad clearance (mm) at configuration `q`.
     #[inline]
     pub fn clearance(&self, q: Pose) -> f64 {
-        self.task
-            .object
-            .polygon
-            .disk_clearance(q.finger_center(), self.task.fingers.radius)
+        self.polygon
+            .disk_clearance(q.finger_center(), self.pad_radius)
     }
 
     /// Whether the grasp is maintained at `q`: the whole pad on the object.
@@ -188,24 +146,19 @@ impl<'a> MotionValidator<'a> {
 
     /// The robust motion cone of `pusher` at `q`.
     #[inline]
-    pub fn cone(&self, pusher: &'a Pusher, q: Pose) -> MotionCone<'a> {
+    pub fn cone<'a>(&self, pusher: &'a Pusher, q: Pose) -> MotionCone<'a> {
         MotionCone::new(pusher, self.fingers, q.finger_center())
     }
 
     /// The whole motion `q(s) = from · exp(s v)`: inside the cone of
     /// `pusher` and with the pad on the object for all `s ∈ [0, 1]`.
-    pub fn check_motion(
-        &self,
-        from: Pose,
-        v: Twist,
-        pusher: &'a Pusher,
-    ) -> Result<(), MotionFault> {
+    pub fn check_motion(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
         self.check_cone(from, v, pusher)?;
         self.check_pad(from, v)
     }
 
     /// Cone membership all along the motion (exact, see the module docs).
-    pub fn check_cone(&self, from: Pose, v: Twist, pusher: &'a Pusher) -> Result<(), MotionFault> {
+    pub fn check_cone(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
         let path = PadPath::new(from, v);
         let at = |s: f64| -> Result<(), MotionFault> {
             let margin = pusher.wrench_margin(self.fingers.h(path.at(s), v));
@@ -247,7 +200,7 @@ impl<'a> MotionValidator<'a> {
 
     /// The points `s ∈ [0, 1]` at which eq. (7) is checked along `v`.
     pub fn dynamics_points(&self, v: Twist) -> impl Iterator<Item = f64> {
-        let len = self.task.metric().twist_norm(v);
+        let len = self.metric.twist_norm(v);
         let n = ((len / DYNAMICS_RESOLUTION).ceil() as usize).clamp(1, 100_000);
         (0..=n).map(move |k| k as f64 / n as f64)
     }
@@ -286,7 +239,7 @@ impl<'a> MotionValidator<'a> {
             pusher,
             self.fingers,
             path.at(s),
-            self.task.object.center_of_mass,
+            self.center_of_mass,
             g,
             params,
             v,
@@ -315,11 +268,40 @@ impl<'a> MotionValidator<'a> {
         Ok(())
     }
 
+    /// The push `from · exp(s v)` under `model`, without the pad check: the
+    /// robust cone all along, or eq. (7) at [`MotionValidator::dynamics_points`].
+    pub fn check_push(
+        &self,
+        from: Pose,
+        v: Twist,
+        pusher: &Pusher,
+        model: PushModel,
+    ) -> Result<(), MotionFault> {
+        match model {
+            PushModel::RobustCone => self.check_cone(from, v, pusher),
+            PushModel::StablePush(params) => {
+                self.check_stable_push(from, v, pusher, params, GravityOrientation::Upright)
+            }
+        }
+    }
+
+    /// The push under `model` and the pad on the object, all along it.
+    pub fn check_push_and_pad(
+        &self,
+        from: Pose,
+        v: Twist,
+        pusher: &Pusher,
+        model: PushModel,
+    ) -> Result<(), MotionFault> {
+        self.check_push(from, v, pusher, model)?;
+        self.check_pad(from, v)
+    }
+
     /// Pad fit all along the motion (Lipschitz bisection).
     pub fn check_pad(&self, from: Pose, v: Twist) -> Result<(), MotionFault> {
         let path = PadPath::new(from, v);
-        let polygon = &self.task.object.polygon;
-        let r = self.task.fingers.radius;
+        let polygon = &self.polygon;
+        let r = self.pad_radius;
         let clearance = |s: f64| polygon.disk_clearance(path.at(s), r);
         let u = FingerLimitSurface::pad_velocity(path.start, v);
         let speed = (u[0] * u[0] + u[1] * u[1]).sqrt();
@@ -350,92 +332,5 @@ impl<'a> MotionValidator<'a> {
     }
 }
 
-/// If angle `phi` (mod 2π) lies strictly inside the interval swept by
-/// `φ = s ω`, `s ∈ (0, 1)`, returns that `s`.
-fn fraction_in_interval(phi: f64, omega: f64) -> Option<f64> {
-    let two_pi = 2.0 * PI;
-    // Map phi to the interval's direction.
-    let t = if omega > 0.0 {
-        phi.rem_euclid(two_pi)
-    } else {
-        -((-phi).rem_euclid(two_pi))
-    };
-    let s = t / omega;
-    (s > 0.0 && s < 1.0).then_some(s)
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::examples::EXAMPLES;
-    use proptest::prelude::*;
-
-    /// Dense sampling, for comparison with the exact checks.
-    fn sampled_cone_ok(val: &MotionValidator, from: Pose, v: Twist, p: &Pusher, n: usize) -> bool {
-        (0..=n).all(|i| {
-            let s = i as f64 / n as f64;
-            val.cone(p, from.step(v.scale(s))).margin(v) >= -1e-9
-        })
-    }
-
-    #[test]
-    fn straight_offset_push_is_valid_with_the_left_face() {
-        let task = EXAMPLES[0].task().unwrap();
-        let val = MotionValidator::new(&task);
-        let v = task.start.twist_to(task.goal);
-        assert!(val.check_motion(task.start, v, &task.pushers[0]).is_ok());
-        // The right face pushes the other way.
-        assert!(matches!(
-            val.check_motion(task.start, v, &task.pushers[1]),
-            Err(MotionFault::OutsideCone { .. })
-        ));
-    }
-
-    #[test]
-    fn pad_dragged_across_the_t_inner_corner_is_caught() {
-        let task = EXAMPLES[2].task().unwrap();
-        let val = MotionValidator::new(&task);
-        let v = task.start.twist_to(task.goal);
-        // Both ends fit, the middle does not.
-        assert!(val.state_valid(task.start) && val.state_valid(task.goal));
-        assert!(matches!(
-            val.check_pad(task.start, v),
-            Err(MotionFault::PadOff { s, .. }) if s > 0.0 && s < 1.0
-        ));
-    }
-
-    proptest! {
-        #![proptest_config(crate::testing::proptest_config())]
-
-        /// The exact cone check agrees with dense sampling: it never accepts
-        /// a motion that a sample shows leaving the cone, and whenever it
-        /// rejects, the fault it names is a real violation.
-        #[test]
-        fn exact_cone_check_agrees_with_sampling(
-            which in 0usize..3, x in -20.0..20.0f64, z in -3.0..3.0f64, th in -0.5..0.5f64,
-            lambda in prop::array::uniform4(0.0..1.0f64), size in 0.1..40.0f64)
-        {
-            // Twists inside the cone at the start, of varied length, so the
-            // interesting part is what happens along the motion.
-            let task = EXAMPLES[0].task().unwrap();
-            let val = MotionValidator::new(&task);
-            let p = &task.pushers[which];
-            let from = Pose::new(x, z, th);
-            let mut a = [0.0; 3];
-            for (g, l) in val.cone(p, from).unit_generators().iter().zip(lambda) {
-                for k in 0..3 { a[k] += l * g[k]; }
-            }
-            let v = Twist::from_array(a).scale(size);
-            prop_assume!(val.cone(p, from).contains(v));
-            match val.check_cone(from, v, p) {
-                Ok(()) => prop_assert!(sampled_cone_ok(&val, from, v, p, 2000)),
-                Err(MotionFault::OutsideCone { s, margin }) => {
-                    prop_assert!(margin < -1e-9);
-                    let m = val.cone(p, from.step(v.scale(s))).margin(v);
-                    prop_assert!((m - margin).abs() < 1e-12);
-                }
-                Err(e) => prop_assert!(false, "unexpected {e}"),
-            }
-        }
-    }
-}
+mod tests;

@@ -3,10 +3,10 @@
 //! (eq. 7), in the orientation the plan uses — gravity-balancing for robust
 //! plans, upright for sampled-dynamics plans?
 
-use super::PlanFile;
+use crate::cone::MEMBERSHIP_TOLERANCE;
 use crate::dynamics::PhysicalParameters;
-use crate::planner::{GravityOrientation, MotionValidator, Propagation};
-use crate::task::Task;
+use crate::error::Error;
+use crate::model::{GravityOrientation, MotionValidator, Plan, Task};
 use serde::Serialize;
 
 /// Default multipliers of the task's mass.
@@ -30,10 +30,14 @@ pub struct SweepGrid {
 impl SweepGrid {
     /// The default grid around the task's values; the error names the
     /// missing field.
-    pub fn around_task(task: &Task) -> Result<SweepGrid, String> {
+    pub fn around_task(task: &Task) -> Result<SweepGrid, Error> {
         let need = |v: Option<f64>, field: &str| {
             v.ok_or_else(|| {
-                format!("{}: {field}: is required by the sweep's default grid (or give the values as flags)", task.source)
+                Error::task(
+                    &task.source,
+                    field,
+                    "is required by the sweep's default grid (or give the values as flags)",
+                )
             })
         };
         let m = need(task.object.mass, "object.mass")?;
@@ -47,18 +51,26 @@ impl SweepGrid {
     }
 
     /// Checks that every value is positive and finite (friction may be 0).
-    pub fn validate(&self) -> Result<(), String> {
-        for (name, vals, allow_zero) in [
-            ("mass", &self.mass, false),
-            ("grasp force", &self.grasp_force, false),
-            ("finger friction", &self.finger_friction, true),
+    pub fn validate(&self) -> Result<(), Error> {
+        for (field, name, vals, allow_zero) in [
+            ("mass", "mass", &self.mass, false),
+            ("grasp_force", "grasp force", &self.grasp_force, false),
+            (
+                "finger_friction",
+                "finger friction",
+                &self.finger_friction,
+                true,
+            ),
         ] {
             if vals.is_empty() {
-                return Err(format!("the {name} list is empty"));
+                return Err(Error::argument(field, format!("the {name} list is empty")));
             }
             for v in vals {
                 if !v.is_finite() || *v < 0.0 || (!allow_zero && *v == 0.0) {
-                    return Err(format!("{name} {v} is not a valid value"));
+                    return Err(Error::argument(
+                        field,
+                        format!("{name} {v} is not a valid value"),
+                    ));
                 }
             }
         }
@@ -133,31 +145,24 @@ pub struct SweepReport {
     pub steps: Vec<SweepStep>,
 }
 
-/// Evaluates `plan` over `grid`. Errors name an unknown pusher or an invalid
-/// grid.
-pub fn sweep(task: &Task, plan: &PlanFile, grid: &SweepGrid) -> Result<SweepReport, String> {
+/// Evaluates `plan` over `grid`; an invalid grid is an error naming the
+/// parameter.
+pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, Error> {
     grid.validate()?;
     let validator = MotionValidator::new(task);
-    let (orientation, oname) = match plan.propagation() {
-        Propagation::RobustCones => (GravityOrientation::Balancing, "gravity-balancing"),
-        Propagation::SampledDynamics => (GravityOrientation::Upright, "upright"),
-    };
+    let orientation = GravityOrientation::of(plan.propagation);
     let mut steps = Vec::new();
     let mut pairs = 0;
     let mut slipping_pairs = 0;
     let mut worst: Option<WorstCase> = None;
     for (i, st) in plan.steps.iter().enumerate() {
-        let pusher = task
-            .pushers
-            .iter()
-            .find(|p| p.name() == st.pusher)
-            .ok_or_else(|| format!("step {}: the task has no pusher \"{}\"", i + 1, st.pusher))?;
-        let from = st.from_pose();
-        let v = st.twist();
+        let pusher = &task.pushers[st.pusher];
+        let from = st.from;
+        let v = st.twist;
         let points: Vec<f64> = validator.dynamics_points(v).collect();
         let mut row = SweepStep {
             step: i + 1,
-            pusher: st.pusher.clone(),
+            pusher: pusher.name().to_string(),
             slipping: 0,
             worst_margin: f64::INFINITY,
         };
@@ -167,7 +172,7 @@ pub fn sweep(task: &Task, plan: &PlanFile, grid: &SweepGrid) -> Result<SweepRepo
                 .map(|&s| validator.push_margin_at(from, v, s, pusher, prm, orientation))
                 .fold(f64::INFINITY, f64::min);
             pairs += 1;
-            if margin < -crate::cone::MEMBERSHIP_TOLERANCE {
+            if margin < -MEMBERSHIP_TOLERANCE {
                 row.slipping += 1;
                 slipping_pairs += 1;
             }
@@ -186,8 +191,8 @@ pub fn sweep(task: &Task, plan: &PlanFile, grid: &SweepGrid) -> Result<SweepRepo
     }
     Ok(SweepReport {
         task: task.name.clone(),
-        propagation: plan.propagation().as_str().to_string(),
-        orientation: oname.to_string(),
+        propagation: plan.propagation.as_str().to_string(),
+        orientation: orientation.as_str().to_string(),
         grid: grid.clone(),
         pairs,
         slipping_pairs,

@@ -1,0 +1,150 @@
+//! Tests of execution in the world.
+
+use super::*;
+use crate::examples::EXAMPLES;
+use crate::io::task_from_toml;
+use crate::planner::TrrtStar;
+
+fn motion(k: usize) -> (Task, Plan, Motion) {
+    let loaded = EXAMPLES[k].load().unwrap();
+    let task = loaded.task;
+    let out = TrrtStar::new(task.clone(), loaded.settings)
+        .unwrap()
+        .solve();
+    let plan = out.plan;
+    let f = task.feature();
+    let m = execute(&task, &plan, f, &ExecuteSettings::default()).unwrap();
+    (task, plan, m)
+}
+
+#[test]
+fn placement_turns_the_normal_up_and_puts_the_midpoint_on_the_ledge() {
+    let task = EXAMPLES[2].task().unwrap();
+    let f = Feature {
+        position: [10.0, 5.0],
+        width: 100.0,
+    };
+    for j in 0..task.pushers.len() {
+        let g = object_pose_on_feature(&task, j, &f);
+        let n = g.rotate_vector(task.pushers[j].normal());
+        assert!(n[0].abs() < 1e-12 && (n[1] - 1.0).abs() < 1e-12);
+        let m = g.transform_point(task.pushers[j].midpoint());
+        assert!((m[0] - 10.0).abs() < 1e-9 && (m[1] - 5.0).abs() < 1e-9);
+    }
+    // DESIGN §7: bottom 0°, left face −90°, right face +90°, top 180°.
+    let deg = |j: usize| object_pose_on_feature(&task, j, &f).theta.to_degrees();
+    assert!(deg(0).abs() < 1e-9);
+    assert!((deg(1) + 90.0).abs() < 1e-9);
+    assert!((deg(2) - 90.0).abs() < 1e-9);
+    assert!((deg(3).abs() - 180.0).abs() < 1e-9);
+}
+
+#[test]
+fn during_pushes_the_object_is_still_with_its_pusher_on_the_ledge() {
+    for k in 0..3 {
+        let (task, _, m) = motion(k);
+        for w in m.waypoints.iter().filter(|w| w.phase == Phase::Push) {
+            let p = &task.pushers[w.pusher];
+            for c in p.contacts() {
+                let wc = w.object.transform_point(c);
+                assert!((wc[1] - m.feature.position[1]).abs() < 1e-9);
+                assert!((wc[0] - m.feature.position[0]).abs() <= m.feature.width / 2.0 + 1e-9);
+            }
+            // The gripper's pose composed with q gives the object.
+            let g_inv = w.gripper.inverse().compose(w.object);
+            assert!(task.object.polygon.contains_disk(
+                g_inv.finger_center(),
+                task.fingers.radius,
+                1e-6
+            ));
+        }
+    }
+}
+
+#[test]
+fn transfers_keep_every_vertex_above_the_ledge() {
+    for k in 0..3 {
+        let (task, _, m) = motion(k);
+        for w in &m.waypoints {
+            for v in task.object.polygon.vertices() {
+                let z = w.object.transform_point(*v)[1];
+                assert!(
+                    z >= m.feature.position[1] - 1e-9,
+                    "{:?} at {}",
+                    w.phase,
+                    w.t
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn gripper_path_is_continuous_and_time_increases() {
+    for k in 0..3 {
+        let (_, _, m) = motion(k);
+        for pair in m.waypoints.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            assert!(b.t > a.t);
+            let d =
+                ((b.gripper.x - a.gripper.x).powi(2) + (b.gripper.z - a.gripper.z).powi(2)).sqrt();
+            let r = (b.gripper.theta - a.gripper.theta).abs().to_degrees();
+            // The waypoint spacing bound holds on every phase.
+            assert!(
+                d <= 2.0 + 1e-6 && r <= 2.0 + 1e-6,
+                "{d} mm, {r}° in {:?}",
+                b.phase
+            );
+            // Speeds respect the limits (5 mm/s, 10°/s).
+            let dt = b.t - a.t;
+            assert!(d / dt <= 5.0 * 1.5 + 1e-6 && r / dt <= 10.0 * 1.5 + 1e-6);
+        }
+    }
+}
+
+#[test]
+fn the_t_shape_transfer_lifts_high_enough_and_the_grasp_holds() {
+    let (_, plan, m) = motion(2);
+    assert_eq!(plan.pusher_switches(), 1);
+    assert_eq!(m.transfers.len(), 2);
+    let t = &m.transfers[1];
+    assert!(t.lift_height >= 10.0);
+    assert_eq!(t.holds, Some(true), "{t:?}");
+    let phases: Vec<Phase> = m.waypoints.iter().map(|w| w.phase).collect();
+    for p in [
+        Phase::Approach,
+        Phase::Descend,
+        Phase::Push,
+        Phase::Lift,
+        Phase::Turn,
+    ] {
+        assert!(phases.contains(&p), "{p:?}");
+    }
+}
+
+#[test]
+fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
+    let (task, plan, _) = motion(0);
+    let narrow = Feature {
+        position: [0.0, 0.0],
+        width: 10.0,
+    };
+    let e = execute(&task, &plan, narrow, &ExecuteSettings::default()).unwrap_err();
+    assert!(
+        e.problem().contains("long but the ledge is 10.000 mm wide"),
+        "{e}"
+    );
+    assert_eq!(e.field(), "steps[0].pusher");
+
+    // A point pusher needs a narrow feature, not a flat ledge.
+    let text = EXAMPLES[0].toml.to_string()
+        + "\n[[pusher]]\nname = \"tip\"\npoint = [0, -12.5]\nnormal = [0, 1]\nfriction = 0.5\n";
+    let task = task_from_toml(&text, "tip.toml").unwrap();
+    let mut plan = plan.clone();
+    plan.steps[0].pusher = task.pusher_index("tip").unwrap();
+    let e = execute(&task, &plan, task.feature(), &ExecuteSettings::default()).unwrap_err();
+    assert!(
+        e.problem().contains("point pusher") && e.problem().contains("narrow feature"),
+        "{e}"
+    );
+}

@@ -1,0 +1,151 @@
+//! The segments of a motion: the approach, each push, and each transfer
+//! between pushers — lift until the object, turning, clears the ledge;
+//! turn and shift at that height; descend to contact (docs/design.md §7,
+//! "Transfers"). Transfers are carried by the grasp alone, so each reports
+//! its grasp margin when the task gives the parameters.
+
+use super::placement::{gripper_at, lowest};
+use super::{ExecuteSettings, Feature, Phase, Segment, TransferGrip};
+use crate::dynamics::GRAVITY;
+use crate::model::{Plan, Task};
+use crate::se2::Pose;
+
+/// Points at which a turn is sampled for its lowest vertex and worst grasp.
+const TURN_SAMPLES: usize = 400;
+
+/// The grasp margin of carrying the object in grasp `q` with the gripper at
+/// world pose `g_wg`: the weight and its torque about the pads against the
+/// pads' limit surface. `None` without mass, grasp force and finger
+/// friction.
+pub fn grasp_margin(task: &Task, g_wg: Pose, q: Pose) -> Option<f64> {
+    let prm = task.physical_parameters()?;
+    let g_wo = g_wg.compose(q);
+    let c = g_wo.transform_point(task.object.center_of_mass);
+    let weight = prm.mass * GRAVITY;
+    let torque = (c[0] - g_wg.x).abs() * weight;
+    Some(
+        task.limit_surface()
+            .holding_margin(weight, torque, prm.finger_friction, prm.grasp_force),
+    )
+}
+
+fn up(g: Pose, h: f64) -> Pose {
+    Pose::new(g.x, g.z + h, g.theta)
+}
+
+/// Every segment of the motion, in order, and every transfer's grip.
+pub(crate) fn segments<'a>(
+    task: &'a Task,
+    plan: &'a Plan,
+    feature: &Feature,
+    placements: &'a [Pose],
+    settings: &ExecuteSettings,
+) -> (Vec<Segment<'a>>, Vec<TransferGrip>) {
+    let mut segments: Vec<Segment> = Vec::new();
+    let mut transfers = vec![approach(task, plan, placements, settings, &mut segments)];
+    let top = feature.position[1];
+    for i in 0..plan.steps.len() {
+        let j = plan.steps[i].pusher;
+        if i > 0 && plan.steps[i - 1].pusher != j {
+            transfers.push(between(
+                task,
+                plan,
+                placements,
+                i,
+                top,
+                settings,
+                &mut segments,
+            ));
+        }
+        let g_wo = placements[i];
+        segments.push(Segment {
+            phase: Phase::Push,
+            pusher: j,
+            step: i,
+            at: Box::new(move |s| (gripper_at(plan, placements, i, s), g_wo)),
+        });
+    }
+    (segments, transfers)
+}
+
+/// From hovering above the first contact down to the clearance height, then
+/// down to contact.
+fn approach<'a>(
+    task: &Task,
+    plan: &'a Plan,
+    placements: &'a [Pose],
+    settings: &ExecuteSettings,
+    segments: &mut Vec<Segment<'a>>,
+) -> TransferGrip {
+    let q0 = plan.steps[0].at(0.0);
+    let g0 = gripper_at(plan, placements, 0, 0.0);
+    let h = settings.clearance;
+    let start = up(g0, 2.0 * h);
+    let j = plan.steps[0].pusher;
+    segments.push(Segment::carried(Phase::Approach, j, 0, q0, move |s| {
+        Pose::new(start.x, start.z + (g0.z + h - start.z) * s, start.theta)
+    }));
+    segments.push(Segment::carried(Phase::Descend, j, 0, q0, move |s| {
+        up(g0, h * (1.0 - s))
+    }));
+    let margin = grasp_margin(task, start, q0);
+    TransferGrip {
+        transfer: "approach".to_string(),
+        lift_height: 2.0 * h,
+        grasp_margin: margin,
+        holds: margin.map(|m| m > 0.0),
+    }
+}
+
+/// The transfer from push `i − 1` to push `i`: lift, turn, descend.
+fn between<'a>(
+    task: &Task,
+    plan: &'a Plan,
+    placements: &'a [Pose],
+    i: usize,
+    top: f64,
+    settings: &ExecuteSettings,
+    segments: &mut Vec<Segment<'a>>,
+) -> TransferGrip {
+    let j = plan.steps[i].pusher;
+    let a = gripper_at(plan, placements, i - 1, 1.0);
+    let b = gripper_at(plan, placements, i, 0.0);
+    let q = plan.steps[i].at(0.0);
+    let turn = move |s: f64| {
+        Pose::new(
+            a.x + (b.x - a.x) * s,
+            a.z + (b.z - a.z) * s,
+            a.theta + (b.theta - a.theta) * s,
+        )
+    };
+    // Lift height: the lowest vertex during the turn, at height 0.
+    let mut low = f64::INFINITY;
+    let mut worst_grip: Option<f64> = None;
+    for k in 0..=TURN_SAMPLES {
+        let g = turn(k as f64 / TURN_SAMPLES as f64);
+        low = low.min(lowest(task, g.compose(q)) - top);
+        if let Some(m) = grasp_margin(task, g, q) {
+            worst_grip = Some(worst_grip.map_or(m, |w: f64| w.min(m)));
+        }
+    }
+    let h = (settings.clearance - low).max(settings.clearance);
+    segments.push(Segment::carried(Phase::Lift, j, i, q, move |s| {
+        up(a, h * s)
+    }));
+    segments.push(Segment::carried(Phase::Turn, j, i, q, move |s| {
+        up(turn(s), h)
+    }));
+    segments.push(Segment::carried(Phase::Descend, j, i, q, move |s| {
+        up(b, h * (1.0 - s))
+    }));
+    TransferGrip {
+        transfer: format!(
+            "{} → {}",
+            task.pushers[plan.steps[i - 1].pusher].name(),
+            task.pushers[j].name()
+        ),
+        lift_height: h,
+        grasp_margin: worst_grip,
+        holds: worst_grip.map(|m| m > 0.0),
+    }
+}

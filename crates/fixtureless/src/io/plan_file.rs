@@ -1,0 +1,328 @@
+//! The plan file (`plan.json`): the JSON other tools read. Pusher names
+//! and degrees are converted to indices and radians here, once
+//! ([`PlanFile::resolve`]); every algorithm then works on the in-memory
+//! [`Plan`].
+
+use crate::dynamics::PhysicalParameters;
+use crate::error::Error;
+use crate::model::{Plan, PlanStep, Propagation, Task};
+use crate::planner::PlannerOutcome;
+use crate::se2::{Pose, Twist};
+use crate::verify::{goal_fault, joined, parameters_fault, StepChecker, VerifyReport};
+use serde::{Deserialize, Serialize};
+
+/// Planning statistics of a plan file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanStats {
+    /// Wall-clock planning time, seconds (the only field that differs
+    /// between runs with the same task and seed).
+    pub plan_time_s: f64,
+    /// Planner iterations.
+    pub iterations: u64,
+    /// Nodes in the search tree.
+    pub nodes: usize,
+}
+
+/// One push in a plan file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepRecord {
+    /// Pusher name.
+    pub pusher: String,
+    /// `[x mm, z mm, θ deg]` before the push.
+    pub from: [f64; 3],
+    /// `[x mm, z mm, θ deg]` after it.
+    pub to: [f64; 3],
+    /// Body twist `log(from⁻¹ · to)`, `[v_x, v_z, ω rad]`.
+    pub twist: [f64; 3],
+}
+
+/// A plan as written by `fixtureless plan --json` / `-o`:
+///
+/// ```json
+/// {"task": "square-prism-offset", "solved": true, "seed": 1,
+///  "stats": {"plan_time_s": 0.0012, "iterations": 85, "nodes": 60},
+///  "cost": 2.9, "pusher_switches": 0,
+///  "steps": [{"pusher": "left", "from": [x, z, theta_deg], "to": [x, z, theta_deg],
+///             "twist": [vx, vz, omega_rad]}]}
+/// ```
+///
+/// An unsolved plan also carries `status` (why) and `closest` (the pose
+/// reached nearest the goal; `steps` then lead there). A plan of the
+/// sampled-dynamics propagation also records `"propagation":
+/// "sampled-dynamics"` and the `parameters` it assumed; robust plans assume
+/// none and carry neither field.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanFile {
+    /// Task name.
+    pub task: String,
+    /// Whether the plan reaches the goal.
+    pub solved: bool,
+    /// Planner seed.
+    pub seed: u64,
+    /// Planning statistics.
+    pub stats: PlanStats,
+    /// Plan cost ([`crate::model::plan_cost`]).
+    pub cost: f64,
+    /// Changes of pusher between consecutive steps.
+    pub pusher_switches: usize,
+    /// The pushes.
+    pub steps: Vec<StepRecord>,
+    /// Why the planner stopped, for unsolved plans.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub status: Option<String>,
+    /// The pose reached nearest the goal, for unsolved plans.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closest: Option<[f64; 3]>,
+    /// `"sampled-dynamics"` for plans of the prior planners' propagation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propagation: Option<Propagation>,
+    /// The parameters a sampled-dynamics plan assumed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<ParametersRecord>,
+}
+
+/// Mass (kg), grasp force (N) and finger friction a plan assumed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParametersRecord {
+    /// Object mass, kg.
+    pub mass: f64,
+    /// Grasp force, N.
+    pub grasp_force: f64,
+    /// Finger friction coefficient.
+    pub finger_friction: f64,
+}
+
+impl From<PhysicalParameters> for ParametersRecord {
+    fn from(p: PhysicalParameters) -> Self {
+        ParametersRecord {
+            mass: p.mass,
+            grasp_force: p.grasp_force,
+            finger_friction: p.finger_friction,
+        }
+    }
+}
+
+impl From<ParametersRecord> for PhysicalParameters {
+    fn from(p: ParametersRecord) -> Self {
+        PhysicalParameters {
+            mass: p.mass,
+            grasp_force: p.grasp_force,
+            finger_friction: p.finger_friction,
+        }
+    }
+}
+
+impl PlanFile {
+    /// The plan file of a planner outcome.
+    pub fn from_outcome(task: &Task, seed: u64, outcome: &PlannerOutcome) -> Self {
+        let solved = outcome.status.is_solved();
+        let plan = &outcome.plan;
+        PlanFile {
+            task: task.name.clone(),
+            solved,
+            seed,
+            stats: PlanStats {
+                plan_time_s: outcome.plan_time_s,
+                iterations: outcome.iterations,
+                nodes: outcome.nodes,
+            },
+            cost: round_cost(outcome.cost),
+            pusher_switches: plan.pusher_switches(),
+            steps: plan
+                .steps
+                .iter()
+                .map(|s| StepRecord::from_step(task, s))
+                .collect(),
+            status: (!solved).then(|| outcome.status.as_str().to_string()),
+            closest: (!solved).then(|| outcome.closest.to_mm_deg()),
+            propagation: (plan.propagation == Propagation::SampledDynamics)
+                .then_some(Propagation::SampledDynamics),
+            parameters: plan.parameters.map(ParametersRecord::from),
+        }
+    }
+
+    /// The propagation the plan was made with (robust cones when absent).
+    pub fn propagation(&self) -> Propagation {
+        self.propagation.unwrap_or_default()
+    }
+
+    /// Reads a plan file; errors name the file.
+    pub fn load(path: &std::path::Path) -> Result<PlanFile, Error> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::plan_file(&name, "", format!("cannot read the file: {e}")))?;
+        PlanFile::from_json(&text, &name)
+    }
+
+    /// Parses a plan from JSON text; `source` names it in messages.
+    pub fn from_json(text: &str, source: &str) -> Result<PlanFile, Error> {
+        serde_json::from_str(text)
+            .map_err(|e| Error::plan_file(source, "", format!("not a plan file: {e}")))
+    }
+
+    /// Pretty JSON with a final newline.
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("plans serialise");
+        s.push('\n');
+        s
+    }
+
+    /// The in-memory plan: pusher names to the task's indices, degrees to
+    /// radians. `source` names the file in the error of a step whose pusher
+    /// the task does not have, or whose numbers are not finite.
+    pub fn resolve(&self, task: &Task, source: &str) -> Result<Plan, Error> {
+        let mut steps = Vec::with_capacity(self.steps.len());
+        for (i, st) in self.steps.iter().enumerate() {
+            let n = i + 1;
+            if !st.is_finite() {
+                return Err(Error::plan_file(
+                    source,
+                    format!("steps[{i}]"),
+                    format!("step {n}: a number is not finite"),
+                ));
+            }
+            let Some(j) = task.pusher_index(&st.pusher) else {
+                return Err(Error::plan_file(
+                    source,
+                    format!("steps[{i}].pusher"),
+                    format!("step {n}: the task has no pusher \"{}\"", st.pusher),
+                ));
+            };
+            steps.push(st.to_step(j));
+        }
+        Ok(Plan {
+            solved: self.solved,
+            steps,
+            propagation: self.propagation(),
+            parameters: self.parameters.map(Into::into),
+        })
+    }
+
+    /// Checks the plan file against `task`: the file's own fields (task
+    /// name, solved, parameters, pusher names, recorded cost and switch
+    /// count), every step's mechanics ([`StepChecker`]), the joins and the
+    /// goal. Every fault is listed; none stops the others.
+    pub fn verify(&self, task: &Task) -> VerifyReport {
+        let mut faults = Vec::new();
+        if self.task != task.name {
+            faults.push(format!(
+                "the plan is for task \"{}\", not \"{}\"",
+                self.task, task.name
+            ));
+        }
+        if !self.solved {
+            faults.push(format!(
+                "the plan is not solved ({})",
+                self.status.as_deref().unwrap_or("no status given")
+            ));
+        }
+        let params: Option<PhysicalParameters> = self.parameters.map(Into::into);
+        faults.extend(parameters_fault(self.propagation(), params.is_some()));
+        let checker = StepChecker::new(task, self.propagation(), params);
+        let mut indices = Vec::with_capacity(self.steps.len());
+        for (i, st) in self.steps.iter().enumerate() {
+            let n = i + 1;
+            if !st.is_finite() {
+                faults.push(format!("step {n}: a number is not finite"));
+                continue;
+            }
+            let Some(j) = task.pusher_index(&st.pusher) else {
+                faults.push(format!(
+                    "step {n}: the task has no pusher \"{}\"",
+                    st.pusher
+                ));
+                continue;
+            };
+            indices.push(j);
+            checker.check(n, &st.to_step(j), &mut faults);
+            if i == 0 {
+                if !joined(st.from, task.start.to_mm_deg()) {
+                    faults.push(format!(
+                        "step 1 starts at {:?}, not at the task's start {:?}",
+                        st.from,
+                        task.start.to_mm_deg()
+                    ));
+                }
+            } else if !joined(self.steps[i - 1].to, st.from) {
+                faults.push(format!(
+                    "step {n} starts at {:?} but step {i} ends at {:?}: the chain is broken",
+                    st.from,
+                    self.steps[i - 1].to
+                ));
+            }
+        }
+        if self.solved {
+            let end = self.steps.last().map(|s| s.to_pose()).unwrap_or(task.start);
+            faults.extend(goal_fault(task, end));
+        }
+        if indices.len() == self.steps.len() {
+            let switches = crate::model::pusher_switches(indices.iter().copied());
+            if switches != self.pusher_switches {
+                faults.push(format!(
+                    "pusher_switches is {}, but the steps change pusher {switches} times",
+                    self.pusher_switches
+                ));
+            }
+            let cost = crate::model::plan_cost(indices.iter().copied());
+            if (cost - self.cost).abs() > 1e-6 {
+                faults.push(format!(
+                    "cost is {}, but the steps cost {cost:.3}",
+                    self.cost
+                ));
+            }
+        }
+        VerifyReport { faults }
+    }
+}
+
+/// Costs are sums of 0.1 and 1: round away the floating-point dust.
+fn round_cost(c: f64) -> f64 {
+    (c * 1e9).round() / 1e9
+}
+
+impl StepRecord {
+    /// The record of a planner step.
+    pub fn from_step(task: &Task, s: &PlanStep) -> Self {
+        StepRecord {
+            pusher: task.pushers[s.pusher].name().to_string(),
+            from: s.from.to_mm_deg(),
+            to: s.to.to_mm_deg(),
+            twist: s.twist.to_array(),
+        }
+    }
+
+    /// `from` as a pose.
+    pub fn from_pose(&self) -> Pose {
+        Pose::from_mm_deg(self.from)
+    }
+
+    /// `to` as a pose.
+    pub fn to_pose(&self) -> Pose {
+        Pose::from_mm_deg(self.to)
+    }
+
+    /// The twist.
+    pub fn twist(&self) -> Twist {
+        Twist::from_array(self.twist)
+    }
+
+    /// Whether every number is finite.
+    pub fn is_finite(&self) -> bool {
+        self.from
+            .iter()
+            .chain(&self.to)
+            .chain(&self.twist)
+            .all(|x| x.is_finite())
+    }
+
+    /// The in-memory step, with the pusher's index `j`.
+    pub fn to_step(&self, j: usize) -> PlanStep {
+        PlanStep {
+            pusher: j,
+            from: self.from_pose(),
+            to: self.to_pose(),
+            twist: self.twist(),
+        }
+    }
+}

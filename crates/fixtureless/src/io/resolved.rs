@@ -1,0 +1,184 @@
+//! The validated, resolved task as JSON (`fixtureless check TASK --json`):
+//! every value the project will use, defaults filled in — centre of mass,
+//! `L`, every pusher with its geometry, normal, friction and balance, the
+//! ledge, the planner settings. Other tools (the MuJoCo replay in `sim/`)
+//! read this instead of parsing the TOML themselves.
+
+use crate::contact::PusherGeometry;
+use crate::model::{describe_balance, Feature, PadFit, Task};
+use crate::planner::PlannerSettings;
+use serde::Serialize;
+
+/// The resolved task.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedTask {
+    /// Task name.
+    pub name: String,
+    /// Where it was read from.
+    pub source: String,
+    /// The object.
+    pub object: ResolvedObject,
+    /// The pads.
+    pub fingers: ResolvedFingers,
+    /// Every pusher, in file order.
+    pub pushers: Vec<ResolvedPusher>,
+    /// Start `[x mm, z mm, θ deg]`.
+    pub start: [f64; 3],
+    /// Goal `[x mm, z mm, θ deg]`.
+    pub goal: [f64; 3],
+    /// Goal position tolerance, mm.
+    pub position_tolerance: f64,
+    /// Goal angle tolerance, degrees.
+    pub angle_tolerance: f64,
+    /// The pad at the start.
+    pub start_fit: ResolvedFit,
+    /// The pad at the goal.
+    pub goal_fit: ResolvedFit,
+    /// The ledge (defaults filled in).
+    pub feature: Feature,
+    /// The planner settings (defaults filled in).
+    pub planner: PlannerSettings,
+    /// Warnings (pushers left out of robust planning).
+    pub warnings: Vec<String>,
+}
+
+/// The object.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedObject {
+    /// Vertices `[x, z]`, mm, counter-clockwise.
+    pub polygon: Vec<[f64; 2]>,
+    /// Area, mm².
+    pub area: f64,
+    /// Centre of mass in O, mm.
+    pub center_of_mass: [f64; 2],
+    /// Whether the file gave it (else the area centroid).
+    pub center_of_mass_given: bool,
+    /// `L` of the metric, mm.
+    pub characteristic_length: f64,
+    /// Whether the file gave it (else the radius of gyration).
+    pub characteristic_length_given: bool,
+    /// Mass, kg.
+    pub mass: Option<f64>,
+    /// Thickness between the jaws, mm.
+    pub thickness: Option<f64>,
+}
+
+/// The pads.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedFingers {
+    /// Pad radius, mm.
+    pub radius: f64,
+    /// Pressure constant `c`.
+    pub pressure_constant: f64,
+    /// Finger friction `μ_c`.
+    pub friction: Option<f64>,
+    /// Grasp force, N.
+    pub grasp_force: Option<f64>,
+}
+
+/// One pusher.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedPusher {
+    /// Its name.
+    pub name: String,
+    /// `line` or `point`.
+    pub kind: &'static str,
+    /// Its contact points in O (`a`, `b` for a line; the point).
+    pub contacts: Vec<[f64; 2]>,
+    /// Inward unit normal.
+    pub normal: [f64; 2],
+    /// Unit tangent.
+    pub tangent: [f64; 2],
+    /// Pusher friction `μ_p`.
+    pub friction: f64,
+    /// Gravity-balanced (usable robustly).
+    pub balanced: bool,
+    /// The balance offset, mm (see `GravityBalance::offset`).
+    pub balance_offset: f64,
+    /// The balance, as a sentence.
+    pub balance: String,
+}
+
+/// The pad at a configuration.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedFit {
+    /// Finger centre in O, mm.
+    pub finger_center: [f64; 2],
+    /// Pad rim to boundary, mm.
+    pub clearance: f64,
+}
+
+impl From<PadFit> for ResolvedFit {
+    fn from(f: PadFit) -> Self {
+        ResolvedFit {
+            finger_center: f.finger_center,
+            clearance: f.clearance,
+        }
+    }
+}
+
+impl ResolvedTask {
+    /// The resolved form of `task` with the settings of its file.
+    pub fn new(task: &Task, settings: &PlannerSettings) -> Self {
+        let o = &task.object;
+        let f = &task.fingers;
+        ResolvedTask {
+            name: task.name.clone(),
+            source: task.source.clone(),
+            object: ResolvedObject {
+                polygon: o.polygon.vertices().to_vec(),
+                area: o.polygon.area(),
+                center_of_mass: o.center_of_mass,
+                center_of_mass_given: o.center_of_mass_given,
+                characteristic_length: o.characteristic_length,
+                characteristic_length_given: o.characteristic_length_given,
+                mass: o.mass,
+                thickness: o.thickness,
+            },
+            fingers: ResolvedFingers {
+                radius: f.radius,
+                pressure_constant: f.pressure_constant,
+                friction: f.friction,
+                grasp_force: f.grasp_force,
+            },
+            pushers: task
+                .pushers
+                .iter()
+                .enumerate()
+                .map(|(j, p)| {
+                    let b = task.balance(j);
+                    ResolvedPusher {
+                        name: p.name().to_string(),
+                        kind: match p.geometry() {
+                            PusherGeometry::Line { .. } => "line",
+                            PusherGeometry::Point { .. } => "point",
+                        },
+                        contacts: p.contacts(),
+                        normal: p.normal(),
+                        tangent: p.tangent(),
+                        friction: p.friction(),
+                        balanced: b.balanced,
+                        balance_offset: b.offset,
+                        balance: describe_balance(p, b),
+                    }
+                })
+                .collect(),
+            start: task.start.to_mm_deg(),
+            goal: task.goal.to_mm_deg(),
+            position_tolerance: task.position_tolerance,
+            angle_tolerance: task.angle_tolerance.to_degrees(),
+            start_fit: task.pad_fit(task.start).into(),
+            goal_fit: task.pad_fit(task.goal).into(),
+            feature: task.feature(),
+            planner: settings.clone(),
+            warnings: task.warnings(),
+        }
+    }
+
+    /// Pretty JSON with a final newline.
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("tasks serialise");
+        s.push('\n');
+        s
+    }
+}

@@ -1,0 +1,57 @@
+//! Task files (TOML): the format users write ([`schema`]), read and
+//! validated into a [`Task`] and the [`PlannerSettings`] of its `[planner]`
+//! table, which are read next to the task, not inside it. Every message
+//! names the file, the field and the problem. Degrees become radians here,
+//! once.
+
+mod pusher;
+pub mod schema;
+mod validate;
+
+use crate::error::Error;
+use crate::model::Task;
+use crate::planner::PlannerSettings;
+use schema::TaskFile;
+use std::path::Path;
+
+/// A task file, validated: the task and the planner settings it gives
+/// (defaults where the file is silent).
+#[derive(Debug, Clone)]
+pub struct LoadedTask {
+    /// The task.
+    pub task: Task,
+    /// The `[planner]` table.
+    pub settings: PlannerSettings,
+}
+
+impl LoadedTask {
+    /// Reads and validates a task file.
+    pub fn load(path: &Path) -> Result<LoadedTask, Error> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::task(&name, "", format!("cannot read the file: {e}")))?;
+        LoadedTask::from_toml_str(&text, &name)
+    }
+
+    /// Parses and validates a task from TOML text; `source` names it in
+    /// messages.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<LoadedTask, Error> {
+        let raw: TaskFile = toml::from_str(text)
+            .map_err(|e| Error::task(source, "", e.to_string().trim_end().replace('\n', "\n  ")))?;
+        validate::validate(raw, source)
+    }
+}
+
+/// Reads and validates the task of a file (its `[planner]` table is
+/// validated too, and dropped).
+pub fn load_task(path: &Path) -> Result<Task, Error> {
+    LoadedTask::load(path).map(|l| l.task)
+}
+
+/// Parses and validates a task from TOML text.
+pub fn task_from_toml(text: &str, source: &str) -> Result<Task, Error> {
+    LoadedTask::from_toml_str(text, source).map(|l| l.task)
+}
+
+#[cfg(test)]
+mod tests;

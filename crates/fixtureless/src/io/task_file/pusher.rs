@@ -1,0 +1,150 @@
+//! Validation of one `[[pusher]]`: on the boundary, along it in the
+//! polygon's order, with an inward normal.
+
+use super::schema::PusherSection;
+use super::validate::{finite, non_negative};
+use crate::contact::Pusher;
+use crate::error::Error;
+use crate::geometry::{segment_distance, Polygon};
+use crate::model::ObjectModel;
+
+/// Whether edges of `polygon` on the line of `a → b`, running the same way
+/// (or the opposite way), cover the whole segment within `tol` mm.
+fn segment_coverage(polygon: &Polygon, a: [f64; 2], b: [f64; 2], tol: f64, same_way: bool) -> bool {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let u = [d[0] / len, d[1] / len];
+    let along = |p: [f64; 2]| (p[0] - a[0]) * u[0] + (p[1] - a[1]) * u[1];
+    let off = |p: [f64; 2]| ((p[0] - a[0]) * u[1] - (p[1] - a[1]) * u[0]).abs();
+    let mut spans: Vec<(f64, f64)> = polygon
+        .edges()
+        .filter(|(e0, e1)| off(*e0) <= tol && off(*e1) <= tol)
+        .filter_map(|(e0, e1)| {
+            let (t0, t1) = (along(e0), along(e1));
+            (if same_way { t1 > t0 } else { t1 < t0 }).then(|| (t0.min(t1), t0.max(t1)))
+        })
+        .collect();
+    spans.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut reached = 0.0;
+    for (lo, hi) in spans {
+        if lo > reached + tol {
+            break;
+        }
+        reached = f64::max(reached, hi);
+    }
+    reached >= len - tol
+}
+
+pub(super) fn validate_pusher(
+    file: &str,
+    i: usize,
+    sec: &PusherSection,
+    object: &ObjectModel,
+) -> Result<Pusher, Error> {
+    let label = if sec.name.trim().is_empty() {
+        return Err(Error::task(file, format!("pusher[{i}].name"), "is empty"));
+    } else {
+        format!("pusher[{i}] \"{}\"", sec.name)
+    };
+    let field = |f: &str| format!("{label}.{f}");
+    let mu = non_negative(file, &field("friction"), sec.friction)?;
+    let polygon = &object.polygon;
+    let tol = 1e-6 * polygon.diameter();
+    let scale = object.characteristic_length;
+    match (sec.a, sec.b, sec.point, sec.normal) {
+        (Some(a), Some(b), None, None) => {
+            finite(file, &field("a"), &a)?;
+            finite(file, &field("b"), &b)?;
+            if a == b {
+                return Err(Error::task(
+                    file,
+                    field("b"),
+                    "equals a (a line pusher needs two distinct endpoints)",
+                ));
+            }
+            for (name, s) in [("a", a), ("b", b)] {
+                let (d, k) = polygon.distance_to_boundary(s);
+                if d > tol {
+                    return Err(Error::task(
+                        file,
+                        field(name),
+                        format!(
+                            "({}, {}) is not on the object's boundary (nearest: edge {k}, {d:.4} mm away)",
+                            s[0], s[1]
+                        ),
+                    ));
+                }
+            }
+            // The segment must lie along the boundary, in the polygon's
+            // order: covered by edges on its line (one edge, or several
+            // collinear ones) running the same way.
+            let coverage = |same_way: bool| segment_coverage(polygon, a, b, tol, same_way);
+            if !coverage(true) {
+                let problem = if coverage(false) {
+                    "the normal points out of the object: a → b runs against the polygon's counter-clockwise order; swap a and b"
+                        .to_string()
+                } else {
+                    "the segment a → b leaves the boundary; a line pusher must lie along an edge of the polygon (or along collinear neighbouring edges)".to_string()
+                };
+                return Err(Error::task(file, label.clone(), problem));
+            }
+            Pusher::line(sec.name.clone(), a, b, mu, scale)
+                .map_err(|e| Error::task(file, label.clone(), e.to_string()))
+        }
+        (None, None, Some(s), Some(n)) => {
+            finite(file, &field("point"), &s)?;
+            finite(file, &field("normal"), &n)?;
+            let (d, k) = polygon.distance_to_boundary(s);
+            if d > tol {
+                return Err(Error::task(
+                    file,
+                    field("point"),
+                    format!(
+                        "({}, {}) is not on the object's boundary (nearest: edge {k}, {d:.4} mm away)",
+                        s[0], s[1]
+                    ),
+                ));
+            }
+            let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
+            if len == 0.0 {
+                return Err(Error::task(file, field("normal"), "is the zero vector"));
+            }
+            let nu = [n[0] / len, n[1] / len];
+            // Into the object: every edge through the point has it on its
+            // inner side, and a small step along it enters the polygon.
+            let mut into = true;
+            for (e0, e1) in polygon.edges() {
+                if segment_distance(s, e0, e1) <= tol {
+                    let t = [e1[0] - e0[0], e1[1] - e0[1]];
+                    let inward = [-t[1], t[0]];
+                    let interior =
+                        segment_distance(s, e0, e0) > tol && segment_distance(s, e1, e1) > tol;
+                    if interior && inward[0] * nu[0] + inward[1] * nu[1] <= 0.0 {
+                        into = false;
+                    }
+                }
+            }
+            let eps = 1e-4 * polygon.diameter();
+            if !polygon.contains([s[0] + eps * nu[0], s[1] + eps * nu[1]]) {
+                into = false;
+            }
+            if !into {
+                return Err(Error::task(
+                    file,
+                    field("normal"),
+                    format!(
+                        "({}, {}) points out of the object; give the inward normal",
+                        n[0], n[1]
+                    ),
+                ));
+            }
+            Pusher::point(sec.name.clone(), s, n, mu, scale)
+                .map_err(|e| Error::task(file, label.clone(), e.to_string()))
+        }
+        _ => Err(Error::task(
+            file,
+            label.clone(),
+            "give either a and b (a line pusher) or point and normal (a point pusher)",
+        )),
+    }
+}

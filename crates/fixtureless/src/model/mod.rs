@@ -1,0 +1,22 @@
+//! The model (layer 2 of docs/design.md): what a regrasp problem and its
+//! answer are, on top of the mechanics — the validated [`Task`], the goal
+//! test, the in-memory [`Plan`] with its cost and switch rules, and state
+//! and motion validity (OMPL's `StateValidityChecker` and `MotionValidator`).
+
+pub mod goal;
+pub mod plan;
+pub mod task;
+pub mod validity;
+
+pub use goal::GoalRegion;
+pub use plan::{
+    edge_cost, plan_cost, pusher_switches, Plan, PlanStep, Propagation, Segment, SAME_PUSHER_COST,
+    SWITCH_COST,
+};
+pub use task::{
+    describe_balance, Feature, Fingers, ObjectModel, PadFit, Task, DEFAULT_ANGLE_TOLERANCE_DEG,
+    DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT, GEOMETRY_TOLERANCE,
+};
+pub use validity::{
+    GravityOrientation, MotionFault, MotionValidator, PushModel, DYNAMICS_RESOLUTION,
+};

@@ -1,0 +1,205 @@
+//! The in-memory plan: pushes with pusher indices and poses in radians, and
+//! the rules every part of the project prices and counts them by.
+//!
+//! The plan file (`plan.json`, [`crate::io::PlanFile`]) names pushers and
+//! writes angles in degrees; [`crate::io::PlanFile::resolve`] converts it to
+//! a [`Plan`] once, and every algorithm (verify, sweep, execute, render)
+//! works on the [`Plan`].
+
+use crate::dynamics::PhysicalParameters;
+use crate::se2::{Pose, Twist};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Cost of an edge that keeps the parent's pusher (docs/design.md, "The
+/// planner"; the paper's §V).
+pub const SAME_PUSHER_COST: f64 = 0.1;
+/// Cost of an edge that changes pusher (or is the first).
+pub const SWITCH_COST: f64 = 1.0;
+
+/// The cost of a push with `pusher` after a push with `parent_pusher`
+/// (`None` before the first push).
+#[inline]
+pub fn edge_cost(parent_pusher: Option<usize>, pusher: usize) -> f64 {
+    if parent_pusher == Some(pusher) {
+        SAME_PUSHER_COST
+    } else {
+        SWITCH_COST
+    }
+}
+
+/// Cost of a sequence of pushes: [`SWITCH_COST`] for the first and for every
+/// change of pusher, [`SAME_PUSHER_COST`] for every push that keeps it.
+pub fn plan_cost(pushers: impl IntoIterator<Item = usize>) -> f64 {
+    let mut cost = 0.0;
+    let mut prev = None;
+    for j in pushers {
+        cost += edge_cost(prev, j);
+        prev = Some(j);
+    }
+    cost
+}
+
+/// Number of changes between consecutive pushes (each costs the robot a
+/// lift, a turn and a descent).
+pub fn pusher_switches(pushers: impl IntoIterator<Item = usize>) -> usize {
+    let mut n = 0;
+    let mut prev = None;
+    for j in pushers {
+        if prev.is_some_and(|p| p != j) {
+            n += 1;
+        }
+        prev = Some(j);
+    }
+    n
+}
+
+/// How each push of a plan is justified, and so how it is checked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Propagation {
+    /// Robust motion cones (this paper): every push lies in a
+    /// gravity-balanced pusher's cone and holds for any mass, grasp force
+    /// and finger friction.
+    #[default]
+    RobustCones,
+    /// The prior planners' propagation (stable prehensile pushing,
+    /// Chavan-Dafle & Rodriguez, ICRA 2018): the gripper stays upright and
+    /// each push passes eq. (7) for the mass, grasp force and finger
+    /// friction the plan assumes.
+    SampledDynamics,
+}
+
+impl Propagation {
+    /// The name used in files and flags.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Propagation::RobustCones => "robust-cones",
+            Propagation::SampledDynamics => "sampled-dynamics",
+        }
+    }
+}
+
+impl fmt::Display for Propagation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One push of a plan: a constant body twist with one pusher.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanStep {
+    /// Index of the pusher in the task.
+    pub pusher: usize,
+    /// Configuration before the push.
+    pub from: Pose,
+    /// Configuration after it, `from · exp(twist)`.
+    pub to: Pose,
+    /// The body twist `log(from⁻¹ · to)`.
+    pub twist: Twist,
+}
+
+impl PlanStep {
+    /// The configuration at fraction `s ∈ [0, 1]` of the push:
+    /// `from · exp(s · twist)`.
+    #[inline]
+    pub fn at(&self, s: f64) -> Pose {
+        self.from.step(self.twist.scale(s))
+    }
+}
+
+/// A run of consecutive pushes with one pusher.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Segment {
+    /// The pusher's index.
+    pub pusher: usize,
+    /// The first step, from 0.
+    pub first: usize,
+    /// The last step (inclusive).
+    pub last: usize,
+}
+
+/// A regrasp plan in memory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Whether it reaches the goal (else it leads to the pose reached
+    /// nearest it).
+    pub solved: bool,
+    /// The pushes.
+    pub steps: Vec<PlanStep>,
+    /// How the pushes are justified.
+    pub propagation: Propagation,
+    /// The mass, grasp force and finger friction a sampled-dynamics plan
+    /// assumes; robust plans assume none.
+    pub parameters: Option<PhysicalParameters>,
+}
+
+impl Plan {
+    /// The pushers of the steps, in order.
+    pub fn pushers(&self) -> impl Iterator<Item = usize> + '_ {
+        self.steps.iter().map(|s| s.pusher)
+    }
+
+    /// Its cost ([`plan_cost`]).
+    pub fn cost(&self) -> f64 {
+        plan_cost(self.pushers())
+    }
+
+    /// Its pusher switches ([`pusher_switches`]).
+    pub fn pusher_switches(&self) -> usize {
+        pusher_switches(self.pushers())
+    }
+
+    /// Pushes grouped by pusher, in order.
+    pub fn segments(&self) -> Vec<Segment> {
+        let mut out: Vec<Segment> = Vec::new();
+        for (i, s) in self.steps.iter().enumerate() {
+            match out.last_mut() {
+                Some(last) if last.pusher == s.pusher => last.last = i,
+                _ => out.push(Segment {
+                    pusher: s.pusher,
+                    first: i,
+                    last: i,
+                }),
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cost_counts_the_first_push_and_every_change_as_a_switch() {
+        assert_eq!(plan_cost([]), 0.0);
+        assert_eq!(plan_cost([2]), 1.0);
+        assert!((plan_cost([0, 0, 1, 1, 1]) - 2.3).abs() < 1e-12);
+        assert_eq!(pusher_switches([0, 0, 1, 1, 0]), 2);
+        assert_eq!(pusher_switches([]), 0);
+    }
+
+    #[test]
+    fn segments_group_consecutive_pushes() {
+        let step = |pusher| PlanStep {
+            pusher,
+            from: Pose::IDENTITY,
+            to: Pose::IDENTITY,
+            twist: Twist::ZERO,
+        };
+        let plan = Plan {
+            solved: true,
+            steps: vec![step(1), step(1), step(0), step(1)],
+            propagation: Propagation::RobustCones,
+            parameters: None,
+        };
+        let s: Vec<(usize, usize, usize)> = plan
+            .segments()
+            .iter()
+            .map(|s| (s.pusher, s.first, s.last))
+            .collect();
+        assert_eq!(s, vec![(1, 0, 1), (0, 2, 2), (1, 3, 3)]);
+        assert_eq!(plan.pusher_switches(), 2);
+    }
+}

@@ -1,0 +1,234 @@
+//! The validated task: the object, the pads, the pushers, start and goal,
+//! and the ledge it is executed against. Every value here has been checked
+//! (by [`crate::io::task_file`] for files); the mechanics and the planner
+//! trust it.
+
+use super::goal::GoalRegion;
+use crate::contact::{FingerLimitSurface, GravityBalance, Pusher, PusherGeometry};
+use crate::dynamics::PhysicalParameters;
+use crate::geometry::Polygon;
+use crate::se2::{Metric, Pose};
+use serde::Serialize;
+
+/// Default pressure constant `c` of a uniformly pressed circular pad.
+pub const DEFAULT_PRESSURE_CONSTANT: f64 = 0.6;
+/// Default goal position tolerance, mm.
+pub const DEFAULT_POSITION_TOLERANCE: f64 = 0.5;
+/// Default goal angle tolerance, degrees.
+pub const DEFAULT_ANGLE_TOLERANCE_DEG: f64 = 0.5;
+/// Absolute tolerance (mm) for pad fit.
+pub const GEOMETRY_TOLERANCE: f64 = 1e-9;
+
+/// The held object.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectModel {
+    /// Its cross-section in the grasp plane, in O.
+    pub polygon: Polygon,
+    /// Centre of mass `c` in O, mm.
+    pub center_of_mass: [f64; 2],
+    /// Whether the task gave the centre of mass (else the area centroid).
+    pub center_of_mass_given: bool,
+    /// Mass, kg.
+    pub mass: Option<f64>,
+    /// `L` of the metric, mm.
+    pub characteristic_length: f64,
+    /// Whether the task gave `L` (else the radius of gyration about `c`).
+    pub characteristic_length_given: bool,
+    /// Thickness between the jaws, mm.
+    pub thickness: Option<f64>,
+}
+
+/// The finger pads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fingers {
+    /// Pad radius `r`, mm.
+    pub radius: f64,
+    /// Pressure constant `c`.
+    pub pressure_constant: f64,
+    /// Finger friction `μ_c`.
+    pub friction: Option<f64>,
+    /// Grasp force `N`, newtons.
+    pub grasp_force: Option<f64>,
+}
+
+impl Fingers {
+    /// The pads' limit surface.
+    pub fn limit_surface(&self) -> FingerLimitSurface {
+        FingerLimitSurface::new(self.radius, self.pressure_constant)
+    }
+}
+
+/// The ledge a plan is executed against (docs/design.md, "Execution"): a
+/// horizontal surface whose top centre is at `position` in the world.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Feature {
+    /// World position of its top centre, mm.
+    pub position: [f64; 2],
+    /// Its width, mm.
+    pub width: f64,
+}
+
+/// A validated task.
+#[derive(Debug, Clone)]
+pub struct Task {
+    /// Task name.
+    pub name: String,
+    /// Where it was read from (for messages).
+    pub source: String,
+    /// The object.
+    pub object: ObjectModel,
+    /// The pads.
+    pub fingers: Fingers,
+    /// All pushers, in file order (balanced or not).
+    pub pushers: Vec<Pusher>,
+    /// Start configuration `q = pose_g_o`.
+    pub start: Pose,
+    /// Goal configuration.
+    pub goal: Pose,
+    /// Goal position tolerance, mm.
+    pub position_tolerance: f64,
+    /// Goal angle tolerance, radians.
+    pub angle_tolerance: f64,
+    /// The `[feature]` as written: position of the ledge's top centre.
+    pub feature_position: Option<[f64; 2]>,
+    /// Ledge width, mm, as written.
+    pub feature_width: Option<f64>,
+}
+
+/// Pad fit at one configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PadFit {
+    /// Finger centre in O.
+    pub finger_center: [f64; 2],
+    /// Distance from the pad's rim to the object's boundary, mm (negative
+    /// when the pad leaves the object).
+    pub clearance: f64,
+}
+
+impl PadFit {
+    /// Whether the whole pad disk is on the object.
+    pub fn fits(&self) -> bool {
+        self.clearance >= -GEOMETRY_TOLERANCE
+    }
+}
+
+impl Task {
+    /// The goal region: the goal pose within the task's tolerances.
+    pub fn goal_region(&self) -> GoalRegion {
+        GoalRegion::new(self.goal, self.position_tolerance, self.angle_tolerance)
+    }
+
+    /// The same task with another goal (mm, rad). The pad need not fit
+    /// there: the planner then reports an invalid goal.
+    pub fn with_goal(&self, goal: Pose) -> Task {
+        Task {
+            goal,
+            ..self.clone()
+        }
+    }
+
+    /// The index of the pusher called `name`.
+    pub fn pusher_index(&self, name: &str) -> Option<usize> {
+        self.pushers.iter().position(|p| p.name() == name)
+    }
+
+    /// The ledge: the `[feature]` values, else position `[0, 0]` and a width
+    /// equal to the longest line pusher.
+    pub fn feature(&self) -> Feature {
+        let longest = self
+            .pushers
+            .iter()
+            .filter(|p| !p.is_point())
+            .map(|p| {
+                let c = p.contacts();
+                ((c[1][0] - c[0][0]).powi(2) + (c[1][1] - c[0][1]).powi(2)).sqrt()
+            })
+            .fold(0.0, f64::max);
+        Feature {
+            position: self.feature_position.unwrap_or([0.0, 0.0]),
+            width: self.feature_width.unwrap_or(longest.max(1.0)),
+        }
+    }
+
+    /// The planner's metric, with this task's `L`.
+    pub fn metric(&self) -> Metric {
+        Metric::new(self.object.characteristic_length)
+    }
+
+    /// The pads' limit surface.
+    pub fn limit_surface(&self) -> FingerLimitSurface {
+        self.fingers.limit_surface()
+    }
+
+    /// Pad fit at configuration `q`.
+    pub fn pad_fit(&self, q: Pose) -> PadFit {
+        let p = q.finger_center();
+        PadFit {
+            finger_center: p,
+            clearance: self.object.polygon.disk_clearance(p, self.fingers.radius),
+        }
+    }
+
+    /// Tolerance (mm) for gravity balance: relative 1e-9 of the object size.
+    pub fn balance_tolerance(&self) -> f64 {
+        1e-9 * self.object.polygon.diameter()
+    }
+
+    /// Gravity balance of pusher `j`.
+    pub fn balance(&self, j: usize) -> GravityBalance {
+        self.pushers[j].gravity_balance(self.object.center_of_mass, self.balance_tolerance())
+    }
+
+    /// Indices of the gravity-balanced pushers: those robust planning uses.
+    pub fn usable_pushers(&self) -> Vec<usize> {
+        (0..self.pushers.len())
+            .filter(|&j| self.balance(j).balanced)
+            .collect()
+    }
+
+    /// Warnings about the task: pushers left out of robust planning.
+    pub fn warnings(&self) -> Vec<String> {
+        (0..self.pushers.len())
+            .filter_map(|j| {
+                let b = self.balance(j);
+                (!b.balanced).then(|| {
+                    format!(
+                        "pusher \"{}\" is not gravity-balanced ({}); it is left out of robust planning",
+                        self.pushers[j].name(),
+                        describe_balance(&self.pushers[j], b)
+                    )
+                })
+            })
+            .collect()
+    }
+
+    /// Mass, grasp force and finger friction, when the task gives all three.
+    pub fn physical_parameters(&self) -> Option<PhysicalParameters> {
+        Some(PhysicalParameters {
+            mass: self.object.mass?,
+            grasp_force: self.fingers.grasp_force?,
+            finger_friction: self.fingers.friction?,
+        })
+    }
+}
+
+/// A sentence on a pusher's gravity balance.
+pub fn describe_balance(p: &Pusher, b: GravityBalance) -> String {
+    match (p.geometry(), b.balanced) {
+        (PusherGeometry::Line { .. }, true) => format!(
+            "the line through the centre of mass along the normal crosses the segment {:.3} mm from its nearer end",
+            b.offset
+        ),
+        (PusherGeometry::Line { .. }, false) => format!(
+            "the line through the centre of mass along the normal misses the segment by {:.3} mm",
+            -b.offset
+        ),
+        (PusherGeometry::Point { .. }, true) => {
+            "the centre of mass lies on the line through the point along the normal".to_string()
+        }
+        (PusherGeometry::Point { .. }, false) => format!(
+            "the centre of mass is {:.3} mm off the line through the point along the normal",
+            -b.offset
+        ),
+    }
+}

@@ -1,0 +1,54 @@
+//! Why a motion is invalid.
+
+use std::fmt;
+
+/// Why a motion is invalid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MotionFault {
+    /// The twist leaves the pusher's robust motion cone at fraction `s` of
+    /// the motion, with the given (negative) margin.
+    OutsideCone {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Cone margin there (negative).
+        margin: f64,
+    },
+    /// The pusher slips at fraction `s`: the eq. (7) wrench leaves its
+    /// friction cone (margin negative).
+    Slips {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Eq. (7) margin there (negative).
+        margin: f64,
+    },
+    /// The pad leaves the object at fraction `s`, by `-clearance` mm.
+    PadOff {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Pad clearance there, mm (negative).
+        clearance: f64,
+    },
+}
+
+impl fmt::Display for MotionFault {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MotionFault::OutsideCone { s, margin } => write!(
+                f,
+                "the twist leaves the pusher's robust motion cone at {:.1}% of the step (margin {margin:.3e})",
+                100.0 * s
+            ),
+            MotionFault::Slips { s, margin } => write!(
+                f,
+                "the pusher slips at {:.1}% of the step: the eq. (7) wrench leaves its friction cone (margin {margin:.3e})",
+                100.0 * s
+            ),
+            MotionFault::PadOff { s, clearance } => write!(
+                f,
+                "the finger pad leaves the object at {:.1}% of the step (by {:.4} mm)",
+                100.0 * s,
+                -clearance
+            ),
+        }
+    }
+}

@@ -1,0 +1,76 @@
+//! Tests of the motion validator.
+
+use super::*;
+use crate::contact::Pusher;
+use crate::examples::EXAMPLES;
+use crate::se2::{Pose, Twist};
+use proptest::prelude::*;
+
+/// Dense sampling, for comparison with the exact checks.
+fn sampled_cone_ok(val: &MotionValidator, from: Pose, v: Twist, p: &Pusher, n: usize) -> bool {
+    (0..=n).all(|i| {
+        let s = i as f64 / n as f64;
+        val.cone(p, from.step(v.scale(s))).margin(v) >= -1e-9
+    })
+}
+
+#[test]
+fn straight_offset_push_is_valid_with_the_left_face() {
+    let task = EXAMPLES[0].task().unwrap();
+    let val = MotionValidator::new(&task);
+    let v = task.start.twist_to(task.goal);
+    assert!(val.check_motion(task.start, v, &task.pushers[0]).is_ok());
+    // The right face pushes the other way.
+    assert!(matches!(
+        val.check_motion(task.start, v, &task.pushers[1]),
+        Err(MotionFault::OutsideCone { .. })
+    ));
+}
+
+#[test]
+fn pad_dragged_across_the_t_inner_corner_is_caught() {
+    let task = EXAMPLES[2].task().unwrap();
+    let val = MotionValidator::new(&task);
+    let v = task.start.twist_to(task.goal);
+    // Both ends fit, the middle does not.
+    assert!(val.state_valid(task.start) && val.state_valid(task.goal));
+    assert!(matches!(
+        val.check_pad(task.start, v),
+        Err(MotionFault::PadOff { s, .. }) if s > 0.0 && s < 1.0
+    ));
+}
+
+proptest! {
+    #![proptest_config(crate::testing::proptest_config())]
+
+    /// The exact cone check agrees with dense sampling: it never accepts
+    /// a motion that a sample shows leaving the cone, and whenever it
+    /// rejects, the fault it names is a real violation.
+    #[test]
+    fn exact_cone_check_agrees_with_sampling(
+        which in 0usize..3, x in -20.0..20.0f64, z in -3.0..3.0f64, th in -0.5..0.5f64,
+        lambda in prop::array::uniform4(0.0..1.0f64), size in 0.1..40.0f64)
+    {
+        // Twists inside the cone at the start, of varied length, so the
+        // interesting part is what happens along the motion.
+        let task = EXAMPLES[0].task().unwrap();
+        let val = MotionValidator::new(&task);
+        let p = &task.pushers[which];
+        let from = Pose::new(x, z, th);
+        let mut a = [0.0; 3];
+        for (g, l) in val.cone(p, from).unit_generators().iter().zip(lambda) {
+            for k in 0..3 { a[k] += l * g[k]; }
+        }
+        let v = Twist::from_array(a).scale(size);
+        prop_assume!(val.cone(p, from).contains(v));
+        match val.check_cone(from, v, p) {
+            Ok(()) => prop_assert!(sampled_cone_ok(&val, from, v, p, 2000)),
+            Err(MotionFault::OutsideCone { s, margin }) => {
+                prop_assert!(margin < -1e-9);
+                let m = val.cone(p, from.step(v.scale(s))).margin(v);
+                prop_assert!((m - margin).abs() < 1e-12);
+            }
+            Err(e) => prop_assert!(false, "unexpected {e}"),
+        }
+    }
+}

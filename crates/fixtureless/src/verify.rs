@@ -1,0 +1,154 @@
+//! Independent verification of a plan against its task (docs/design.md
+//! §6): every step's twist inside its pusher's robust motion cone and the
+//! pad on the object all along the step (both ends included), consecutive
+//! steps joined, the first at the start, the last within tolerance of the
+//! goal. A sampled-dynamics plan is checked against eq. (7) with the
+//! parameters it records and the gripper upright, instead of the robust
+//! cones. The plan file's own fields (names, recorded cost and switch
+//! count) are checked by [`crate::io::PlanFile::verify`], which shares the
+//! step checks here.
+
+use crate::model::{MotionValidator, Plan, PlanStep, Propagation, PushModel, Task};
+use crate::se2::Pose;
+
+/// Every fault found; the plan is valid when there is none.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VerifyReport {
+    /// One sentence per fault, naming the step.
+    pub faults: Vec<String>,
+}
+
+impl VerifyReport {
+    /// Whether every invariant holds.
+    pub fn ok(&self) -> bool {
+        self.faults.is_empty()
+    }
+}
+
+/// Joins: mm and degrees.
+pub const JOIN_TOLERANCE: f64 = 1e-9;
+/// Twist against `log(from⁻¹ to)`.
+const TWIST_TOLERANCE: f64 = 1e-7;
+
+/// The checks of one step, for in-memory plans and plan files alike.
+#[derive(Debug, Clone)]
+pub struct StepChecker<'t> {
+    task: &'t Task,
+    validator: MotionValidator,
+    sampled: bool,
+    model: Option<PushModel>,
+}
+
+impl<'t> StepChecker<'t> {
+    /// The checker of a plan with `propagation` and `parameters`.
+    pub fn new(
+        task: &'t Task,
+        propagation: Propagation,
+        parameters: Option<crate::dynamics::PhysicalParameters>,
+    ) -> Self {
+        StepChecker {
+            task,
+            validator: MotionValidator::new(task),
+            sampled: propagation == Propagation::SampledDynamics,
+            model: PushModel::of(propagation, parameters),
+        }
+    }
+
+    /// The mechanics of step `n` (from 1): its pusher usable, its twist
+    /// `log(from⁻¹ · to)`, the push valid and the pad on the object all
+    /// along it.
+    pub fn check(&self, n: usize, st: &PlanStep, faults: &mut Vec<String>) {
+        let j = st.pusher;
+        let name = self.task.pushers[j].name();
+        if !self.sampled && !self.task.balance(j).balanced {
+            faults.push(format!(
+                "step {n}: pusher \"{name}\" is not gravity-balanced, so it cannot be used robustly"
+            ));
+        }
+        let twist = st.twist;
+        let expect = st.from.twist_to(st.to);
+        let d = [
+            twist.vx - expect.vx,
+            twist.vz - expect.vz,
+            twist.omega - expect.omega,
+        ];
+        let scale = 1.0 + twist.vx.abs() + twist.vz.abs() + twist.omega.abs();
+        if d.iter().any(|x| x.abs() > TWIST_TOLERANCE * scale) {
+            faults.push(format!(
+                "step {n}: twist {:?} is not log(from⁻¹ · to) = {:?}",
+                twist.to_array(),
+                expect.to_array()
+            ));
+        }
+        let pusher = &self.task.pushers[j];
+        let checked = match self.model {
+            Some(model) => self
+                .validator
+                .check_push_and_pad(st.from, twist, pusher, model),
+            None => self.validator.check_pad(st.from, twist),
+        };
+        if let Err(e) = checked {
+            faults.push(format!("step {n} (pusher \"{name}\"): {e}"));
+        }
+    }
+}
+
+/// The fault of a plan that ends at `end`, if it misses the task's goal.
+pub fn goal_fault(task: &Task, end: Pose) -> Option<String> {
+    let goal = task.goal_region();
+    let (dp, dt) = goal.offset(end);
+    (!goal.reached(end)).then(|| {
+        format!(
+            "the plan ends {dp:.4} mm and {:.4}° from the goal (tolerance {} mm, {}°)",
+            dt.to_degrees(),
+            task.position_tolerance,
+            task.angle_tolerance.to_degrees()
+        )
+    })
+}
+
+/// The fault of a plan that records no parameters though it needs them.
+pub fn parameters_fault(plan_propagation: Propagation, has_parameters: bool) -> Option<String> {
+    (plan_propagation == Propagation::SampledDynamics && !has_parameters)
+        .then(|| "the plan is a sampled-dynamics plan but records no parameters".to_string())
+}
+
+/// Whether two configurations join (mm, and degrees wrapped).
+pub fn joined(a: [f64; 3], b: [f64; 3]) -> bool {
+    (a[0] - b[0]).abs() <= JOIN_TOLERANCE
+        && (a[1] - b[1]).abs() <= JOIN_TOLERANCE
+        && crate::se2::wrap_angle((a[2] - b[2]).to_radians()).abs() <= JOIN_TOLERANCE.to_radians()
+}
+
+/// Checks an in-memory `plan` against `task`.
+pub fn verify(task: &Task, plan: &Plan) -> VerifyReport {
+    let mut faults = Vec::new();
+    if !plan.solved {
+        faults.push("the plan is not solved".to_string());
+    }
+    faults.extend(parameters_fault(
+        plan.propagation,
+        plan.parameters.is_some(),
+    ));
+    let checker = StepChecker::new(task, plan.propagation, plan.parameters);
+    for (i, st) in plan.steps.iter().enumerate() {
+        let n = i + 1;
+        checker.check(n, st, &mut faults);
+        let (prev, what) = match i {
+            0 => (task.start, "the task's start".to_string()),
+            _ => (plan.steps[i - 1].to, format!("step {i}'s end")),
+        };
+        if !joined(prev.to_mm_deg(), st.from.to_mm_deg()) {
+            faults.push(format!(
+                "step {n} starts at {:?}, not at {what} {:?}",
+                st.from.to_mm_deg(),
+                prev.to_mm_deg()
+            ));
+        }
+    }
+    if plan.solved {
+        let end = plan.steps.last().map(|s| s.to).unwrap_or(task.start);
+        faults.extend(goal_fault(task, end));
+    }
+    VerifyReport { faults }
+}

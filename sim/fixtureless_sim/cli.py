@@ -1,6 +1,7 @@
 """fixtureless-sim: replay a motion.json open loop in MuJoCo.
 
-    fixtureless-sim TASK.toml MOTION.json [--point | --grid ...] [--json] [--plot FILE.png]
+    fixtureless-sim TASK.toml MOTION.json [--point | --mass F,.. --grasp-force F,.. --finger-friction F,..]
+                    [--json] [--plot FILE.png]
     fixtureless-sim TASK.toml MOTION.json --repeat 20 [--seed 1]
 """
 
@@ -19,13 +20,17 @@ FINGER_FRICTION_FACTORS = (0.75, 1.25)
 MASS_FACTORS = (1.0, 2.0)
 
 
+class UsageError(ValueError):
+    """A bad command-line value; the message names the flag or file."""
+
+
 def _factors(text, name):
     try:
         vals = tuple(float(x) for x in text.split(","))
     except ValueError:
-        raise SystemExit(f"--{name}: expected comma-separated numbers, got '{text}'") from None
+        raise UsageError(f"--{name}: expected comma-separated numbers, got '{text}'") from None
     if not vals or any(not (v > 0) for v in vals):
-        raise SystemExit(f"--{name}: every factor must be > 0, got '{text}'")
+        raise UsageError(f"--{name}: every factor must be > 0, got '{text}'")
     return vals
 
 
@@ -35,7 +40,7 @@ def plan_is_sampled(path):
         with open(path) as f:
             plan = json.load(f)
     except (OSError, ValueError) as e:
-        raise SystemExit(f"{path}: not a plan file: {e}") from None
+        raise UsageError(f"{path}: not a plan file: {e}") from None
     return plan.get("propagation") == "sampled-dynamics"
 
 
@@ -104,9 +109,18 @@ def plot(results, path, title):
 
 
 def main(argv=None):
+    try:
+        return run(argv)
+    except (ValueError, OSError) as e:  # TaskError, MotionError, UsageError
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+
+
+def run(argv=None):
     ap = argparse.ArgumentParser(prog="fixtureless-sim", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", help="the task file (TOML)")
+    ap.add_argument("task", help="the task file (TOML; resolved by `fixtureless check --json`, "
+                    "found as $FIXTURELESS_BIN or on the PATH), or that command's JSON")
     ap.add_argument("motion", help="motion.json from `fixtureless execute`")
     ap.add_argument("--point", action="store_true", help="only the task's nominal parameters")
     ap.add_argument("--grasp-force", default=",".join(map(str, GRASP_FORCE_FACTORS)),
@@ -131,7 +145,7 @@ def main(argv=None):
     if args.plan and plan_is_sampled(args.plan):
         args.upright_gripper = True
     if motion.get("task") != task.name:
-        raise SystemExit(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")
+        raise UsageError(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")
     points = []
     if args.repeat:
         rng = random.Random(args.seed)
@@ -147,7 +161,7 @@ def main(argv=None):
                     points.append((task.mass * fm, task.grasp_force * fn, task.finger_friction * fmu))
     results = []
     for m, n, mu in points:
-        results.append(rp.replay(task, args.task, motion, mass=m, grasp_force=n, finger_friction=mu,
+        results.append(rp.replay(task, motion, mass=m, grasp_force=n, finger_friction=mu,
                                  keep_trace=bool(args.plot), upright_gripper=args.upright_gripper))
     ok = [
         not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0

@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 
 from . import scene
-from .task import Task, pusher_friction, wrap_deg
+from .task import Task, wrap_deg
 
 CONTROL_PERIOD = 1e-3  # s between mocap updates
 SETTLE = 0.3  # s holding the start pose before the motion
@@ -66,12 +66,18 @@ class Result:
         return d
 
 
+class MotionError(ValueError):
+    """A motion file the replay cannot use; the message names the file."""
+
+
 def load_motion(path):
-    with open(path) as f:
-        m = json.load(f)
-    wps = m["waypoints"]
-    if not wps:
-        raise SystemExit(f"{path}: waypoints: empty")
+    try:
+        with open(path) as f:
+            m = json.load(f)
+    except (OSError, ValueError) as e:
+        raise MotionError(f"{path}: not a motion file: {e}") from None
+    if not isinstance(m, dict) or not m.get("waypoints"):
+        raise MotionError(f"{path}: waypoints: missing or empty")
     return m
 
 
@@ -81,7 +87,7 @@ def _pose_of(data, body):
     return (x * 1e3, z * 1e3, 2.0 * math.atan2(q[2], q[0]))
 
 
-def replay(task: Task, task_path, motion, mass=None, grasp_force=None, finger_friction=None,
+def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None,
            keep_trace=False, upright_gripper=False):
     """Replays `motion` (a loaded motion.json) and measures it.
 
@@ -92,7 +98,7 @@ def replay(task: Task, task_path, motion, mass=None, grasp_force=None, finger_fr
     mass = task.mass if mass is None else mass
     grasp_force = task.grasp_force if grasp_force is None else grasp_force
     finger_friction = task.finger_friction if finger_friction is None else finger_friction
-    mu_p = pusher_friction(task_path)
+    mu_p = {name: p.friction for name, p in task.pushers.items()}
     wps = motion["waypoints"]
     ts = [w["t"] for w in wps]
     grip = [(w["gripper"][0], w["gripper"][1], math.radians(w["gripper"][2])) for w in wps]

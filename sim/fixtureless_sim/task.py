@@ -1,16 +1,37 @@
-"""The parts of a fixtureless task file the simulation needs."""
+"""The parts of a fixtureless task the simulation needs.
+
+The simulation does not parse task files itself: it reads the validated,
+resolved task that ``fixtureless check TASK --json`` prints (every default
+filled in, the centre of mass and the pushers as the planner uses them), so
+there is one task format and one set of defaults. ``load`` accepts either
+that JSON or a task file, for which it runs the ``fixtureless`` binary
+(``$FIXTURELESS_BIN``, else ``fixtureless`` on the PATH).
+"""
 
 from __future__ import annotations
 
+import json
 import math
-import tomllib
+import os
+import shutil
+import subprocess
 from dataclasses import dataclass
+
+
+class TaskError(ValueError):
+    """A task the simulation cannot use; the message names the file and the
+    field. ``field`` holds the field (empty for a file-level problem)."""
+
+    def __init__(self, source, field, problem):
+        self.source, self.field, self.problem = str(source), field, problem
+        super().__init__(f"{source}: {field}: {problem}" if field else f"{source}: {problem}")
 
 
 @dataclass
 class Pusher:
     name: str
     contacts: list
+    friction: float = 0.0
 
 
 @dataclass
@@ -28,52 +49,70 @@ class Task:
     goal: tuple  # (x mm, z mm, theta deg)
 
 
-def _centroid(poly):
-    a = cx = cz = 0.0
-    for i in range(len(poly)):
-        x0, z0 = poly[i]
-        x1, z1 = poly[(i + 1) % len(poly)]
-        c = x0 * z1 - x1 * z0
-        a += c
-        cx += (x0 + x1) * c
-        cz += (z0 + z1) * c
-    a *= 0.5
-    return (cx / (6 * a), cz / (6 * a))
+def fixtureless_binary():
+    """The ``fixtureless`` command: ``$FIXTURELESS_BIN`` or the PATH's."""
+    exe = os.environ.get("FIXTURELESS_BIN") or shutil.which("fixtureless")
+    if not exe:
+        raise TaskError("fixtureless", "", "cannot find the fixtureless binary: set FIXTURELESS_BIN, "
+                        "put it on the PATH, or pass the JSON of `fixtureless check TASK --json`")
+    return exe
+
+
+def resolve(path):
+    """The resolved task of a task file, as ``fixtureless check --json``
+    prints it (a dict)."""
+    exe = fixtureless_binary()
+    out = subprocess.run([exe, "check", str(path), "--json"], capture_output=True, text=True)
+    if out.returncode != 0:
+        msg = out.stderr.strip()
+        msg = msg[len("error: "):] if msg.startswith("error: ") else msg
+        raise TaskError(path, "", msg or f"`{exe} check --json` failed ({out.returncode})")
+    return json.loads(out.stdout)
+
+
+def from_resolved(d, source):
+    """The simulation's task from a resolved task (a dict); a value the
+    simulation needs and the task lacks is an error naming its field."""
+
+    def need(section, key):
+        v = d.get(section, {}).get(key)
+        if v is None:
+            raise TaskError(source, f"{section}.{key}", "is required by the simulation")
+        return v
+
+    try:
+        pushers = {p["name"]: Pusher(p["name"], [tuple(map(float, c)) for c in p["contacts"]],
+                                     float(p["friction"])) for p in d["pushers"]}
+        obj = d["object"]
+        return Task(
+            name=d["name"],
+            polygon=[tuple(map(float, p)) for p in obj["polygon"]],
+            thickness=float(need("object", "thickness")),
+            mass=float(need("object", "mass")),
+            center_of_mass=tuple(map(float, obj["center_of_mass"])),
+            pad_radius=float(need("fingers", "radius")),
+            pressure_constant=float(need("fingers", "pressure_constant")),
+            finger_friction=float(need("fingers", "friction")),
+            grasp_force=float(need("fingers", "grasp_force")),
+            pushers=pushers,
+            goal=tuple(map(float, d["goal"])),
+        )
+    except (KeyError, TypeError) as e:
+        raise TaskError(source, "", f"not a resolved task (`fixtureless check --json`): missing {e}") from None
 
 
 def load(path):
-    """Reads a task file; a missing field the simulation needs is an error
-    naming it."""
-    with open(path, "rb") as f:
-        raw = tomllib.load(f)
-
-    def need(section, key):
+    """Reads a task: the JSON of ``fixtureless check TASK --json`` (a
+    ``.json`` file), or a task file resolved by the ``fixtureless`` binary."""
+    if str(path).endswith(".json"):
         try:
-            return raw[section][key]
-        except KeyError:
-            raise SystemExit(f"{path}: {section}.{key}: is required by the simulation") from None
-
-    poly = [tuple(map(float, p)) for p in need("object", "polygon")]
-    com = raw["object"].get("center_of_mass") or _centroid(poly)
-    pushers = {}
-    for p in raw.get("pusher", []):
-        if "a" in p:
-            pushers[p["name"]] = Pusher(p["name"], [tuple(p["a"]), tuple(p["b"])])
-        else:
-            pushers[p["name"]] = Pusher(p["name"], [tuple(p["point"])])
-    return Task(
-        name=raw["name"],
-        polygon=poly,
-        thickness=float(need("object", "thickness")),
-        mass=float(need("object", "mass")),
-        center_of_mass=tuple(map(float, com)),
-        pad_radius=float(need("fingers", "radius")),
-        pressure_constant=float(raw["fingers"].get("pressure_constant", 0.6)),
-        finger_friction=float(need("fingers", "friction")),
-        grasp_force=float(need("fingers", "grasp_force")),
-        pushers=pushers,
-        goal=tuple(map(float, need("task", "goal"))),
-    )
+            with open(path) as f:
+                d = json.load(f)
+        except (OSError, ValueError) as e:
+            raise TaskError(path, "", f"cannot read the resolved task: {e}") from None
+    else:
+        d = resolve(path)
+    return from_resolved(d, path)
 
 
 def polar_moment_per_area(poly, about):
@@ -86,12 +125,6 @@ def polar_moment_per_area(poly, about):
         a += c
         j += c * (x0 * x0 + x0 * x1 + x1 * x1 + z0 * z0 + z0 * z1 + z1 * z1)
     return (j / 12.0) / (0.5 * a)
-
-
-def pusher_friction(path):
-    with open(path, "rb") as f:
-        raw = tomllib.load(f)
-    return {p["name"]: float(p["friction"]) for p in raw.get("pusher", [])}
 
 
 def wrap_deg(a):

@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from fixtureless_sim.cli import _factors, plan_is_sampled
+from fixtureless_sim.cli import UsageError, _factors, main, plan_is_sampled
 
 
 def test_sampled_plans_are_recognised(tmp_path):
@@ -12,13 +12,21 @@ def test_sampled_plans_are_recognised(tmp_path):
     p.write_text(json.dumps({"task": "t", "steps": []}))
     assert not plan_is_sampled(p)
     p.write_text("not json")
-    with pytest.raises(SystemExit, match="not a plan file"):
+    with pytest.raises(UsageError, match="not a plan file"):
         plan_is_sampled(p)
 
 
 def test_factor_lists_are_checked():
     assert _factors("0.5,1,2", "mass") == (0.5, 1.0, 2.0)
-    with pytest.raises(SystemExit, match="--mass"):
+    with pytest.raises(UsageError, match="--mass"):
         _factors("0.5,x", "mass")
-    with pytest.raises(SystemExit, match="> 0"):
+    with pytest.raises(UsageError, match="> 0"):
         _factors("0,1", "mass")
+
+
+def test_bad_input_is_a_message_and_exit_1_not_a_traceback(tmp_path, capsys):
+    motion = tmp_path / "m.json"
+    motion.write_text("{}")
+    assert main([str(tmp_path / "missing.json"), str(motion)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "missing.json" in err

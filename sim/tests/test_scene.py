@@ -13,7 +13,7 @@ def load(name):
     return task.load(ROOT / "examples" / "tasks" / f"{name}.toml")
 
 
-def test_scene_compiles_with_one_geom_per_convex_piece():
+def test_scene_compiles_with_one_geom_per_convex_piece(fixtureless_bin):
     t = load("t-shape")
     xml = scene.build(t, {"position": [0, 0], "width": 70}, (0, 50, 0), (0, 50, 0))
     m = mujoco.MjModel.from_xml_string(xml)
@@ -34,9 +34,10 @@ def test_theta_y_convention_maps_to_mujoco():
     assert x_axis == pytest.approx([0, 0, -1], abs=1e-12)
 
 
-def test_missing_thickness_is_named(tmp_path):
+def test_missing_thickness_is_named(tmp_path, fixtureless_bin):
     text = (ROOT / "examples" / "tasks" / "t-shape.toml").read_text().replace("thickness = 25\n", "")
     p = tmp_path / "t.toml"
     p.write_text(text)
-    with pytest.raises(SystemExit, match="object.thickness"):
+    with pytest.raises(task.TaskError, match="object.thickness") as e:
         task.load(p)
+    assert e.value.field == "object.thickness"

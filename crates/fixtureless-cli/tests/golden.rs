@@ -39,6 +39,7 @@ fn cases() -> Vec<(String, Vec<String>)> {
         }
         add(&format!("plan-human-{t}"), &["plan", &task]);
         add(&format!("check-{t}"), &["check", &task]);
+        add(&format!("check-json-{t}"), &["check", &task, "--json"]);
         add(
             &format!("cone-{t}-start"),
             &["cone", &task, "--at=0,0,0", "--json"],
@@ -179,6 +180,11 @@ fn cases() -> Vec<(String, Vec<String>)> {
     add(
         "check-missing-file",
         &["check", "$G/bad/does-not-exist.toml"],
+    );
+    add("check-json-base", &["check", "$G/base.toml", "--json"]);
+    add(
+        "check-json-bad",
+        &["check", "$G/bad/normal-out.toml", "--json"],
     );
     let dir = repo().join(G).join("bad");
     let mut bad: Vec<String> = std::fs::read_dir(&dir)

@@ -222,3 +222,40 @@ fn default_job_runs_the_paper_table() {
     }
     assert!(out.contains("0.39") && out.contains("0.65") && out.contains("0.60"));
 }
+
+/// The table's columns that do not depend on the clock.
+fn bench_columns(out: &str) -> Vec<String> {
+    out.lines()
+        .filter(|l| l.starts_with("t-shape"))
+        .map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            // task, goal (3 fields), median, p90, then success, switches, pushes
+            format!("{} {} {} {}", f[0], f[6], f[7], f[8])
+        })
+        .collect()
+}
+
+#[test]
+fn bench_on_one_and_two_threads_gives_the_same_table_but_times() {
+    let mut tables = Vec::new();
+    for threads in ["1", "2"] {
+        let o = run(&[
+            "bench",
+            "examples/tasks/t-shape.toml",
+            "--seeds",
+            "12",
+            "--threads",
+            threads,
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let out = stdout(&o);
+        let wall = format!("12 plans on {threads} thread");
+        assert!(out.contains(&wall), "{out}");
+        tables.push(bench_columns(&out));
+    }
+    assert_eq!(tables[0].len(), 1);
+    assert_eq!(tables[0], tables[1]);
+    let o = run(&["bench", "--threads", "0"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--threads"));
+}

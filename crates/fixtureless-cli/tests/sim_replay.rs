@@ -43,6 +43,7 @@ fn robust_square_prism_offset_stays_fixtured_in_mujoco() {
     let o = Command::new(&py)
         .current_dir(repo())
         .env("PYTHONPATH", repo().join("sim"))
+        .env("FIXTURELESS_BIN", env!("CARGO_BIN_EXE_fixtureless"))
         .args([
             "-m",
             "fixtureless_sim",

@@ -1,0 +1,239 @@
+//! The library as others embed it: an owned, sendable planner over an
+//! `Arc<Task>`, planning on several threads, cancelled from another thread,
+//! and batches that equal one-at-a-time runs.
+
+use fixtureless::examples::EXAMPLES;
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::model::{MotionValidator, Plan, Task};
+use fixtureless::planner::{
+    plan_many, BatchOptions, CancelToken, PlannerOutcome, PlannerSettings, PlannerStatus,
+    Propagation, Query, Termination, TrrtStar,
+};
+use fixtureless::se2::Pose;
+use fixtureless::Error;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+fn assert_send_sync_static<T: Send + Sync + 'static>() {}
+
+#[test]
+fn the_planner_and_its_results_are_send_sync_and_static() {
+    assert_send_sync_static::<TrrtStar>();
+    assert_send_sync_static::<PlannerOutcome>();
+    assert_send_sync_static::<Task>();
+    assert_send_sync_static::<Plan>();
+    assert_send_sync_static::<MotionValidator>();
+    assert_send_sync_static::<Termination>();
+    assert_send_sync_static::<CancelToken>();
+    assert_send_sync_static::<Error>();
+}
+
+/// The plan file's JSON without its wall-clock time.
+fn json(task: &Task, seed: u64, out: &PlannerOutcome) -> String {
+    let mut f = PlanFile::from_outcome(task, seed, out);
+    f.stats.plan_time_s = 0.0;
+    f.to_json()
+}
+
+fn t_shape() -> (Arc<Task>, PlannerSettings) {
+    let LoadedTask { task, settings } = EXAMPLES[2].load().unwrap();
+    (Arc::new(task), settings)
+}
+
+#[test]
+fn two_threads_plan_from_one_shared_task_and_planner() {
+    let (task, settings) = t_shape();
+    let sequential: Vec<String> = [1u64, 2]
+        .iter()
+        .map(|&seed| {
+            let mut s = settings.clone();
+            s.seed = seed;
+            json(
+                &task,
+                seed,
+                &TrrtStar::new(Arc::clone(&task), s).unwrap().solve(),
+            )
+        })
+        .collect();
+    // Each thread builds its own planner from the shared task.
+    let threads: Vec<_> = [1u64, 2]
+        .iter()
+        .map(|&seed| {
+            let task = Arc::clone(&task);
+            let mut s = settings.clone();
+            s.seed = seed;
+            std::thread::spawn(move || {
+                let out = TrrtStar::new(Arc::clone(&task), s).unwrap().solve();
+                json(&task, seed, &out)
+            })
+        })
+        .collect();
+    let parallel: Vec<String> = threads.into_iter().map(|h| h.join().unwrap()).collect();
+    assert_eq!(parallel, sequential);
+    // One planner shared by two threads gives the same plan twice.
+    let planner = Arc::new(TrrtStar::new(Arc::clone(&task), settings.clone()).unwrap());
+    let (a, b) = std::thread::scope(|sc| {
+        let a = sc.spawn(|| planner.solve());
+        let b = sc.spawn(|| planner.solve());
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert_eq!(json(&task, 1, &a), json(&task, 1, &b));
+    assert_eq!(json(&task, 1, &a), sequential[0]);
+}
+
+/// Cancels a run from another thread after `after` and returns how long the
+/// run took to stop after the request, and its outcome.
+fn cancel_latency(planner: &TrrtStar, after: Duration) -> (Duration, PlannerOutcome) {
+    let token = CancelToken::new();
+    let termination = Termination::from_settings(planner.settings()).with_cancel(token.clone());
+    let requested = std::thread::scope(|sc| {
+        let h = sc.spawn(move || {
+            std::thread::sleep(after);
+            let at = Instant::now();
+            token.cancel();
+            at
+        });
+        let out = planner.solve_with(&termination);
+        let stopped = Instant::now();
+        let at = h.join().unwrap();
+        (stopped.saturating_duration_since(at), out)
+    });
+    requested
+}
+
+#[test]
+fn a_long_run_is_cancelled_from_another_thread_within_10_ms() {
+    // Sampled dynamics with ten million candidates per pusher: one
+    // iteration alone takes seconds, so the cancel must be seen inside it.
+    let LoadedTask { task, mut settings } = EXAMPLES[0].load().unwrap();
+    settings.propagation = Propagation::SampledDynamics;
+    settings.samples_per_pusher = 10_000_000;
+    settings.time_limit = 600.0;
+    let planner = TrrtStar::new(task, settings).unwrap();
+    // A loaded machine may deschedule this process at the wrong moment:
+    // the best of three attempts must meet the bound.
+    let mut seen = Vec::new();
+    for _ in 0..3 {
+        let (latency, out) = cancel_latency(&planner, Duration::from_millis(50));
+        assert_eq!(out.status, PlannerStatus::Cancelled);
+        assert!(out.iterations <= 1, "{} iterations", out.iterations);
+        seen.push(latency);
+        if latency < Duration::from_millis(10) {
+            return;
+        }
+    }
+    panic!("the run stopped {seen:?} after the cancel request");
+}
+
+/// The square prism with only its bottom face: the pads can never rise in
+/// the object, so the goal is out of reach and the run goes on until
+/// stopped.
+const BOTTOM_ONLY: &str = r#"
+name = "bottom-only"
+[object]
+polygon = [[-50,-12.5],[50,-12.5],[50,12.5],[-50,12.5]]
+[fingers]
+radius = 8.0
+[[pusher]]
+name = "bottom"
+a = [-50, -12.5]
+b = [50, -12.5]
+friction = 0.2
+[task]
+start = [0, 0, 0]
+goal = [0, -3, 0]
+"#;
+
+#[test]
+fn a_cancelled_run_reports_cancelled_with_the_pushes_to_its_closest_pose() {
+    let LoadedTask { task, mut settings } =
+        LoadedTask::from_toml_str(BOTTOM_ONLY, "bottom-only.toml").unwrap();
+    settings.max_iterations = u64::MAX;
+    settings.time_limit = 600.0;
+    let planner = TrrtStar::new(task, settings).unwrap();
+    let (latency, out) = cancel_latency(&planner, Duration::from_millis(30));
+    assert_eq!(out.status, PlannerStatus::Cancelled);
+    assert!(out.iterations > 0 && out.closest_distance > 1.0);
+    assert!(!out.plan.solved);
+    // Robust iterations are microseconds long: the check between them is
+    // enough.
+    assert!(latency < Duration::from_secs(1), "{latency:?}");
+}
+
+#[test]
+fn batch_results_equal_one_at_a_time_runs_in_input_order() {
+    let (task, settings) = t_shape();
+    let goals = [
+        None,
+        Some(Pose::from_mm_deg([20.0, 15.0, 0.0])),
+        Some(Pose::from_mm_deg([45.0, 30.0, 0.0])), // the pad is off the T here
+        Some(Pose::from_mm_deg([5.0, 2.0, 3.0])),
+    ];
+    let mut queries = Vec::new();
+    for goal in goals {
+        for seed in [1, 2, 3] {
+            queries.push(Query { goal, seed });
+        }
+    }
+    let one_at_a_time: Vec<String> = queries
+        .iter()
+        .map(|q| {
+            let mut s = settings.clone();
+            s.seed = q.seed;
+            let mut p = TrrtStar::new(Arc::clone(&task), s).unwrap();
+            if let Some(g) = q.goal {
+                p = p.with_goal(g);
+            }
+            json(&task, q.seed, &p.solve())
+        })
+        .collect();
+    for threads in [1, 2] {
+        let options = BatchOptions {
+            threads: Some(threads),
+            cancel: None,
+        };
+        let out = plan_many(&task, &settings, &queries, &options).unwrap();
+        assert_eq!(out.len(), queries.len());
+        let got: Vec<String> = queries
+            .iter()
+            .zip(&out)
+            .map(|(q, o)| json(&task, q.seed, o))
+            .collect();
+        assert_eq!(got, one_at_a_time, "{threads} threads");
+        // The infeasible goal is a status in its slots, the rest solve.
+        for (q, o) in queries.iter().zip(&out) {
+            if q.goal == goals[2] {
+                assert_eq!(o.status, PlannerStatus::InvalidGoal);
+            } else {
+                assert_eq!(o.status, PlannerStatus::Solved, "{q:?}");
+                let goal = q.goal.unwrap_or(task.goal);
+                assert!(fixtureless::verify::verify(&task.with_goal(goal), &o.plan).ok());
+            }
+        }
+    }
+}
+
+#[test]
+fn a_batch_refuses_settings_that_fail_for_every_query() {
+    let (task, mut settings) = t_shape();
+    settings.step = -1.0;
+    let e = plan_many(
+        &task,
+        &settings,
+        &[Query::seed(1)],
+        &BatchOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.field(), "planner.step");
+    // A sampled-dynamics batch on a task without mass names the field.
+    let text = EXAMPLES[2].toml.replace("mass = 0.062\n", "");
+    let task = Arc::new(
+        LoadedTask::from_toml_str(&text, "no-mass.toml")
+            .unwrap()
+            .task,
+    );
+    let mut s = PlannerSettings::default();
+    s.propagation = Propagation::SampledDynamics;
+    let e = plan_many(&task, &s, &[Query::seed(1)], &BatchOptions::default()).unwrap_err();
+    assert_eq!((e.file(), e.field()), (Some("no-mass.toml"), "object.mass"));
+}

@@ -232,8 +232,10 @@ fn a_batch_refuses_settings_that_fail_for_every_query() {
             .unwrap()
             .task,
     );
-    let mut s = PlannerSettings::default();
-    s.propagation = Propagation::SampledDynamics;
+    let s = PlannerSettings {
+        propagation: Propagation::SampledDynamics,
+        ..PlannerSettings::default()
+    };
     let e = plan_many(&task, &s, &[Query::seed(1)], &BatchOptions::default()).unwrap_err();
     assert_eq!((e.file(), e.field()), (Some("no-mass.toml"), "object.mass"));
 }

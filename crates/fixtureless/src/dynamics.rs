@@ -1,5 +1,5 @@
 //! The parameter-dependent check of stable prehensile pushing (paper eq. 7,
-//! DESIGN §5), which the prior-work planner and the robustness sweeps run.
+//! docs/design.md §5), which the prior-work planner and the robustness sweeps run.
 
 use crate::cone::MEMBERSHIP_TOLERANCE;
 use crate::contact::{FingerLimitSurface, Pusher};

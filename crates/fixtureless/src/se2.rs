@@ -1,4 +1,4 @@
-//! Planar rigid motions in the paper's convention (DESIGN §2).
+//! Planar rigid motions in the paper's convention (docs/design.md §2).
 //!
 //! The grasp plane is `XZ`; angles `θ` are rotations about `+Y`, so with `x`
 //! drawn to the right and `z` up a positive `θ` turns **clockwise**:
@@ -34,7 +34,7 @@ pub fn wrap_angle(theta: f64) -> f64 {
     }
 }
 
-/// Rotates `(x, z)` by `R(θ)` given `cos θ` and `sin θ` (DESIGN §2).
+/// Rotates `(x, z)` by `R(θ)` given `cos θ` and `sin θ` (docs/design.md §2).
 #[inline]
 pub fn rotate(cos: f64, sin: f64, p: [f64; 2]) -> [f64; 2] {
     [cos * p[0] + sin * p[1], -sin * p[0] + cos * p[1]]
@@ -124,7 +124,7 @@ impl Pose {
     }
 
     /// The finger centre in the object frame when `self` is the
-    /// configuration `q = pose_g_o`: `p = −R(θ)ᵀ (x, z)` (DESIGN §2).
+    /// configuration `q = pose_g_o`: `p = −R(θ)ᵀ (x, z)` (docs/design.md §2).
     pub fn finger_center(self) -> [f64; 2] {
         let (sin, cos) = self.theta.sin_cos();
         let t = rotate_inv(cos, sin, [self.x, self.z]);
@@ -194,7 +194,7 @@ impl Twist {
 
     /// The exponential map: a pose with angle `ω` and translation
     /// `V(ω) (v_x, v_z)`, where
-    /// `V(ω) = (1/ω) [[sin ω, 1 − cos ω], [cos ω − 1, sin ω]]` (DESIGN §2).
+    /// `V(ω) = (1/ω) [[sin ω, 1 − cos ω], [cos ω − 1, sin ω]]` (docs/design.md §2).
     pub fn exp(self) -> Pose {
         let w = self.omega;
         let (a, b) = if w.abs() < 1e-6 {
@@ -221,7 +221,7 @@ impl Twist {
     }
 }
 
-/// The weighted, angle-wrapped metric of DESIGN §2:
+/// The weighted, angle-wrapped metric of docs/design.md §2:
 /// `d² = Δx² + Δz² + (L·Δθ)²`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Metric {

@@ -26,3 +26,19 @@ fn readme_task_format_parses_and_lists_every_planner_setting() {
         );
     }
 }
+
+#[test]
+fn readme_library_example_is_the_tested_one() {
+    let readme = include_str!("../../../README.md");
+    let open = readme.find("```rust\n").expect("a rust block") + "```rust\n".len();
+    let close = open + readme[open..].find("```").unwrap();
+    let test = include_str!("readme_library.rs");
+    let a = test.find("// README begin\n").unwrap() + "// README begin\n".len();
+    let b = test.find("    // README end").unwrap();
+    let unindented: String = test[a..b]
+        .lines()
+        .map(|l| l.strip_prefix("    ").unwrap_or(l))
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_eq!(unindented.trim_end(), readme[open..close].trim_end());
+}

@@ -1,11 +1,11 @@
 //! The robust motion cone `V_j(q) = cone{ H(p)⁻¹ w_i }` of a pusher at a
-//! configuration (DESIGN §4).
+//! configuration (docs/design.md §4).
 
 use crate::contact::{FingerLimitSurface, Pusher};
 use crate::polycone::{norm3, scale3, PolyCone, Projection, Vec3, MAX_GENERATORS};
 use crate::se2::{Metric, Twist};
 
-/// Relative tolerance of cone membership (DESIGN §4).
+/// Relative tolerance of cone membership (docs/design.md §4).
 pub const MEMBERSHIP_TOLERANCE: f64 = 1e-9;
 
 /// The robust motion cone of one pusher with the pads at `p` (object frame).
@@ -90,7 +90,7 @@ impl<'a> MotionCone<'a> {
     }
 
     /// The twist of the cone nearest `v` in the weighted metric `|·|_L`
-    /// (`min_λ≥0 |v − Σ λ_i g_i|_L`, DESIGN §6 `robust_push`), exact by
+    /// (`min_λ≥0 |v − Σ λ_i g_i|_L`, docs/design.md §6 `robust_push`), exact by
     /// enumeration of the cone's faces.
     pub fn project(&self, v: Twist, metric: &Metric) -> ConeProjection {
         if self.contains(v) {

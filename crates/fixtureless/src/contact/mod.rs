@@ -1,4 +1,4 @@
-//! Contact models (the paper's §IV-A, DESIGN §3): the finger pads' ellipsoidal
+//! Contact models (the paper's §IV-A, docs/design.md §3): the finger pads' ellipsoidal
 //! limit surface and the pushers' generalized friction cones.
 
 mod finger;

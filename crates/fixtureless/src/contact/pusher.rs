@@ -42,7 +42,7 @@ pub enum PusherError {
 }
 
 /// Whether gravity, with the pusher's normal turned straight up in the world,
-/// is carried by the pusher alone (DESIGN §1, condition 1).
+/// is carried by the pusher alone (docs/design.md §1, condition 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GravityBalance {
     /// `−m g` lies in the pusher's generalized friction cone for any mass.
@@ -56,7 +56,7 @@ pub struct GravityBalance {
 }
 
 /// A pusher: a contact of the object with the environment feature that
-/// sticks while the fingers slide (DESIGN §3).
+/// sticks while the fingers slide (docs/design.md §3).
 ///
 /// Its generalized friction cone `W` (paper eq. 3) is generated, in this
 /// order, by `(f, s × f)` for each contact `s` (`a` then `b`, or the point)

@@ -31,7 +31,7 @@ fn placement_turns_the_normal_up_and_puts_the_midpoint_on_the_ledge() {
         let m = g.transform_point(task.pushers[j].midpoint());
         assert!((m[0] - 10.0).abs() < 1e-9 && (m[1] - 5.0).abs() < 1e-9);
     }
-    // DESIGN §7: bottom 0°, left face −90°, right face +90°, top 180°.
+    // docs/design.md §7: bottom 0°, left face −90°, right face +90°, top 180°.
     let deg = |j: usize| object_pose_on_feature(&task, j, &f).theta.to_degrees();
     assert!(deg(0).abs() < 1e-9);
     assert!((deg(1) + 90.0).abs() < 1e-9);

@@ -33,7 +33,8 @@ impl Query {
 /// How a batch runs.
 #[derive(Debug, Clone, Default)]
 pub struct BatchOptions {
-    /// Worker threads; `None` for all cores (rayon's default).
+    /// Worker threads; `None` for rayon's global pool (all cores, or
+    /// `RAYON_NUM_THREADS`). `Some(0)` also means all cores.
     pub threads: Option<usize>,
     /// A flag that stops every run of the batch (each then reports
     /// [`super::PlannerStatus::Cancelled`] unless already solved).
@@ -67,9 +68,17 @@ pub fn plan_many(
         }
         planner.solve_with(&termination)
     };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(options.threads.unwrap_or(0))
-        .build()
-        .map_err(|e| Error::argument("threads", format!("cannot start the worker threads: {e}")))?;
-    Ok(pool.install(|| queries.par_iter().map(run).collect()))
+    match options.threads {
+        // rayon's global pool: all cores, no start-up cost per batch.
+        None => Ok(queries.par_iter().map(run).collect()),
+        Some(n) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| {
+                    Error::argument("threads", format!("cannot start {n} worker threads: {e}"))
+                })?;
+            Ok(pool.install(|| queries.par_iter().map(run).collect()))
+        }
+    }
 }

@@ -13,7 +13,6 @@ use rand::Rng;
 /// Draws configurations for one run's tree.
 #[derive(Debug, Clone)]
 pub(crate) struct Sampler {
-    polygon: Polygon,
     bounds: ([f64; 2], [f64; 2]),
     goal: Pose,
     /// The start's and the goal's angles, degrees.
@@ -36,7 +35,6 @@ impl Sampler {
         s: &PlannerSettings,
     ) -> Self {
         Sampler {
-            polygon: polygon.clone(),
             bounds: polygon.bounding_box(),
             goal,
             band_ends: (start.theta.to_degrees(), goal.theta.to_degrees()),
@@ -50,8 +48,9 @@ impl Sampler {
         }
     }
 
-    /// A random configuration (the paper's `q_rand`).
-    pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Pose {
+    /// A random configuration (the paper's `q_rand`) for the object
+    /// `polygon` (the one the sampler was made for).
+    pub fn sample<R: Rng + ?Sized>(&self, polygon: &Polygon, rng: &mut R) -> Pose {
         if rng.gen::<f64>() < self.goal_bias {
             return self.goal;
         }
@@ -59,7 +58,7 @@ impl Sampler {
         let mut p = [0.0; 2];
         for _ in 0..16 {
             p = [rng.gen_range(lo[0]..=hi[0]), rng.gen_range(lo[1]..=hi[1])];
-            if self.polygon.contains(p) {
+            if polygon.contains(p) {
                 break;
             }
         }

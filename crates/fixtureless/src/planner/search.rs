@@ -65,7 +65,7 @@ impl<'p, 'w> Search<'p, 'w> {
         };
         let q_rand = match beacon {
             Some(q) => q,
-            None => pl.sampler.sample(rng),
+            None => pl.sampler.sample(&space.task.object.polygon, rng),
         };
         let near = self.tree.nearest(q_rand);
         let q_near = self.tree.node(near).q;

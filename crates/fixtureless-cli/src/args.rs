@@ -16,6 +16,16 @@ pub fn parse_configuration(s: &str) -> Result<[f64; 3], String> {
         if !v.is_finite() {
             return Err(format!("{name} is not a finite number: '{p}'"));
         }
+        let limit = if i < 2 {
+            fixtureless::limits::MAX_COORDINATE
+        } else {
+            fixtureless::limits::MAX_ANGLE_DEG
+        };
+        if v.abs() > limit {
+            return Err(format!(
+                "{name} = {v} is outside ±{limit} (mm for X and Z, degrees for THETA)"
+            ));
+        }
         q[i] = v;
     }
     Ok(q)
@@ -32,5 +42,7 @@ mod tests {
         assert!(parse_configuration("1,2,x").is_err());
         assert!(parse_configuration("1,2,inf").is_err());
         assert!(parse_configuration("1,2,3,4").is_err());
+        assert!(parse_configuration("1e308,0,0").is_err());
+        assert!(parse_configuration("0,0,-1e5").is_err());
     }
 }

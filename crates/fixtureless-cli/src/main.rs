@@ -145,7 +145,16 @@ fn restore_default_sigpipe() {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // Help and version are answers (exit 0); every other usage
+            // error is invalid input (exit 1), with clap's message.
+            let code = if e.use_stderr() { 1 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
     let result = match cli.command {
         Some(Command::Check { task, json }) => commands::check::run(&task, json),
         Some(Command::Cone {

@@ -53,6 +53,7 @@ pub mod contact;
 pub mod dynamics;
 pub mod error;
 pub mod geometry;
+pub mod limits;
 pub mod polycone;
 pub mod se2;
 

@@ -6,6 +6,7 @@
 use crate::cone::MEMBERSHIP_TOLERANCE;
 use crate::dynamics::PhysicalParameters;
 use crate::error::Error;
+use crate::limits;
 use crate::model::{GravityOrientation, MotionValidator, Plan, Task};
 use serde::Serialize;
 
@@ -52,24 +53,33 @@ impl SweepGrid {
 
     /// Checks that every value is positive and finite (friction may be 0).
     pub fn validate(&self) -> Result<(), Error> {
-        for (field, name, vals, allow_zero) in [
-            ("mass", "mass", &self.mass, false),
-            ("grasp_force", "grasp force", &self.grasp_force, false),
+        for (field, name, vals, (lo, hi), unit) in [
+            ("mass", "mass", &self.mass, limits::MASS, " kg"),
+            (
+                "grasp_force",
+                "grasp force",
+                &self.grasp_force,
+                limits::GRASP_FORCE,
+                " N",
+            ),
             (
                 "finger_friction",
                 "finger friction",
                 &self.finger_friction,
-                true,
+                (0.0, limits::MAX_FRICTION),
+                "",
             ),
         ] {
             if vals.is_empty() {
                 return Err(Error::argument(field, format!("the {name} list is empty")));
             }
             for v in vals {
-                if !v.is_finite() || *v < 0.0 || (!allow_zero && *v == 0.0) {
+                if !(v.is_finite() && *v >= lo && *v <= hi) {
                     return Err(Error::argument(
                         field,
-                        format!("{name} {v} is not a valid value"),
+                        format!(
+                            "{name} {v} is not a valid value (the range is [{lo:e}, {hi:e}]{unit})"
+                        ),
                     ));
                 }
             }

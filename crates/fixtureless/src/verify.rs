@@ -8,6 +8,7 @@
 //! count) are checked by [`crate::io::PlanFile::verify`], which shares the
 //! step checks here.
 
+use crate::limits;
 use crate::model::{MotionValidator, Plan, PlanStep, Propagation, PushModel, Task};
 use crate::se2::Pose;
 
@@ -113,6 +114,41 @@ pub fn parameters_fault(plan_propagation: Propagation, has_parameters: bool) -> 
         .then(|| "the plan is a sampled-dynamics plan but records no parameters".to_string())
 }
 
+/// The faults of a sampled-dynamics plan's parameters: outside the domain
+/// of `crate::limits`, or not the task's own (the plan was planned for the
+/// task's mass, grasp force and finger friction; other values are another
+/// plan's).
+pub fn parameters_mismatch(task: &Task, p: crate::dynamics::PhysicalParameters) -> Vec<String> {
+    let mut faults = Vec::new();
+    let (m, n, mu) = (p.mass, p.grasp_force, p.finger_friction);
+    let within = |v: f64, (lo, hi): (f64, f64)| v.is_finite() && v >= lo && v <= hi;
+    if !within(m, limits::MASS)
+        || !within(n, limits::GRASP_FORCE)
+        || !within(mu, (0.0, limits::MAX_FRICTION))
+    {
+        faults.push(format!(
+            "the plan's parameters (mass {m} kg, grasp force {n} N, finger friction {mu}) are outside the valid ranges"
+        ));
+        return faults;
+    }
+    match task.physical_parameters() {
+        None => faults.push(
+            "the plan assumes a mass, grasp force and finger friction, but the task does not give all three"
+                .to_string(),
+        ),
+        Some(t) => {
+            let same = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+            if !(same(m, t.mass) && same(n, t.grasp_force) && same(mu, t.finger_friction)) {
+                faults.push(format!(
+                    "the plan assumes mass {m} kg, grasp force {n} N, finger friction {mu}, but the task gives {} kg, {} N, {}",
+                    t.mass, t.grasp_force, t.finger_friction
+                ));
+            }
+        }
+    }
+    faults
+}
+
 /// Whether two configurations join (mm, and degrees wrapped).
 pub fn joined(a: [f64; 3], b: [f64; 3]) -> bool {
     (a[0] - b[0]).abs() <= JOIN_TOLERANCE
@@ -130,6 +166,9 @@ pub fn verify(task: &Task, plan: &Plan) -> VerifyReport {
         plan.propagation,
         plan.parameters.is_some(),
     ));
+    if let Some(p) = plan.parameters {
+        faults.extend(parameters_mismatch(task, p));
+    }
     let checker = StepChecker::new(task, plan.propagation, plan.parameters);
     for (i, st) in plan.steps.iter().enumerate() {
         let n = i + 1;

@@ -103,11 +103,12 @@ fn cancel_latency(planner: &TrrtStar, after: Duration) -> (Duration, PlannerOutc
 
 #[test]
 fn a_long_run_is_cancelled_from_another_thread_within_10_ms() {
-    // Sampled dynamics with ten million candidates per pusher: one
-    // iteration alone takes seconds, so the cancel must be seen inside it.
+    // Sampled dynamics with a million candidates per pusher (the most
+    // allowed): one iteration alone takes a quarter of a second or more, so
+    // the cancel must be seen inside it.
     let LoadedTask { task, mut settings } = EXAMPLES[0].load().unwrap();
     settings.propagation = Propagation::SampledDynamics;
-    settings.samples_per_pusher = 10_000_000;
+    settings.samples_per_pusher = fixtureless::limits::MAX_SAMPLES_PER_PUSHER;
     settings.time_limit = 600.0;
     let planner = TrrtStar::new(task, settings).unwrap();
     // A loaded machine may deschedule this process at the wrong moment:
@@ -148,7 +149,7 @@ goal = [0, -3, 0]
 fn a_cancelled_run_reports_cancelled_with_the_pushes_to_its_closest_pose() {
     let LoadedTask { task, mut settings } =
         LoadedTask::from_toml_str(BOTTOM_ONLY, "bottom-only.toml").unwrap();
-    settings.max_iterations = u64::MAX;
+    settings.max_iterations = fixtureless::limits::MAX_ITERATIONS;
     settings.time_limit = 600.0;
     let planner = TrrtStar::new(task, settings).unwrap();
     let (latency, out) = cancel_latency(&planner, Duration::from_millis(30));

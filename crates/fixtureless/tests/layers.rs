@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 const LAYERS: &[(&str, u32)] = &[
     // Mechanics.
     ("error", 0),
+    ("limits", 0),
     ("se2", 0),
     ("geometry", 1),
     ("polycone", 1),

@@ -36,9 +36,19 @@ pub fn run(
         clearance: args.clearance,
         ..ExecuteSettings::default()
     };
-    let plan = super::resolve(&file, &task, &context)?;
-    let motion = execute(&task, &plan, task.feature(), &settings)
-        .map_err(|e| anyhow::anyhow!("{context}: {e}"))?;
+    let plan = super::verified(&file, &task, &plan_path.display().to_string())?;
+    let motion = execute(&task, &plan, task.feature(), &settings).map_err(|e| {
+        let flag = match e.field() {
+            "linear_speed" => Some("--speed"),
+            "angular_speed" => Some("--angular-speed"),
+            "clearance" => Some("--clearance"),
+            _ => None,
+        };
+        match (e.kind(), flag) {
+            (fixtureless::ErrorKind::Argument, Some(flag)) => anyhow::anyhow!("{flag}: {e}"),
+            _ => anyhow::anyhow!("{context}: {e}"),
+        }
+    })?;
     let text = MotionFile::new(&task, &motion).to_json();
     std::fs::write(output, text).with_context(|| format!("cannot write {}", output.display()))?;
     let last = motion.waypoints.last().expect("a motion has waypoints");

@@ -37,6 +37,21 @@ pub fn resolve(plan: &PlanFile, task: &Task, context: &str) -> Result<Plan> {
         .map_err(|e| anyhow::anyhow!("{context}: {}", e.problem()))
 }
 
+/// The plan file, verified against its task, then resolved: commands that
+/// act on a plan (execute, render, sweep) refuse one that `verify` rejects,
+/// with its faults. `shown` names the plan file.
+pub fn verified(plan: &PlanFile, task: &Task, shown: &str) -> Result<Plan> {
+    let report = plan.verify(task);
+    if !report.ok() {
+        anyhow::bail!(
+            "{shown}: the plan does not verify against {} (`fixtureless verify` lists the faults): {}",
+            task.source,
+            report.faults.join("; ")
+        );
+    }
+    resolve(plan, task, shown)
+}
+
 /// Prints the task's warnings to stderr.
 pub fn print_warnings(task: &Task) {
     for w in task.warnings() {

@@ -89,11 +89,34 @@ impl PlannerArgs {
         }
         s.validate().map_err(|e| {
             let field = e.field();
-            let flag = field.trim_start_matches("planner.").replace('_', "-");
-            anyhow::anyhow!("--{flag} (or {field} in {source}): {}", e.problem())
+            match flag_of(field) {
+                Some(flag) => {
+                    anyhow::anyhow!("--{flag} (or {field} in {source}): {}", e.problem())
+                }
+                None => anyhow::anyhow!("{source}: {field}: {}", e.problem()),
+            }
         })?;
         Ok(s)
     }
+}
+
+/// The command-line flag of a `[planner]` setting, if it has one.
+fn flag_of(field: &str) -> Option<&'static str> {
+    Some(match field.trim_start_matches("planner.") {
+        "propagation" => "propagation",
+        "samples_per_pusher" => "samples",
+        "step" => "step",
+        "goal_bias" => "goal-bias",
+        "max_iterations" => "max-iterations",
+        "time_limit" => "time-limit",
+        "cost_threshold" => "cost-threshold",
+        "initial_temperature" => "initial-temperature",
+        "temperature_factor" => "temperature-factor",
+        "max_failures" => "max-failures",
+        "neighbour_radius" => "neighbour-radius",
+        "seed" => "seed",
+        _ => return None,
+    })
 }
 
 /// Plans and prints or writes the plan.

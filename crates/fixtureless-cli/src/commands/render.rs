@@ -56,14 +56,11 @@ pub fn run(task_path: &Path, plan_path: &Path, output: &Path) -> Result<ExitCode
             if file.steps.is_empty() {
                 bail!("{shown}: the plan has no steps to draw");
             }
-            if let Some(st) = file.steps.iter().find(|s| task.pusher_index(&s.pusher).is_none()) {
-                bail!("{shown}: the task has no pusher \"{}\"", st.pusher);
-            }
-            let plan = super::resolve(&file, task, &shown)?;
+            let plan = super::verified(&file, task, &shown)?;
             plan_svg(task, &plan).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?
         }
         Some("html") => {
-            let plan = super::resolve(&file, task, &task.source)?;
+            let plan = super::verified(&file, task, &shown)?;
             html(&loaded, &file, &plan)?
         }
         _ => bail!(

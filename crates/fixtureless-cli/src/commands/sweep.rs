@@ -34,9 +34,11 @@ pub fn run(
         },
     };
     let shown = plan_path.display().to_string();
-    grid.validate()
-        .map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
-    let plan = super::resolve(&file, &task, &shown)?;
+    grid.validate().map_err(|e| {
+        let flag = e.field().replace('_', "-");
+        anyhow::anyhow!("--{flag}: {}", e.problem())
+    })?;
+    let plan = super::verified(&file, &task, &shown)?;
     let report = sweep(&task, &plan, &grid).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);

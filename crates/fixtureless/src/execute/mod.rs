@@ -28,6 +28,7 @@ pub use crate::model::Feature;
 pub use placement::object_pose_on_feature;
 
 use crate::error::Error;
+use crate::limits;
 use crate::model::{Plan, Task};
 use crate::se2::Pose;
 use serde::Serialize;
@@ -164,10 +165,43 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
             "the plan has no steps: nothing to execute",
         ));
     }
-    for (field, name, v) in [
-        ("linear_speed", "linear speed", settings.linear_speed),
-        ("angular_speed", "angular speed", settings.angular_speed),
-        ("clearance", "clearance", settings.clearance),
+    let (lo, hi) = limits::SPEED;
+    for (field, name, v, lo, hi) in [
+        (
+            "linear_speed",
+            "linear speed",
+            settings.linear_speed,
+            lo,
+            hi,
+        ),
+        (
+            "angular_speed",
+            "angular speed",
+            settings.angular_speed,
+            lo,
+            hi,
+        ),
+        (
+            "clearance",
+            "clearance",
+            settings.clearance,
+            0.0,
+            limits::MAX_CLEARANCE,
+        ),
+        (
+            "max_waypoint_distance",
+            "waypoint distance",
+            settings.max_waypoint_distance,
+            lo,
+            limits::MAX_LENGTH,
+        ),
+        (
+            "max_waypoint_angle",
+            "waypoint angle",
+            settings.max_waypoint_angle,
+            lo,
+            limits::MAX_ANGLE_DEG,
+        ),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(Error::argument(
@@ -175,8 +209,28 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
                 format!("the {name} must be > 0, got {v}"),
             ));
         }
+        if v < lo || v > hi {
+            return Err(Error::argument(
+                field,
+                format!("the {name} must be in [{lo:e}, {hi:e}], got {v}"),
+            ));
+        }
     }
-    if !(feature.width.is_finite() && feature.width > 0.0) {
+    if !feature
+        .position
+        .iter()
+        .all(|c| c.is_finite() && c.abs() <= limits::MAX_COORDINATE)
+    {
+        return Err(Error::argument(
+            "feature.position",
+            format!(
+                "the ledge position {:?} is outside ±{:e} mm",
+                feature.position,
+                limits::MAX_COORDINATE
+            ),
+        ));
+    }
+    if !(feature.width.is_finite() && feature.width > 0.0 && feature.width <= limits::MAX_LENGTH) {
         return Err(Error::argument(
             "feature.width",
             format!("the ledge width must be > 0, got {}", feature.width),
@@ -194,9 +248,16 @@ pub fn execute(
 ) -> Result<Motion, Error> {
     check_inputs(plan, &feature, settings)?;
     placement::check_pushers(task, plan, &feature)?;
+    let report = crate::verify::verify(task, plan);
+    if !report.ok() {
+        return Err(Error::plan(
+            "steps",
+            format!("the plan does not verify: {}", report.faults.join("; ")),
+        ));
+    }
     let placements = placement::placements(task, plan, &feature)?;
     let (segments, transfers) = transfer::segments(task, plan, &feature, &placements, settings);
-    let waypoints = timing::waypoints(&segments, settings);
+    let waypoints = timing::waypoints(&segments, settings)?;
     Ok(Motion {
         feature,
         waypoints,

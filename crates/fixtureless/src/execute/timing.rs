@@ -4,6 +4,8 @@
 //! settings allow (docs/design.md §7).
 
 use super::{ExecuteSettings, Phase, Segment, Waypoint};
+use crate::error::Error;
+use crate::limits::MAX_WAYPOINTS;
 
 fn smoothstep(tau: f64) -> f64 {
     tau * tau * (3.0 - 2.0 * tau)
@@ -12,9 +14,49 @@ fn smoothstep(tau: f64) -> f64 {
 /// Points at which a segment is sampled for its length and rotation.
 const FINE: usize = 64;
 
-/// The waypoints of `segments`, the first the start state.
-pub(crate) fn waypoints(segments: &[Segment<'_>], settings: &ExecuteSettings) -> Vec<Waypoint> {
-    let mut waypoints = Vec::new();
+/// Path length (mm) and rotation (deg) of the gripper along a segment,
+/// sampled finely.
+fn extent(seg: &Segment<'_>) -> (f64, f64) {
+    let mut len = 0.0;
+    let mut rot: f64 = 0.0;
+    let mut prev = (seg.at)(0.0).0;
+    for k in 1..=FINE {
+        let g = (seg.at)(k as f64 / FINE as f64).0;
+        len += ((g.x - prev.x).powi(2) + (g.z - prev.z).powi(2)).sqrt();
+        rot += (g.theta - prev.theta).abs();
+        prev = g;
+    }
+    (len, rot.to_degrees())
+}
+
+/// Waypoints of a segment: smoothstep moves at most 1.5× its mean rate
+/// per unit τ.
+fn count(len: f64, rot_deg: f64, settings: &ExecuteSettings) -> f64 {
+    (1.5 * (len / settings.max_waypoint_distance).max(rot_deg / settings.max_waypoint_angle))
+        .ceil()
+        .max(2.0)
+}
+
+/// The waypoints of `segments`, the first the start state; a motion that
+/// needs more than [`MAX_WAYPOINTS`] is refused before any is made.
+pub(crate) fn waypoints(
+    segments: &[Segment<'_>],
+    settings: &ExecuteSettings,
+) -> Result<Vec<Waypoint>, Error> {
+    let extents: Vec<(f64, f64)> = segments.iter().map(extent).collect();
+    let total: f64 = extents
+        .iter()
+        .map(|&(len, rot)| count(len, rot, settings))
+        .sum();
+    if total.is_nan() || total > MAX_WAYPOINTS as f64 {
+        return Err(Error::plan(
+            "steps",
+            format!(
+                "the motion would need {total:.3e} waypoints; at most {MAX_WAYPOINTS} are made (the plan's pushes or the clearance are too long)"
+            ),
+        ));
+    }
+    let mut waypoints = Vec::with_capacity(total as usize + 1);
     let (g0, o0) = (segments[0].at)(0.0);
     waypoints.push(Waypoint {
         t: 0.0,
@@ -25,27 +67,12 @@ pub(crate) fn waypoints(segments: &[Segment<'_>], settings: &ExecuteSettings) ->
         object: o0,
     });
     let mut t = 0.0;
-    for seg in segments {
-        // Path length and rotation of the gripper, sampled finely.
-        let mut len = 0.0;
-        let mut rot: f64 = 0.0;
-        let mut prev = (seg.at)(0.0).0;
-        for k in 1..=FINE {
-            let g = (seg.at)(k as f64 / FINE as f64).0;
-            len += ((g.x - prev.x).powi(2) + (g.z - prev.z).powi(2)).sqrt();
-            rot += (g.theta - prev.theta).abs();
-            prev = g;
-        }
-        let rot_deg = rot.to_degrees();
+    for (seg, &(len, rot_deg)) in segments.iter().zip(&extents) {
         let duration = 1.5 * (len / settings.linear_speed).max(rot_deg / settings.angular_speed);
         if duration <= 0.0 {
             continue;
         }
-        // Smoothstep moves at most 1.5× its mean rate per unit τ.
-        let n = ((1.5
-            * (len / settings.max_waypoint_distance).max(rot_deg / settings.max_waypoint_angle))
-        .ceil() as usize)
-            .max(2);
+        let n = count(len, rot_deg, settings) as usize;
         for k in 1..=n {
             let tau = k as f64 / n as f64;
             let (g, o) = (seg.at)(smoothstep(tau));
@@ -60,5 +87,5 @@ pub(crate) fn waypoints(segments: &[Segment<'_>], settings: &ExecuteSettings) ->
         }
         t += duration;
     }
-    waypoints
+    Ok(waypoints)
 }

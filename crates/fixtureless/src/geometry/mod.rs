@@ -1,6 +1,8 @@
 //! Plane geometry of the object's cross-section in the grasp plane.
 
+mod hull;
 mod polygon;
+mod simple;
 
 pub(crate) use polygon::point_segment_distance as segment_distance;
 pub use polygon::{Polygon, PolygonError};

@@ -36,17 +36,17 @@ pub struct Polygon {
 }
 
 #[inline]
-fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(crate) fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[1] - a[1] * b[0]
 }
 
 #[inline]
-fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+pub(crate) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
 #[inline]
-fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(crate) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 
@@ -65,7 +65,13 @@ pub(crate) fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f
 }
 
 /// Whether closed segments `p1 p2` and `q1 q2` share a point.
-fn segments_touch(p1: [f64; 2], p2: [f64; 2], q1: [f64; 2], q2: [f64; 2], eps: f64) -> bool {
+pub(crate) fn segments_touch(
+    p1: [f64; 2],
+    p2: [f64; 2],
+    q1: [f64; 2],
+    q2: [f64; 2],
+    eps: f64,
+) -> bool {
     let d1 = cross(sub(q2, q1), sub(p1, q1));
     let d2 = cross(sub(q2, q1), sub(p2, q1));
     let d3 = cross(sub(p2, p1), sub(q1, p1));
@@ -125,47 +131,28 @@ impl Polygon {
                     + b[1] * b[1]);
         }
         let area = 0.5 * twice_area;
-        // All vertices on one line: no area at all.
+        // All vertices on one line: no area at all. Against the vertex
+        // farthest from the first, every other vertex's offset from their
+        // line is within a factor 2 of the largest triangle spanned from the
+        // first vertex, in O(n).
         let v0 = vertices[0];
+        let far = vertices
+            .iter()
+            .copied()
+            .max_by(|a, b| dot(sub(*a, v0), sub(*a, v0)).total_cmp(&dot(sub(*b, v0), sub(*b, v0))))
+            .expect("at least 3 vertices");
         let spread = vertices
             .iter()
-            .map(|v| {
-                vertices
-                    .iter()
-                    .map(|w| cross(sub(*v, v0), sub(*w, v0)).abs())
-                    .fold(0.0, f64::max)
-            })
+            .map(|w| cross(sub(far, v0), sub(*w, v0)).abs())
             .fold(0.0, f64::max);
         if spread <= 1e-12 * scale * scale {
             return Err(PolygonError::ZeroArea);
         }
-        // Self-intersection: every pair of non-adjacent edges must be
-        // disjoint; adjacent edges must not fold back onto each other.
+        // Self-intersection: no two non-adjacent edges may touch, and
+        // adjacent edges must not fold back onto each other.
         let eps = 1e-12 * scale * scale;
-        for i in 0..n {
-            let a1 = vertices[i];
-            let a2 = vertices[(i + 1) % n];
-            for j in (i + 1)..n {
-                let b1 = vertices[j];
-                let b2 = vertices[(j + 1) % n];
-                let adjacent = j == i + 1 || (i == 0 && j == n - 1);
-                if adjacent {
-                    // Shared vertex: the edges fold back when collinear and
-                    // pointing in opposite directions.
-                    let (u, w) = if j == i + 1 {
-                        (sub(a2, a1), sub(b2, b1))
-                    } else {
-                        (sub(b2, b1), sub(a2, a1))
-                    };
-                    if cross(u, w).abs() <= eps && dot(u, w) < 0.0 {
-                        return Err(PolygonError::SelfIntersecting(i, j));
-                    }
-                    continue;
-                }
-                if segments_touch(a1, a2, b1, b2, eps) {
-                    return Err(PolygonError::SelfIntersecting(i, j));
-                }
-            }
+        if let Some((i, j)) = super::simple::self_intersection(&vertices, eps) {
+            return Err(PolygonError::SelfIntersecting(i, j));
         }
         if area.abs() <= 1e-12 * scale * scale {
             return Err(PolygonError::ZeroArea);
@@ -322,77 +309,23 @@ impl Polygon {
     pub fn contains_disk(&self, center: [f64; 2], r: f64, tol: f64) -> bool {
         self.disk_clearance(center, r) >= -tol
     }
+
+    /// Whether `p` lies in the polygon's convex hull, within `tol` mm
+    /// (Andrew's monotone chain, `O(n log n)`).
+    pub fn hull_contains(&self, p: [f64; 2], tol: f64) -> bool {
+        let hull = super::hull::convex_hull(&self.vertices);
+        let n = hull.len();
+        (0..n).all(|i| {
+            let a = hull[i];
+            let b = hull[(i + 1) % n];
+            let e = sub(b, a);
+            let len = dot(e, e).sqrt();
+            // Counter-clockwise hull: inside is on the left of each edge.
+            cross(e, sub(p, a)) >= -tol * len
+        })
+    }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn rect(w: f64, h: f64) -> Vec<[f64; 2]> {
-        vec![
-            [-w / 2.0, -h / 2.0],
-            [w / 2.0, -h / 2.0],
-            [w / 2.0, h / 2.0],
-            [-w / 2.0, h / 2.0],
-        ]
-    }
-
-    #[test]
-    fn rectangle_area_centroid_gyration() {
-        let p = Polygon::new(rect(100.0, 25.0)).unwrap();
-        assert!((p.area() - 2500.0).abs() < 1e-9);
-        assert!(p.centroid()[0].abs() < 1e-12 && p.centroid()[1].abs() < 1e-12);
-        let k = ((100.0f64.powi(2) + 25.0f64.powi(2)) / 12.0).sqrt();
-        assert!((p.radius_of_gyration([0.0, 0.0]) - k).abs() < 1e-9);
-        // Parallel axis: about a point 10 mm off, k² grows by 100.
-        let k2 = p.radius_of_gyration([10.0, 0.0]);
-        assert!((k2 * k2 - k * k - 100.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn rejects_bad_polygons() {
-        assert_eq!(
-            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0]]),
-            Err(PolygonError::TooFewVertices(2))
-        );
-        assert_eq!(
-            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]),
-            Err(PolygonError::ZeroArea)
-        );
-        let mut cw = rect(2.0, 1.0);
-        cw.reverse();
-        assert_eq!(Polygon::new(cw), Err(PolygonError::Clockwise));
-        let bowtie = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
-        assert!(matches!(
-            Polygon::new(bowtie),
-            Err(PolygonError::SelfIntersecting(..))
-        ));
-        assert_eq!(
-            Polygon::new(vec![[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]]),
-            Err(PolygonError::NonFinite(1))
-        );
-        assert_eq!(
-            Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
-            Err(PolygonError::RepeatedVertex(2))
-        );
-    }
-
-    #[test]
-    fn disk_inside_non_convex_polygon() {
-        // An L: the disk near the inner corner pokes out.
-        let l = Polygon::new(vec![
-            [0.0, 0.0],
-            [40.0, 0.0],
-            [40.0, 20.0],
-            [20.0, 20.0],
-            [20.0, 40.0],
-            [0.0, 40.0],
-        ])
-        .unwrap();
-        assert!(l.contains_disk([10.0, 10.0], 8.0, 1e-9));
-        assert!(l.contains_disk([10.0, 30.0], 8.0, 1e-9));
-        assert!(!l.contains_disk([26.0, 26.0], 8.0, 1e-9)); // centre outside
-        assert!(!l.contains_disk([22.0, 22.0], 8.0, 1e-9)); // centre outside, near corner
-        assert!(!l.contains_disk([15.0, 15.0], 8.0, 1e-9)); // crosses the inner corner
-    }
-}
+#[path = "polygon_tests.rs"]
+mod tests;

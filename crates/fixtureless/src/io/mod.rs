@@ -12,3 +12,23 @@ pub use motion_file::{MotionFile, WaypointRecord};
 pub use plan_file::{ParametersRecord, PlanFile, PlanStats, StepRecord};
 pub use resolved::ResolvedTask;
 pub use task_file::{load_task, task_from_toml, LoadedTask};
+
+/// The text of a task or plan file: at most
+/// [`crate::limits::MAX_FILE_BYTES`], UTF-8. The error is the problem, for
+/// the caller to name the file.
+pub(crate) fn read_text(path: &std::path::Path) -> Result<String, String> {
+    use std::io::Read;
+    let limit = crate::limits::MAX_FILE_BYTES;
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read the file: {e}"))?;
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read the file: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "is larger than {} MiB, the limit for task and plan files",
+            limit >> 20
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("is not UTF-8 text ({e})"))
+}

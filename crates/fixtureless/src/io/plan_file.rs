@@ -5,6 +5,7 @@
 
 use crate::dynamics::PhysicalParameters;
 use crate::error::Error;
+use crate::limits::printable;
 use crate::model::{Plan, PlanStep, Propagation, Task};
 use crate::planner::PlannerOutcome;
 use crate::se2::{Pose, Twist};
@@ -13,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 /// Planning statistics of a plan file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlanStats {
     /// Wall-clock planning time, seconds (the only field that differs
     /// between runs with the same task and seed).
@@ -25,6 +27,7 @@ pub struct PlanStats {
 
 /// One push in a plan file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StepRecord {
     /// Pusher name.
     pub pusher: String,
@@ -52,6 +55,7 @@ pub struct StepRecord {
 /// "sampled-dynamics"` and the `parameters` it assumed; robust plans assume
 /// none and carry neither field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlanFile {
     /// Task name.
     pub task: String,
@@ -147,18 +151,35 @@ impl PlanFile {
         self.propagation.unwrap_or_default()
     }
 
-    /// Reads a plan file; errors name the file.
+    /// Reads a plan file (at most [`crate::limits::MAX_FILE_BYTES`]);
+    /// errors name the file.
     pub fn load(path: &std::path::Path) -> Result<PlanFile, Error> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::plan_file(&name, "", format!("cannot read the file: {e}")))?;
+        let text =
+            super::read_text(path).map_err(|problem| Error::plan_file(&name, "", problem))?;
         PlanFile::from_json(&text, &name)
     }
 
-    /// Parses a plan from JSON text; `source` names it in messages.
+    /// Parses a plan from JSON text; `source` names it in messages. Unknown
+    /// fields are refused, and so are names with control characters.
     pub fn from_json(text: &str, source: &str) -> Result<PlanFile, Error> {
-        serde_json::from_str(text)
-            .map_err(|e| Error::plan_file(source, "", format!("not a plan file: {e}")))
+        let plan: PlanFile = serde_json::from_str(text)
+            .map_err(|e| Error::plan_file(source, "", format!("not a plan file: {e}")))?;
+        if !printable(&plan.task) {
+            return Err(Error::plan_file(
+                source,
+                "task",
+                format!("{:?} contains control characters", plan.task),
+            ));
+        }
+        if let Some(i) = plan.steps.iter().position(|s| !printable(&s.pusher)) {
+            return Err(Error::plan_file(
+                source,
+                format!("steps[{i}].pusher"),
+                format!("{:?} contains control characters", plan.steps[i].pusher),
+            ));
+        }
+        Ok(plan)
     }
 
     /// Pretty JSON with a final newline.
@@ -219,6 +240,9 @@ impl PlanFile {
         }
         let params: Option<PhysicalParameters> = self.parameters.map(Into::into);
         faults.extend(parameters_fault(self.propagation(), params.is_some()));
+        if let Some(p) = params {
+            faults.extend(crate::verify::parameters_mismatch(task, p));
+        }
         let checker = StepChecker::new(task, self.propagation(), params);
         let mut indices = Vec::with_capacity(self.steps.len());
         for (i, st) in self.steps.iter().enumerate() {
@@ -265,7 +289,8 @@ impl PlanFile {
                 ));
             }
             let cost = crate::model::plan_cost(indices.iter().copied());
-            if (cost - self.cost).abs() > 1e-6 {
+            let off = (cost - self.cost).abs();
+            if off.is_nan() || off > 1e-9 * cost.max(1.0) {
                 faults.push(format!(
                     "cost is {}, but the steps cost {cost:.3}",
                     self.cost

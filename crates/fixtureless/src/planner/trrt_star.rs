@@ -240,7 +240,10 @@ impl TrrtStar {
                     (*last, *best) = (iterations, c);
                 }
                 let switches = crate::model::pusher_switches(steps.iter().map(|s| s.pusher));
-                let patience = s.improvement_iterations.max(*first) * (1 + switches as u64);
+                let patience = s
+                    .improvement_iterations
+                    .max(*first)
+                    .saturating_mul(1 + switches as u64);
                 if iterations - *last >= patience {
                     break;
                 }

@@ -7,6 +7,7 @@
 mod pusher;
 pub mod schema;
 mod validate;
+mod values;
 
 use crate::error::Error;
 use crate::model::Task;
@@ -28,8 +29,7 @@ impl LoadedTask {
     /// Reads and validates a task file.
     pub fn load(path: &Path) -> Result<LoadedTask, Error> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::task(&name, "", format!("cannot read the file: {e}")))?;
+        let text = super::read_text(path).map_err(|problem| Error::task(&name, "", problem))?;
         LoadedTask::from_toml_str(&text, &name)
     }
 

@@ -2,10 +2,11 @@
 //! polygon's order, with an inward normal.
 
 use super::schema::PusherSection;
-use super::validate::{finite, non_negative};
+use super::values::{finite, friction};
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::geometry::{segment_distance, Polygon};
+use crate::limits::printable;
 use crate::model::ObjectModel;
 
 /// Whether edges of `polygon` on the line of `a → b`, running the same way
@@ -41,17 +42,32 @@ pub(super) fn validate_pusher(
     sec: &PusherSection,
     object: &ObjectModel,
 ) -> Result<Pusher, Error> {
+    if !printable(&sec.name) {
+        return Err(Error::task(
+            file,
+            format!("pusher[{i}].name"),
+            format!(
+                "{:?} contains control characters; names must be printable",
+                sec.name
+            ),
+        ));
+    }
     let label = if sec.name.trim().is_empty() {
         return Err(Error::task(file, format!("pusher[{i}].name"), "is empty"));
     } else {
         format!("pusher[{i}] \"{}\"", sec.name)
     };
     let field = |f: &str| format!("{label}.{f}");
-    let mu = non_negative(file, &field("friction"), sec.friction)?;
+    let mu = friction(file, &field("friction"), sec.friction)?;
     let polygon = &object.polygon;
     let tol = 1e-6 * polygon.diameter();
     let scale = object.characteristic_length;
-    match (sec.a, sec.b, sec.point, sec.normal) {
+    match (
+        sec.a.map(|v| v.0),
+        sec.b.map(|v| v.0),
+        sec.point.map(|v| v.0),
+        sec.normal.map(|v| v.0),
+    ) {
         (Some(a), Some(b), None, None) => {
             finite(file, &field("a"), &a)?;
             finite(file, &field("b"), &b)?;
@@ -105,11 +121,15 @@ pub(super) fn validate_pusher(
                     ),
                 ));
             }
-            let len = (n[0] * n[0] + n[1] * n[1]).sqrt();
-            if len == 0.0 {
+            // Scaled before squaring, so that a normal of length 1e-200 or
+            // 1e200 is a direction, not zero or infinity.
+            let big = n[0].abs().max(n[1].abs());
+            if big == 0.0 {
                 return Err(Error::task(file, field("normal"), "is the zero vector"));
             }
-            let nu = [n[0] / len, n[1] / len];
+            let m = [n[0] / big, n[1] / big];
+            let len = (m[0] * m[0] + m[1] * m[1]).sqrt();
+            let nu = [m[0] / len, m[1] / len];
             // Into the object: every edge through the point has it on its
             // inner side, and a small step along it enters the polygon.
             let mut into = true;
@@ -138,7 +158,7 @@ pub(super) fn validate_pusher(
                     ),
                 ));
             }
-            Pusher::point(sec.name.clone(), s, n, mu, scale)
+            Pusher::point(sec.name.clone(), s, nu, mu, scale)
                 .map_err(|e| Error::task(file, label.clone(), e.to_string()))
         }
         _ => Err(Error::task(

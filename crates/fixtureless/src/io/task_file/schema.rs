@@ -2,7 +2,23 @@
 //!
 //! Unknown fields are rejected everywhere; see the README's task format.
 
-use serde::Deserialize;
+use serde::de::Error as _;
+use serde::{Deserialize, Deserializer};
+
+/// Exactly `N` numbers: a TOML array of another length is an error, not
+/// silently cut (`[x, z, 7]` for a point is refused).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Exact<const N: usize>(pub [f64; N]);
+
+impl<'de, const N: usize> Deserialize<'de> for Exact<N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        <[f64; N]>::try_from(v.as_slice()).map(Exact).map_err(|_| {
+            let want = format!("exactly {N} numbers");
+            D::Error::invalid_length(v.len(), &want.as_str())
+        })
+    }
+}
 
 /// A whole task file.
 #[derive(Debug, Clone, Deserialize)]
@@ -32,7 +48,7 @@ pub struct TaskFile {
 #[serde(deny_unknown_fields)]
 pub struct FeatureSection {
     /// World position of the ledge's top centre `[x, z]`, mm; default `[0, 0]`.
-    pub position: Option<[f64; 2]>,
+    pub position: Option<Exact<2>>,
     /// Ledge width, mm; default: wide enough for every line pusher.
     pub width: Option<f64>,
 }
@@ -42,9 +58,9 @@ pub struct FeatureSection {
 #[serde(deny_unknown_fields)]
 pub struct ObjectSection {
     /// Vertices `[x, z]` in mm, counter-clockwise as drawn.
-    pub polygon: Vec<[f64; 2]>,
+    pub polygon: Vec<Exact<2>>,
     /// Centre of mass in O, mm; default the area centroid.
-    pub center_of_mass: Option<[f64; 2]>,
+    pub center_of_mass: Option<Exact<2>>,
     /// Mass, kg (never used by the robust planner).
     pub mass: Option<f64>,
     /// `L` of the distance metric, mm; default the radius of gyration.
@@ -74,13 +90,13 @@ pub struct PusherSection {
     /// Unique name.
     pub name: String,
     /// Line pusher: first endpoint.
-    pub a: Option<[f64; 2]>,
+    pub a: Option<Exact<2>>,
     /// Line pusher: second endpoint.
-    pub b: Option<[f64; 2]>,
+    pub b: Option<Exact<2>>,
     /// Point pusher: the contact point.
-    pub point: Option<[f64; 2]>,
+    pub point: Option<Exact<2>>,
     /// Point pusher: the inward normal.
-    pub normal: Option<[f64; 2]>,
+    pub normal: Option<Exact<2>>,
     /// Pusher friction `μ_p`.
     pub friction: f64,
 }
@@ -90,9 +106,9 @@ pub struct PusherSection {
 #[serde(deny_unknown_fields)]
 pub struct TaskSection {
     /// Start configuration `[x mm, z mm, θ deg]`.
-    pub start: [f64; 3],
+    pub start: Exact<3>,
     /// Goal configuration `[x mm, z mm, θ deg]`.
-    pub goal: [f64; 3],
+    pub goal: Exact<3>,
     /// mm; default 0.5.
     pub position_tolerance: Option<f64>,
     /// deg; default 0.5.

@@ -3,11 +3,15 @@
 //! file).
 
 use super::pusher::validate_pusher;
-use super::schema::{FeatureSection, FingersSection, ObjectSection, TaskFile, TaskSection};
+use super::schema::{Exact, FeatureSection, FingersSection, ObjectSection, TaskFile, TaskSection};
+use super::values::{
+    bounded, bounded_with, configuration, coordinates, finite, friction, length, positive,
+};
 use super::LoadedTask;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::geometry::{Polygon, PolygonError};
+use crate::limits::{self, printable};
 use crate::model::{
     Fingers, ObjectModel, Task, DEFAULT_ANGLE_TOLERANCE_DEG, DEFAULT_POSITION_TOLERANCE,
     DEFAULT_PRESSURE_CONSTANT,
@@ -19,6 +23,16 @@ use crate::se2::Pose;
 pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     if raw.name.trim().is_empty() {
         return Err(Error::task(file, "name", "is empty"));
+    }
+    if !printable(&raw.name) {
+        return Err(Error::task(
+            file,
+            "name",
+            format!(
+                "{:?} contains control characters; names must be printable",
+                raw.name
+            ),
+        ));
     }
     let object = object(file, &raw.object)?;
     let fingers = fingers(file, &raw.fingers)?;
@@ -59,7 +73,24 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
 }
 
 fn object(file: &str, o: &ObjectSection) -> Result<ObjectModel, Error> {
-    let polygon = Polygon::new(o.polygon.clone()).map_err(|e| {
+    if o.polygon.len() > limits::MAX_VERTICES {
+        return Err(Error::task(
+            file,
+            "object.polygon",
+            format!(
+                "has {} vertices; at most {} are supported",
+                o.polygon.len(),
+                limits::MAX_VERTICES
+            ),
+        ));
+    }
+    let vertices: Vec<[f64; 2]> = o.polygon.iter().map(|v| v.0).collect();
+    for (i, v) in vertices.iter().enumerate() {
+        if v.iter().all(|c| c.is_finite()) {
+            coordinates(file, &format!("object.polygon[{i}]"), v)?;
+        }
+    }
+    let polygon = Polygon::new(vertices).map_err(|e| {
         let field = match e {
             PolygonError::NonFinite(i) => format!("object.polygon[{i}]"),
             _ => "object.polygon".to_string(),
@@ -67,40 +98,60 @@ fn object(file: &str, o: &ObjectSection) -> Result<ObjectModel, Error> {
         Error::task(file, field, format!("the polygon {e}"))
     })?;
     let (com, com_given) = match o.center_of_mass {
-        Some(c) => {
+        Some(Exact(c)) => {
             finite(file, "object.center_of_mass", &c)?;
+            coordinates(file, "object.center_of_mass", &c)?;
+            if !polygon.hull_contains(c, 1e-9 * polygon.diameter()) {
+                return Err(Error::task(
+                    file,
+                    "object.center_of_mass",
+                    format!(
+                        "({}, {}) lies outside the object's convex hull, where no rigid body's centre of mass can be",
+                        c[0], c[1]
+                    ),
+                ));
+            }
             (c, true)
         }
         None => (polygon.centroid(), false),
     };
     let mass = o
         .mass
-        .map(|m| positive(file, "object.mass", m, " kg"))
+        .map(|m| bounded(file, "object.mass", m, limits::MASS, " kg"))
         .transpose()?;
-    let (length, length_given) = match o.characteristic_length {
+    let d = polygon.diameter();
+    let (lo, hi) = limits::CHARACTERISTIC_LENGTH_RATIO;
+    let (char_length, length_given) = match o.characteristic_length {
         Some(l) => (
-            positive(file, "object.characteristic_length", l, " mm")?,
+            bounded_with(
+                file,
+                "object.characteristic_length",
+                l,
+                (lo * d, hi * d),
+                " mm",
+                " (1e-3 to 1e3 times the object's diameter)",
+            )?,
             true,
         ),
         None => (polygon.radius_of_gyration(com), false),
     };
     let thickness = o
         .thickness
-        .map(|t| positive(file, "object.thickness", t, " mm"))
+        .map(|t| length(file, "object.thickness", t))
         .transpose()?;
     Ok(ObjectModel {
         polygon,
         center_of_mass: com,
         center_of_mass_given: com_given,
         mass,
-        characteristic_length: length,
+        characteristic_length: char_length,
         characteristic_length_given: length_given,
         thickness,
     })
 }
 
 fn fingers(file: &str, f: &FingersSection) -> Result<Fingers, Error> {
-    let radius = positive(file, "fingers.radius", f.radius, " mm")?;
+    let radius = length(file, "fingers.radius", f.radius)?;
     let c = match f.pressure_constant {
         Some(c) => {
             positive(file, "fingers.pressure_constant", c, "")?;
@@ -117,11 +168,11 @@ fn fingers(file: &str, f: &FingersSection) -> Result<Fingers, Error> {
     };
     let friction = f
         .friction
-        .map(|m| non_negative(file, "fingers.friction", m))
+        .map(|m| friction(file, "fingers.friction", m))
         .transpose()?;
     let grasp_force = f
         .grasp_force
-        .map(|n| positive(file, "fingers.grasp_force", n, " N"))
+        .map(|n| bounded(file, "fingers.grasp_force", n, limits::GRASP_FORCE, " N"))
         .transpose()?;
     Ok(Fingers {
         radius,
@@ -132,6 +183,17 @@ fn fingers(file: &str, f: &FingersSection) -> Result<Fingers, Error> {
 }
 
 fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pusher>, Error> {
+    if raw.pusher.len() > limits::MAX_PUSHERS {
+        return Err(Error::task(
+            file,
+            "pusher",
+            format!(
+                "{} pushers given; at most {} are supported",
+                raw.pusher.len(),
+                limits::MAX_PUSHERS
+            ),
+        ));
+    }
     if raw.pusher.is_empty() {
         return Err(Error::task(
             file,
@@ -156,20 +218,20 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
 
 /// Start, goal (degrees to radians) and tolerances.
 fn start_and_goal(file: &str, t: &TaskSection) -> Result<(Pose, Pose, f64, f64), Error> {
-    finite(file, "task.start", &t.start)?;
-    finite(file, "task.goal", &t.goal)?;
+    configuration(file, "task.start", t.start.0)?;
+    configuration(file, "task.goal", t.goal.0)?;
     let position_tolerance = match t.position_tolerance {
-        Some(v) => positive(file, "task.position_tolerance", v, " mm")?,
+        Some(v) => length(file, "task.position_tolerance", v)?,
         None => DEFAULT_POSITION_TOLERANCE,
     };
     let angle_tolerance = match t.angle_tolerance {
-        Some(v) => positive(file, "task.angle_tolerance", v, " deg")?,
+        Some(v) => bounded(file, "task.angle_tolerance", v, (0.0, 180.0), " deg")?,
         None => DEFAULT_ANGLE_TOLERANCE_DEG,
     }
     .to_radians();
     Ok((
-        Pose::from_mm_deg(t.start),
-        Pose::from_mm_deg(t.goal),
+        Pose::from_mm_deg(t.start.0),
+        Pose::from_mm_deg(t.goal.0),
         position_tolerance,
         angle_tolerance,
     ))
@@ -180,6 +242,26 @@ fn planner(file: &str, table: Option<toml::Table>) -> Result<PlannerSettings, Er
     let Some(table) = table else {
         return Ok(PlannerSettings::default());
     };
+    // Key by key first, so that a bad value is reported with its key.
+    let known = toml::Table::try_from(PlannerSettings::default()).expect("settings serialise");
+    for (key, value) in &table {
+        if !known.contains_key(key) {
+            let names: Vec<&str> = known.keys().map(String::as_str).collect();
+            return Err(Error::task(
+                file,
+                format!("planner.{key}"),
+                format!("unknown setting; the settings are {}", names.join(", ")),
+            ));
+        }
+        let one: toml::Table = [(key.clone(), value.clone())].into_iter().collect();
+        one.try_into::<PlannerSettings>().map_err(|e| {
+            Error::task(
+                file,
+                format!("planner.{key}"),
+                e.message().trim_end().to_string(),
+            )
+        })?;
+    }
     let settings: PlannerSettings = table.try_into().map_err(|e: toml::de::Error| {
         Error::task(file, "planner", e.message().trim_end().to_string())
     })?;
@@ -195,59 +277,14 @@ fn feature(
     let Some(f) = f else {
         return Ok((None, None));
     };
-    if let Some(p) = f.position {
+    let position = f.position.map(|p| p.0);
+    if let Some(p) = position {
         finite(file, "feature.position", &p)?;
+        coordinates(file, "feature.position", &p)?;
     }
     let w = f
         .width
-        .map(|w| positive(file, "feature.width", w, " mm"))
+        .map(|w| length(file, "feature.width", w))
         .transpose()?;
-    Ok((f.position, w))
-}
-
-pub(super) fn finite(file: &str, field: &str, v: &[f64]) -> Result<(), Error> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(Error::task(
-            file,
-            field,
-            format!("{} is not a finite number", fmt_list(v)),
-        ))
-    }
-}
-
-fn fmt_list(v: &[f64]) -> String {
-    if v.len() == 1 {
-        format!("{}", v[0])
-    } else {
-        let parts: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
-        format!("[{}]", parts.join(", "))
-    }
-}
-
-pub(super) fn positive(file: &str, field: &str, v: f64, unit: &str) -> Result<f64, Error> {
-    finite(file, field, &[v])?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::task(
-            file,
-            field,
-            format!("must be > 0{unit}, got {v}"),
-        ))
-    }
-}
-
-pub(super) fn non_negative(file: &str, field: &str, v: f64) -> Result<f64, Error> {
-    finite(file, field, &[v])?;
-    if v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::task(
-            file,
-            field,
-            format!("is negative ({v}); it must be >= 0"),
-        ))
-    }
+    Ok((position, w))
 }

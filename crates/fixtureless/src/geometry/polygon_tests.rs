@@ -1,0 +1,71 @@
+//! Tests of the polygon.
+
+use super::*;
+
+fn rect(w: f64, h: f64) -> Vec<[f64; 2]> {
+    vec![
+        [-w / 2.0, -h / 2.0],
+        [w / 2.0, -h / 2.0],
+        [w / 2.0, h / 2.0],
+        [-w / 2.0, h / 2.0],
+    ]
+}
+
+#[test]
+fn rectangle_area_centroid_gyration() {
+    let p = Polygon::new(rect(100.0, 25.0)).unwrap();
+    assert!((p.area() - 2500.0).abs() < 1e-9);
+    assert!(p.centroid()[0].abs() < 1e-12 && p.centroid()[1].abs() < 1e-12);
+    let k = ((100.0f64.powi(2) + 25.0f64.powi(2)) / 12.0).sqrt();
+    assert!((p.radius_of_gyration([0.0, 0.0]) - k).abs() < 1e-9);
+    // Parallel axis: about a point 10 mm off, k² grows by 100.
+    let k2 = p.radius_of_gyration([10.0, 0.0]);
+    assert!((k2 * k2 - k * k - 100.0).abs() < 1e-9);
+}
+
+#[test]
+fn rejects_bad_polygons() {
+    assert_eq!(
+        Polygon::new(vec![[0.0, 0.0], [1.0, 0.0]]),
+        Err(PolygonError::TooFewVertices(2))
+    );
+    assert_eq!(
+        Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]),
+        Err(PolygonError::ZeroArea)
+    );
+    let mut cw = rect(2.0, 1.0);
+    cw.reverse();
+    assert_eq!(Polygon::new(cw), Err(PolygonError::Clockwise));
+    let bowtie = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
+    assert!(matches!(
+        Polygon::new(bowtie),
+        Err(PolygonError::SelfIntersecting(..))
+    ));
+    assert_eq!(
+        Polygon::new(vec![[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]]),
+        Err(PolygonError::NonFinite(1))
+    );
+    assert_eq!(
+        Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
+        Err(PolygonError::RepeatedVertex(2))
+    );
+}
+
+#[test]
+fn disk_inside_non_convex_polygon() {
+    // An L: the disk near the inner corner pokes out.
+    let l = Polygon::new(vec![
+        [0.0, 0.0],
+        [40.0, 0.0],
+        [40.0, 20.0],
+        [20.0, 20.0],
+        [20.0, 40.0],
+        [0.0, 40.0],
+    ])
+    .unwrap();
+    assert!(l.contains_disk([10.0, 10.0], 8.0, 1e-9));
+    assert!(l.contains_disk([10.0, 30.0], 8.0, 1e-9));
+    assert!(!l.contains_disk([26.0, 26.0], 8.0, 1e-9)); // centre outside
+    assert!(!l.contains_disk([22.0, 22.0], 8.0, 1e-9)); // centre outside, near corner
+    assert!(!l.contains_disk([15.0, 15.0], 8.0, 1e-9)); // crosses the inner corner
+}

@@ -1,0 +1,140 @@
+//! Checks of single values against their domains ([`crate::limits`]); each
+//! error names the file and the field.
+
+use crate::error::Error;
+use crate::limits;
+
+pub(super) fn finite(file: &str, field: &str, v: &[f64]) -> Result<(), Error> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::task(
+            file,
+            field,
+            format!("{} is not a finite number", fmt_list(v)),
+        ))
+    }
+}
+
+fn fmt_list(v: &[f64]) -> String {
+    if v.len() == 1 {
+        format!("{}", v[0])
+    } else {
+        let parts: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
+        format!("[{}]", parts.join(", "))
+    }
+}
+
+pub(super) fn positive(file: &str, field: &str, v: f64, unit: &str) -> Result<f64, Error> {
+    finite(file, field, &[v])?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::task(
+            file,
+            field,
+            format!("must be > 0{unit}, got {v}"),
+        ))
+    }
+}
+
+pub(super) fn non_negative(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    finite(file, field, &[v])?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::task(
+            file,
+            field,
+            format!("is negative ({v}); it must be >= 0"),
+        ))
+    }
+}
+
+/// Every coordinate within `±limits::MAX_COORDINATE` mm.
+pub(super) fn coordinates(file: &str, field: &str, v: &[f64]) -> Result<(), Error> {
+    match v.iter().find(|c| c.abs() > limits::MAX_COORDINATE) {
+        Some(c) => Err(Error::task(
+            file,
+            field,
+            format!(
+                "coordinate {c} mm is outside ±{} mm, the range in which lengths are exact enough",
+                limits::MAX_COORDINATE
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A configuration `[x mm, z mm, θ deg]`: finite, the position within the
+/// coordinate limit, the angle within `±limits::MAX_ANGLE_DEG`.
+pub(super) fn configuration(file: &str, field: &str, q: [f64; 3]) -> Result<(), Error> {
+    finite(file, field, &q)?;
+    coordinates(file, field, &q[..2])?;
+    if q[2].abs() > limits::MAX_ANGLE_DEG {
+        return Err(Error::task(
+            file,
+            field,
+            format!("angle {}° is outside ±{}°", q[2], limits::MAX_ANGLE_DEG),
+        ));
+    }
+    Ok(())
+}
+
+/// A positive value within `(lo, hi)`, inclusive (`lo` may be 0, meaning
+/// only "> 0").
+pub(super) fn bounded(
+    file: &str,
+    field: &str,
+    v: f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+) -> Result<f64, Error> {
+    bounded_with(file, field, v, (lo, hi), unit, "")
+}
+
+/// [`bounded`] with a note after the range.
+pub(super) fn bounded_with(
+    file: &str,
+    field: &str,
+    v: f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+    note: &str,
+) -> Result<f64, Error> {
+    let v = positive(file, field, v, unit)?;
+    if v < lo || v > hi {
+        return Err(Error::task(
+            file,
+            field,
+            format!("must be in [{lo:e}, {hi:e}]{unit}{note}, got {v}"),
+        ));
+    }
+    Ok(v)
+}
+
+/// A positive length of at most `limits::MAX_LENGTH` mm.
+pub(super) fn length(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let v = positive(file, field, v, " mm")?;
+    if v > limits::MAX_LENGTH {
+        return Err(Error::task(
+            file,
+            field,
+            format!("must be at most {:e} mm, got {v}", limits::MAX_LENGTH),
+        ));
+    }
+    Ok(v)
+}
+
+/// A friction coefficient in `[0, limits::MAX_FRICTION]`.
+pub(super) fn friction(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let v = non_negative(file, field, v)?;
+    if v > limits::MAX_FRICTION {
+        return Err(Error::task(
+            file,
+            field,
+            format!("must be at most {}, got {v}", limits::MAX_FRICTION),
+        ));
+    }
+    Ok(v)
+}

@@ -250,7 +250,10 @@ fn planner(file: &str, table: Option<toml::Table>) -> Result<PlannerSettings, Er
             return Err(Error::task(
                 file,
                 format!("planner.{key}"),
-                format!("unknown setting; the settings are {}", names.join(", ")),
+                format!(
+                    "unknown field `{key}`; the settings are {}",
+                    names.join(", ")
+                ),
             ));
         }
         let one: toml::Table = [(key.clone(), value.clone())].into_iter().collect();

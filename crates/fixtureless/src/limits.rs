@@ -39,6 +39,16 @@ pub const SPEED: (f64, f64) = (1e-3, 1e6);
 /// Largest transfer clearance, mm.
 pub const MAX_CLEARANCE: f64 = 1e4;
 
+/// A number as a message shows it: plain, or in exponent form when very
+/// large or very small (`1e200`, not two hundred digits).
+pub fn show(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e7).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Whether `name` is printable: no control characters (ESC sequences,
 /// newlines) that would act on a terminal.
 pub fn printable(name: &str) -> bool {
@@ -48,6 +58,15 @@ pub fn printable(name: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn large_and_small_numbers_are_shown_in_exponent_form() {
+        assert_eq!(show(1e200), "1e200");
+        assert_eq!(show(-1e-9), "-1e-9");
+        assert_eq!(show(12.5), "12.5");
+        assert_eq!(show(0.0), "0");
+        assert_eq!(show(f64::NAN), "NaN");
+    }
 
     #[test]
     fn control_characters_are_not_printable() {

@@ -78,7 +78,8 @@ impl SweepGrid {
                     return Err(Error::argument(
                         field,
                         format!(
-                            "{name} {v} is not a valid value (the range is [{lo:e}, {hi:e}]{unit})"
+                            "{name} {} is not a valid value (the range is [{lo:e}, {hi:e}]{unit})",
+                            limits::show(*v)
                         ),
                     ));
                 }

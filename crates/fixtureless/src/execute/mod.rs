@@ -206,13 +206,22 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
         if !(v.is_finite() && v > 0.0) {
             return Err(Error::argument(
                 field,
-                format!("the {name} must be > 0, got {v}"),
+                format!("the {name} must be > 0, got {}", limits::show(v)),
             ));
         }
-        if v < lo || v > hi {
+        if v > hi {
             return Err(Error::argument(
                 field,
-                format!("the {name} must be in [{lo:e}, {hi:e}], got {v}"),
+                format!("the {name} must be at most {hi:e}, got {}", limits::show(v)),
+            ));
+        }
+        if v < lo {
+            return Err(Error::argument(
+                field,
+                format!(
+                    "the {name} must be at least {lo:e}, got {}",
+                    limits::show(v)
+                ),
             ));
         }
     }

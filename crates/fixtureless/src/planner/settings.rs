@@ -119,10 +119,13 @@ impl PlannerSettings {
                 return err(f, format!("{v} is not a finite number"));
             }
             if v <= 0.0 {
-                return err(f, format!("must be > 0, got {v}"));
+                return err(f, format!("must be > 0, got {}", limits::show(v)));
             }
             if v > hi {
-                return err(f, format!("must be at most {hi:e}, got {v}"));
+                return err(
+                    f,
+                    format!("must be at most {hi:e}, got {}", limits::show(v)),
+                );
             }
             Ok(())
         };
@@ -130,7 +133,7 @@ impl PlannerSettings {
             if v.is_finite() && (0.0..=1.0).contains(&v) {
                 Ok(())
             } else {
-                err(f, format!("must be in [0, 1], got {v}"))
+                err(f, format!("must be in [0, 1], got {}", limits::show(v)))
             }
         };
         let count = |f: &str, v: u64, hi: u64| -> Result<(), Error> {

@@ -26,6 +26,7 @@ fn fmt_list(v: &[f64]) -> String {
 }
 
 pub(super) fn positive(file: &str, field: &str, v: f64, unit: &str) -> Result<f64, Error> {
+    let vs = limits::show(v);
     finite(file, field, &[v])?;
     if v > 0.0 {
         Ok(v)
@@ -33,12 +34,13 @@ pub(super) fn positive(file: &str, field: &str, v: f64, unit: &str) -> Result<f6
         Err(Error::task(
             file,
             field,
-            format!("must be > 0{unit}, got {v}"),
+            format!("must be > 0{unit}, got {vs}"),
         ))
     }
 }
 
 pub(super) fn non_negative(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let vs = limits::show(v);
     finite(file, field, &[v])?;
     if v >= 0.0 {
         Ok(v)
@@ -46,7 +48,7 @@ pub(super) fn non_negative(file: &str, field: &str, v: f64) -> Result<f64, Error
         Err(Error::task(
             file,
             field,
-            format!("is negative ({v}); it must be >= 0"),
+            format!("is negative ({vs}); it must be >= 0"),
         ))
     }
 }
@@ -58,7 +60,8 @@ pub(super) fn coordinates(file: &str, field: &str, v: &[f64]) -> Result<(), Erro
             file,
             field,
             format!(
-                "coordinate {c} mm is outside ±{} mm, the range in which lengths are exact enough",
+                "coordinate {} mm is outside ±{} mm, the range in which lengths are exact enough",
+                limits::show(*c),
                 limits::MAX_COORDINATE
             ),
         )),
@@ -102,12 +105,17 @@ pub(super) fn bounded_with(
     unit: &str,
     note: &str,
 ) -> Result<f64, Error> {
+    let vs = limits::show(v);
     let v = positive(file, field, v, unit)?;
     if v < lo || v > hi {
         return Err(Error::task(
             file,
             field,
-            format!("must be in [{lo:e}, {hi:e}]{unit}{note}, got {v}"),
+            format!(
+                "must be in [{}, {}]{unit}{note}, got {vs}",
+                short(lo),
+                short(hi)
+            ),
         ));
     }
     Ok(v)
@@ -115,12 +123,13 @@ pub(super) fn bounded_with(
 
 /// A positive length of at most `limits::MAX_LENGTH` mm.
 pub(super) fn length(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let vs = limits::show(v);
     let v = positive(file, field, v, " mm")?;
     if v > limits::MAX_LENGTH {
         return Err(Error::task(
             file,
             field,
-            format!("must be at most {:e} mm, got {v}", limits::MAX_LENGTH),
+            format!("must be at most {:e} mm, got {vs}", limits::MAX_LENGTH),
         ));
     }
     Ok(v)
@@ -128,13 +137,24 @@ pub(super) fn length(file: &str, field: &str, v: f64) -> Result<f64, Error> {
 
 /// A friction coefficient in `[0, limits::MAX_FRICTION]`.
 pub(super) fn friction(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let vs = limits::show(v);
     let v = non_negative(file, field, v)?;
     if v > limits::MAX_FRICTION {
         return Err(Error::task(
             file,
             field,
-            format!("must be at most {}, got {v}", limits::MAX_FRICTION),
+            format!("must be at most {}, got {vs}", limits::MAX_FRICTION),
         ));
     }
     Ok(v)
+}
+
+/// A bound as people write it: `1e-6`, `1e4`, or four decimals.
+fn short(v: f64) -> String {
+    let e = format!("{v:e}");
+    if e.len() <= 6 {
+        e
+    } else {
+        format!("{v:.4}")
+    }
 }

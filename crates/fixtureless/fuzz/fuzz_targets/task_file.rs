@@ -1,0 +1,7 @@
+//! Fuzz target: see `tests/fuzz_checks/mod.rs`.
+#![no_main]
+
+#[path = "../../tests/fuzz_checks/mod.rs"]
+mod checks;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::task_file(data));

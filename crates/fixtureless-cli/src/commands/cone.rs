@@ -65,6 +65,17 @@ pub fn run(path: &Path, at: [f64; 3], json: bool, output: Option<&Path>) -> Resu
             .with_context(|| format!("cannot write {}", out.display()))?;
     }
     let report = cone_report(&task, at);
+    let finite = report.finger_center.iter().all(|x| x.is_finite())
+        && report
+            .pushers
+            .iter()
+            .all(|p| p.generators.iter().flatten().all(|x| x.is_finite()));
+    if !finite {
+        anyhow::bail!(
+            "--at {}: the cones there cannot be computed in floating point",
+            format::config(at)
+        );
+    }
     let fit = task.pad_fit(Pose::from_mm_deg(at));
     if !fit.fits() {
         eprintln!(

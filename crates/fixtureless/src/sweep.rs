@@ -160,6 +160,9 @@ pub struct SweepReport {
 /// parameter.
 pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, Error> {
     grid.validate()?;
+    if plan.steps.is_empty() {
+        return Err(Error::plan("steps", "the plan has no pushes to sweep"));
+    }
     let validator = MotionValidator::new(task);
     let orientation = GravityOrientation::of(plan.propagation);
     let mut steps = Vec::new();
@@ -182,6 +185,18 @@ pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, 
                 .iter()
                 .map(|&s| validator.push_margin_at(from, v, s, pusher, prm, orientation))
                 .fold(f64::INFINITY, f64::min);
+            if !margin.is_finite() {
+                return Err(Error::plan(
+                    format!("steps[{i}]"),
+                    format!(
+                        "step {}: eq. (7) is not finite at mass {} kg, grasp force {} N, finger friction {}",
+                        i + 1,
+                        prm.mass,
+                        prm.grasp_force,
+                        prm.finger_friction
+                    ),
+                ));
+            }
             pairs += 1;
             if margin < -MEMBERSHIP_TOLERANCE {
                 row.slipping += 1;

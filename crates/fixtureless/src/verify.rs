@@ -74,12 +74,14 @@ impl<'t> StepChecker<'t> {
             twist.omega - expect.omega,
         ];
         let scale = 1.0 + twist.vx.abs() + twist.vz.abs() + twist.omega.abs();
-        if d.iter().any(|x| x.abs() > TWIST_TOLERANCE * scale) {
+        if d.iter().any(|x| x.abs() > TWIST_TOLERANCE * scale) || !scale.is_finite() {
             faults.push(format!(
                 "step {n}: twist {:?} is not log(from⁻¹ · to) = {:?}",
                 twist.to_array(),
                 expect.to_array()
             ));
+            // The motion checks would test another motion than the step's.
+            return;
         }
         let pusher = &self.task.pushers[j];
         let checked = match self.model {

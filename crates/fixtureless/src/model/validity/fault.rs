@@ -21,6 +21,14 @@ pub enum MotionFault {
         /// Eq. (7) margin there (negative).
         margin: f64,
     },
+    /// The pad's clearance could not be proved non-negative within the
+    /// evaluation budget: it runs within the tolerance of the boundary over
+    /// a stretch of the motion (treated as invalid: it cannot be
+    /// certified).
+    PadUnproven {
+        /// Fraction of the motion where the proof stalled.
+        s: f64,
+    },
     /// The pad leaves the object at fraction `s`, by `-clearance` mm.
     PadOff {
         /// Fraction of the motion, in `[0, 1]`.
@@ -41,6 +49,11 @@ impl fmt::Display for MotionFault {
             MotionFault::Slips { s, margin } => write!(
                 f,
                 "the pusher slips at {:.1}% of the step: the eq. (7) wrench leaves its friction cone (margin {margin:.3e})",
+                100.0 * s
+            ),
+            MotionFault::PadUnproven { s } => write!(
+                f,
+                "the finger pad's clearance cannot be proved near {:.1}% of the step: it runs along the object's boundary",
                 100.0 * s
             ),
             MotionFault::PadOff { s, clearance } => write!(

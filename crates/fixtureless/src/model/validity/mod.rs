@@ -109,6 +109,10 @@ pub struct MotionValidator {
 const CONE_TOLERANCE: f64 = crate::cone::MEMBERSHIP_TOLERANCE;
 /// Bisection depth limit of the pad check.
 const MAX_DEPTH: u32 = 48;
+/// Clearance evaluations of one pad check before it gives up: a motion
+/// whose pad runs along the boundary within the tolerance over a stretch
+/// cannot be proved by bisection, and is not certified.
+const MAX_PAD_EVALUATIONS: u32 = 65_536;
 
 impl MotionValidator {
     /// A validator for `task`.
@@ -313,11 +317,16 @@ impl MotionValidator {
             }
         }
         let mut stack: Vec<(f64, f64, f64, f64, u32)> = vec![(0.0, c_start, 1.0, c_end, 0)];
+        let mut evaluations = 0;
         while let Some((s0, c0, s1, c1, depth)) = stack.pop() {
             if 0.5 * (c0 + c1 - speed * (s1 - s0)) >= -GEOMETRY_TOLERANCE || depth >= MAX_DEPTH {
                 continue;
             }
             let sm = 0.5 * (s0 + s1);
+            evaluations += 1;
+            if evaluations > MAX_PAD_EVALUATIONS {
+                return Err(MotionFault::PadUnproven { s: sm });
+            }
             let cm = clearance(sm);
             if cm < -GEOMETRY_TOLERANCE {
                 return Err(MotionFault::PadOff {

@@ -74,3 +74,23 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_pad_sliding_exactly_along_an_edge_is_refused_quickly_not_bisected_forever() {
+    // The square prism's pad (radius 8) tangent to the bottom face, pushed
+    // 20 mm along it: the clearance is 0 all the way, which bisection with
+    // a Lipschitz bound cannot prove; the check gives up after its budget
+    // (it once ran for billions of evaluations).
+    let task = EXAMPLES[0].task().unwrap();
+    let val = MotionValidator::new(&task);
+    let from = Pose::new(0.0, 4.5, 0.0);
+    assert!(val.clearance(from).abs() < 1e-12);
+    match val.check_pad(from, Twist::new(20.0, 0.0, 0.0)) {
+        Err(MotionFault::PadUnproven { s }) => assert!(s > 0.0 && s < 1.0),
+        other => panic!("{other:?}"),
+    }
+    // A millimetre inside, the same push is proved at once.
+    assert!(val
+        .check_pad(Pose::new(0.0, 3.5, 0.0), Twist::new(20.0, 0.0, 0.0))
+        .is_ok());
+}

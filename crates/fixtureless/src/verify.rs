@@ -61,6 +61,11 @@ impl<'t> StepChecker<'t> {
     pub fn check(&self, n: usize, st: &PlanStep, faults: &mut Vec<String>) {
         let j = st.pusher;
         let name = self.task.pushers[j].name();
+        if let Some(why) = crate::model::not_provided(self.task, j) {
+            faults.push(format!(
+                "step {n}: pusher \"{name}\" cannot rest on the feature: {why}"
+            ));
+        }
         if !self.sampled && !self.task.balance(j).balanced {
             faults.push(format!(
                 "step {n}: pusher \"{name}\" is not gravity-balanced, so it cannot be used robustly"

@@ -4,7 +4,7 @@ use crate::format;
 use anyhow::Result;
 use fixtureless::contact::PusherGeometry;
 use fixtureless::io::ResolvedTask;
-use fixtureless::model::{describe_balance, Task};
+use fixtureless::model::{describe_balance, not_provided, Task};
 use std::fmt::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -89,6 +89,11 @@ pub fn report(task: &Task) -> String {
             },
             describe_balance(p, b)
         );
+        let feature = match not_provided(task, j) {
+            None => "the ledge can provide it".to_string(),
+            Some(why) => format!("NOT provided by the ledge (left out of planning): {why}"),
+        };
+        let _ = writeln!(s, "  {:<12} {feature}", "");
     }
     for (label, q) in [("start", task.start), ("goal", task.goal)] {
         let fit = task.pad_fit(q);

@@ -5,7 +5,7 @@
 //! read this instead of parsing the TOML themselves.
 
 use crate::contact::PusherGeometry;
-use crate::model::{describe_balance, Feature, PadFit, Task};
+use crate::model::{describe_balance, not_provided, Feature, PadFit, Task};
 use crate::planner::PlannerSettings;
 use serde::Serialize;
 
@@ -97,6 +97,11 @@ pub struct ResolvedPusher {
     pub balance_offset: f64,
     /// The balance, as a sentence.
     pub balance: String,
+    /// Whether the feature can provide it (a flat ledge: a face that rests
+    /// on it with the object clear of it).
+    pub provided: bool,
+    /// Why not, when it cannot.
+    pub not_provided: Option<String>,
 }
 
 /// The pad at a configuration.
@@ -160,6 +165,8 @@ impl ResolvedTask {
                         balanced: b.balanced,
                         balance_offset: b.offset,
                         balance: describe_balance(p, b),
+                        provided: not_provided(task, j).is_none(),
+                        not_provided: not_provided(task, j),
                     }
                 })
                 .collect(),

@@ -3,11 +3,13 @@
 //! test, the in-memory [`Plan`] with its cost and switch rules, and state
 //! and motion validity (OMPL's `StateValidityChecker` and `MotionValidator`).
 
+pub mod feature;
 pub mod goal;
 pub mod plan;
 pub mod task;
 pub mod validity;
 
+pub use feature::{not_provided, not_provided_on, object_pose_on_feature};
 pub use goal::GoalRegion;
 pub use plan::{
     edge_cost, plan_cost, pusher_switches, Plan, PlanStep, Propagation, Segment, SAME_PUSHER_COST,

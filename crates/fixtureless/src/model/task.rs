@@ -179,22 +179,36 @@ impl Task {
         self.pushers[j].gravity_balance(self.object.center_of_mass, self.balance_tolerance())
     }
 
-    /// Indices of the gravity-balanced pushers: those robust planning uses.
-    pub fn usable_pushers(&self) -> Vec<usize> {
+    /// Indices of the pushers the feature can provide
+    /// ([`super::not_provided`]): those any planning may use.
+    pub fn provided_pushers(&self) -> Vec<usize> {
         (0..self.pushers.len())
-            .filter(|&j| self.balance(j).balanced)
+            .filter(|&j| super::not_provided(self, j).is_none())
             .collect()
     }
 
-    /// Warnings about the task: pushers left out of robust planning.
+    /// Indices of the pushers robust planning uses: gravity-balanced and
+    /// provided by the feature.
+    pub fn usable_pushers(&self) -> Vec<usize> {
+        (0..self.pushers.len())
+            .filter(|&j| self.balance(j).balanced && super::not_provided(self, j).is_none())
+            .collect()
+    }
+
+    /// Warnings about the task: pushers left out of planning.
     pub fn warnings(&self) -> Vec<String> {
         (0..self.pushers.len())
             .filter_map(|j| {
+                let name = self.pushers[j].name();
+                if let Some(why) = super::not_provided(self, j) {
+                    return Some(format!(
+                        "pusher \"{name}\" cannot rest on the feature ({why}); it is left out of planning"
+                    ));
+                }
                 let b = self.balance(j);
                 (!b.balanced).then(|| {
                     format!(
-                        "pusher \"{}\" is not gravity-balanced ({}); it is left out of robust planning",
-                        self.pushers[j].name(),
+                        "pusher \"{name}\" is not gravity-balanced ({}); it is left out of robust planning",
                         describe_balance(&self.pushers[j], b)
                     )
                 })

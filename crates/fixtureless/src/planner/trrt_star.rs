@@ -79,10 +79,7 @@ impl TrrtStar {
                 let params = task
                     .physical_parameters()
                     .expect("all three parameters were checked");
-                (
-                    (0..task.pushers.len()).collect(),
-                    PushModel::StablePush(params),
-                )
+                (task.provided_pushers(), PushModel::StablePush(params))
             }
         };
         let space = Space {

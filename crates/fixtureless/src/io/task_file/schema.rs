@@ -41,6 +41,25 @@ pub struct TaskFile {
     /// The environment feature the plan is executed against.
     #[serde(default)]
     pub feature: Option<FeatureSection>,
+    /// Pushers made from the polygon itself.
+    #[serde(default)]
+    pub auto_pushers: Option<AutoPushersSection>,
+}
+
+/// `[auto_pushers]`: every face and/or every convex vertex a pusher.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AutoPushersSection {
+    /// A line pusher on every maximal straight face (`face-0`, `face-1`, …
+    /// in polygon order), collinear edges merged.
+    #[serde(default)]
+    pub edges: bool,
+    /// A point pusher at every convex vertex (`vertex-k`, `k` the vertex's
+    /// index), its normal along the corner's inward bisector.
+    #[serde(default)]
+    pub vertices: bool,
+    /// Their pusher friction `μ_p`.
+    pub friction: f64,
 }
 
 /// `[feature]`: a horizontal ledge whose top surface is `z = 0` in the world.

@@ -194,11 +194,11 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             ),
         ));
     }
-    if raw.pusher.is_empty() {
+    if raw.pusher.is_empty() && raw.auto_pushers.is_none() {
         return Err(Error::task(
             file,
             "pusher",
-            "no [[pusher]] given; a task needs at least one",
+            "no [[pusher]] given; a task needs at least one (or [auto_pushers])",
         ));
     }
     let mut pushers: Vec<Pusher> = Vec::with_capacity(raw.pusher.len());
@@ -212,6 +212,46 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             ));
         }
         pushers.push(p);
+    }
+    if let Some(sec) = &raw.auto_pushers {
+        let auto = super::auto::auto_pushers(
+            file,
+            sec,
+            &object.polygon,
+            &raw.pusher,
+            object.characteristic_length,
+        )?;
+        for p in auto {
+            if let Some(j) = pushers.iter().position(|q| q.name() == p.name()) {
+                return Err(Error::task(
+                    file,
+                    format!("pusher[{j}].name"),
+                    format!(
+                        "\"{}\" is also the name of an automatic pusher; rename it",
+                        p.name()
+                    ),
+                ));
+            }
+            pushers.push(p);
+        }
+        if pushers.is_empty() {
+            return Err(Error::task(
+                file,
+                "auto_pushers",
+                "makes no pusher: set edges = true or vertices = true",
+            ));
+        }
+        if pushers.len() > limits::MAX_PUSHERS {
+            return Err(Error::task(
+                file,
+                "auto_pushers",
+                format!(
+                    "makes {} pushers; at most {} are supported",
+                    pushers.len(),
+                    limits::MAX_PUSHERS
+                ),
+            ));
+        }
     }
     Ok(pushers)
 }

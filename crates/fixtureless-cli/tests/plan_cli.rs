@@ -259,3 +259,58 @@ fn bench_on_one_and_two_threads_gives_the_same_table_but_times() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--threads"));
 }
+
+#[test]
+fn plan_says_when_a_budget_ran_out_or_a_plan_switches_often() {
+    let o = run(&[
+        "plan",
+        "examples/tasks/hard/u-channel.toml",
+        "--max-iterations",
+        "20",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("note: not solved") && err.contains("--max-iterations"),
+        "{err}"
+    );
+    // stdout is the plan file, unchanged.
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["status"], "iteration_budget_spent");
+    let o = run(&[
+        "plan",
+        "examples/tasks/hard/square-turn-180.toml",
+        "--seed",
+        "1",
+    ]);
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    let switches: usize = stdout(&o)
+        .lines()
+        .nth(1)
+        .and_then(|l| l.split(", ").nth(1))
+        .and_then(|w| w.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap();
+    assert_eq!(
+        err.contains("changes pusher"),
+        switches > 3,
+        "{switches}: {err}"
+    );
+    // The paper's T needs no note.
+    let o = run(&["plan", "examples/tasks/t-shape.toml"]);
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("note:"));
+}
+
+#[test]
+fn bench_prints_goals_as_typed() {
+    let o = run(&[
+        "bench",
+        "examples/tasks/hard/polygon-24.toml",
+        "--seeds",
+        "2",
+    ]);
+    let out = stdout(&o);
+    assert!(out.contains("[8, -9, 60]"), "{out}");
+}

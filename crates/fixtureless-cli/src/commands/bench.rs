@@ -126,7 +126,12 @@ pub fn table(rows: &[BenchRow]) -> String {
             s,
             "{:<26} {:<15} {:>9.4} {:>9.4} {:>7.0}% {:>8} {:>6} {:>8} {:>15}",
             r.task,
-            format!("[{}, {}, {}]", r.goal[0], r.goal[1], r.goal[2]),
+            format!(
+                "[{}, {}, {}]",
+                short(r.goal[0]),
+                short(r.goal[1]),
+                short(r.goal[2])
+            ),
             r.median_s * 1e3,
             r.p90_s * 1e3,
             100.0 * r.solved as f64 / r.runs as f64,
@@ -340,4 +345,16 @@ pub fn threads_used(threads: Option<usize>) -> usize {
 
 fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A goal coordinate as typed: at most three decimals, no trailing zeros
+/// (`60`, not `59.99999999999999`).
+fn short(v: f64) -> String {
+    let s = format!("{:.3}", v);
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
 }

@@ -146,11 +146,58 @@ pub fn run(
             println!("plan written to {}", out.display());
         }
     }
+    for note in advice(&task, &outcome) {
+        eprintln!("note: {note}");
+    }
     Ok(if outcome.status.is_solved() {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(2)
     })
+}
+
+/// Plans with more than this many pusher switches get a note.
+const MANY_SWITCHES: usize = 3;
+
+/// What the user should know about an outcome and what may help: a budget
+/// that ran out, a plan with many switches (each a lift, a turn and a
+/// descent on the robot), no usable pusher.
+pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
+    use fixtureless::planner::PlannerStatus as S;
+    let faces = fixtureless::io::task_file::auto::faces(&task.object.polygon).len();
+    let more_pushers = if task.pushers.len() < faces {
+        ", more pushers (`[auto_pushers] edges = true` makes every face one)"
+    } else {
+        ""
+    };
+    let left_out = task.pushers.len() - task.usable_pushers().len();
+    let feature = if left_out > 0 {
+        format!(
+            ", or another feature ({left_out} of {} pushers cannot be used; see the warnings)",
+            task.pushers.len()
+        )
+    } else {
+        String::new()
+    };
+    let mut notes = Vec::new();
+    match o.status {
+        S::IterationBudgetSpent | S::TimeBudgetSpent | S::Cancelled => notes.push(format!(
+            "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget (--max-iterations, --time-limit){more_pushers}{feature}",
+            o.status, o.closest_distance
+        )),
+        S::NoUsablePusher => notes.push(format!(
+            "no pusher can be used: every one is unbalanced or cannot rest on the feature (see the warnings). What may help{}",
+            if more_pushers.is_empty() { ": another feature".to_string() } else { more_pushers.replacen(", more", ": more", 1) }
+        )),
+        _ => {}
+    }
+    let switches = o.plan.pusher_switches();
+    if o.status.is_solved() && switches > MANY_SWITCHES {
+        notes.push(format!(
+            "this plan changes pusher {switches} times, and each change costs the robot a lift, a turn and a descent. What may help: a larger budget (--max-iterations){more_pushers}{feature}"
+        ));
+    }
+    notes
 }
 
 /// The human summary: pushes grouped by pusher, switches, cost, time,

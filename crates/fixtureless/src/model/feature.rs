@@ -120,7 +120,10 @@ goal = [0, 11, 0]
         let t = task_from_toml(U, "u.toml").unwrap();
         assert_eq!(not_provided(&t, 0), None);
         let why = not_provided(&t, 1).unwrap();
-        assert!(why.contains("cut") && why.contains("into the ledge"), "{why}");
+        assert!(
+            why.contains("cut") && why.contains("into the ledge"),
+            "{why}"
+        );
         assert!(not_provided(&t, 2).unwrap().contains("point pusher"));
         // A ledge narrower than the faces provides neither (a face must
         // rest on it whole).

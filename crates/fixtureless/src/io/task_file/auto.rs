@@ -13,7 +13,7 @@ use crate::error::Error;
 use crate::geometry::{segment_distance, Polygon};
 
 /// The corners of `polygon`: vertices where the boundary turns.
-pub(crate) fn corners(polygon: &Polygon) -> Vec<usize> {
+pub fn corners(polygon: &Polygon) -> Vec<usize> {
     let v = polygon.vertices();
     let n = v.len();
     (0..n)
@@ -32,7 +32,7 @@ pub(crate) fn corners(polygon: &Polygon) -> Vec<usize> {
 }
 
 /// The maximal straight faces, as (start corner, end corner) vertex pairs.
-pub(crate) fn faces(polygon: &Polygon) -> Vec<([f64; 2], [f64; 2])> {
+pub fn faces(polygon: &Polygon) -> Vec<([f64; 2], [f64; 2])> {
     let v = polygon.vertices();
     let c = corners(polygon);
     (0..c.len())

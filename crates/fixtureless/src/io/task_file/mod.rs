@@ -4,7 +4,7 @@
 //! names the file, the field and the problem. Degrees become radians here,
 //! once.
 
-pub(crate) mod auto;
+pub mod auto;
 mod pusher;
 pub mod schema;
 mod validate;

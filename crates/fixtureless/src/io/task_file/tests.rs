@@ -46,3 +46,63 @@ fn default_centre_of_mass_and_length_follow_the_polygon() {
     let loaded = LoadedTask::from_toml_str(SPLIT_FACE, "split.toml").unwrap();
     assert_eq!(loaded.settings, PlannerSettings::default());
 }
+
+const TRAPEZOID: &str = r#"
+name = "trapezoid"
+[object]
+polygon = [[-40,-15],[0,-15],[40,-15],[25,15],[-25,15]]
+[fingers]
+radius = 6.0
+[auto_pushers]
+edges = true
+vertices = true
+friction = 0.5
+[[pusher]]
+name = "my-top"
+a = [25, 15]
+b = [-25, 15]
+friction = 0.3
+[task]
+start = [0, 0, 0]
+goal = [5, 0, 0]
+"#;
+
+#[test]
+fn auto_pushers_cover_every_face_and_convex_vertex_with_stable_names() {
+    let t = task_from_toml(TRAPEZOID, "trap.toml").unwrap();
+    let names: Vec<&str> = t.pushers.iter().map(|p| p.name()).collect();
+    // The bottom's two collinear edges are one face; the explicit top
+    // replaces face-2; vertex 1 is not a corner.
+    assert_eq!(
+        names,
+        vec![
+            "my-top", "face-0", "face-1", "face-3", "vertex-0", "vertex-2", "vertex-3", "vertex-4"
+        ]
+    );
+    let bottom = &t.pushers[1];
+    assert_eq!(bottom.contacts(), vec![[-40.0, -15.0], [40.0, -15.0]]);
+    assert_eq!(bottom.normal(), [0.0, 1.0]);
+    assert_eq!(t.pushers[0].friction(), 0.3);
+    assert_eq!(t.pushers[2].friction(), 0.5);
+    // The corner at vertex 0 pushes along its inward bisector.
+    let n = t.pushers[4].normal();
+    assert!(n[0] > 0.0 && n[1] > 0.0, "{n:?}");
+}
+
+#[test]
+fn auto_pushers_refuse_a_name_clash_and_an_empty_table() {
+    let clash = TRAPEZOID.replace("name = \"my-top\"", "name = \"face-1\"");
+    let e = task_from_toml(&clash, "t.toml").unwrap_err();
+    assert!(e.problem().contains("automatic pusher"), "{e}");
+    let none = TRAPEZOID
+        .replace("edges = true\nvertices = true\n", "")
+        .replace(
+            "[[pusher]]\nname = \"my-top\"\na = [25, 15]\nb = [-25, 15]\nfriction = 0.3\n",
+            "",
+        );
+    let e = task_from_toml(&none, "t.toml").unwrap_err();
+    assert_eq!(e.field(), "auto_pushers");
+    let bad = TRAPEZOID.replace("friction = 0.5", "friction = -1");
+    let e = task_from_toml(&bad, "t.toml").unwrap_err();
+    assert_eq!(e.field(), "auto_pushers.friction");
+}

@@ -95,6 +95,13 @@ enum Command {
         /// Worker threads (default: all cores).
         #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
         threads: Option<u64>,
+        /// Also bench N random tasks (star-shaped polygons, every face a
+        /// pusher, random feasible goals), seeded by --random-seed.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10000))]
+        random: Option<u64>,
+        /// Seed of the random tasks.
+        #[arg(long, default_value_t = 1)]
+        random_seed: u64,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -179,13 +186,16 @@ fn main() -> ExitCode {
             seeds,
             compare,
             threads,
+            random,
+            random_seed,
             planner,
         }) => {
             let threads = Some(commands::bench::threads_used(threads.map(|t| t as usize)));
+            let random = random.map(|n| (random_seed, n));
             if compare {
                 commands::bench::compare(&tasks, seeds, &planner, threads)
             } else {
-                commands::bench::run(&tasks, seeds, &planner, threads)
+                commands::bench::run(&tasks, random, seeds, &planner, threads)
             }
         }
         Some(Command::Execute {

@@ -314,3 +314,33 @@ fn bench_prints_goals_as_typed() {
     let out = stdout(&o);
     assert!(out.contains("[8, -9, 60]"), "{out}");
 }
+
+#[test]
+fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
+    let a = run(&["bench", "--random", "4", "--seeds", "2", "--threads", "1"]);
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    let out = stdout(&a);
+    assert!(out.starts_with("Planner benchmark"), "{out}");
+    assert!(!out.contains("paper"), "{out}");
+    let rows: Vec<&str> = out.lines().filter(|l| l.starts_with("random-1-")).collect();
+    assert_eq!(rows.len(), 4, "{out}");
+    // Another seed, other tasks; the same seed, the same tasks.
+    let b = run(&[
+        "bench",
+        "--random",
+        "4",
+        "--seeds",
+        "2",
+        "--random-seed",
+        "2",
+    ]);
+    assert!(stdout(&b).contains("random-2-0"));
+    let c = run(&["bench", "--random", "4", "--seeds", "2", "--threads", "2"]);
+    let goals = |o: &str| -> Vec<String> {
+        o.lines()
+            .filter(|l| l.starts_with("random-"))
+            .map(|l| l.split(']').next().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(goals(&out), goals(&stdout(&c)));
+}

@@ -95,10 +95,17 @@ fn execute_writes_exactly_the_motion_shape() {
         let phase = w["phase"].as_str().unwrap();
         assert!(["approach", "descend", "push", "lift", "turn"].contains(&phase));
     }
-    // A ledge too narrow for the plan's pushers is refused.
+    // On a ledge narrower than the T's 25 mm faces, each face rests on the
+    // 20 mm under its centre of mass, with that stretch's friction cone:
+    // the plan is checked against those cones and executed, or refused
+    // with verify's faults; it is never executed on a face that hangs off.
     let narrow = dir.path().join("narrow.toml");
     let text = example("t-shape");
     std::fs::write(&narrow, format!("{text}\n[feature]\nwidth = 20\n")).unwrap();
+    let o = run(&["check", narrow.to_str().unwrap()]);
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("line (-32.500, -37.500) → (-12.500, -37.500)")
+    );
     let o = run(&[
         "execute",
         narrow.to_str().unwrap(),
@@ -106,6 +113,27 @@ fn execute_writes_exactly_the_motion_shape() {
         "-o",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("ledge is 20.000 mm wide"));
+    match o.status.code() {
+        Some(0) => {
+            let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+            assert_eq!(v["feature"]["width"], 20.0);
+        }
+        Some(1) => assert!(String::from_utf8_lossy(&o.stderr).contains("does not verify")),
+        c => panic!("exit {c:?}"),
+    }
+    // Narrower than a pad, no plan verifies on it.
+    std::fs::write(&narrow, format!("{text}\n[feature]\nwidth = 2\n")).unwrap();
+    let o = run(&[
+        "execute",
+        narrow.to_str().unwrap(),
+        &plan,
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }

@@ -65,6 +65,64 @@ pub const EXAMPLES: [Example; 3] = [
     },
 ];
 
+/// A random regrasp task, seeded: a star-shaped polygon of 4 to 12
+/// vertices (20–50 mm from its centre), every face a pusher
+/// (`[auto_pushers]`, μ_p 0.3–0.8), pads of radius 5 mm, and a start and a
+/// goal where the pad fits, the goal turned by up to ±45°. Returned as task
+/// file text, so that it is validated like any file; the same `seed` and
+/// `index` give the same text. `None` when the draw gives no pad position
+/// (rare: retry with another index).
+pub fn random_task(seed: u64, index: u64) -> Option<String> {
+    use rand::{Rng, SeedableRng};
+    let mut rng =
+        rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let n = rng.gen_range(4..=12usize);
+    let mut angles: Vec<f64> = (0..n)
+        .map(|k| (k as f64 + rng.gen_range(0.15..0.85)) * std::f64::consts::TAU / n as f64)
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    let vertices: Vec<[f64; 2]> = angles
+        .iter()
+        .map(|a| {
+            let r = rng.gen_range(20.0..50.0f64);
+            [
+                (r * a.cos() * 1e3).round() / 1e3,
+                (r * a.sin() * 1e3).round() / 1e3,
+            ]
+        })
+        .collect();
+    let polygon = crate::geometry::Polygon::new(vertices.clone()).ok()?;
+    let radius = 5.0;
+    let pad = |rng: &mut rand_chacha::ChaCha8Rng| -> Option<[f64; 2]> {
+        let (lo, hi) = polygon.bounding_box();
+        (0..200).find_map(|_| {
+            let p = [rng.gen_range(lo[0]..hi[0]), rng.gen_range(lo[1]..hi[1])];
+            let p = [(p[0] * 1e3).round() / 1e3, (p[1] * 1e3).round() / 1e3];
+            (polygon.disk_clearance(p, radius) > 0.5).then_some(p)
+        })
+    };
+    let p0 = pad(&mut rng)?;
+    let p1 = pad(&mut rng)?;
+    let theta = (rng.gen_range(-45.0..45.0f64) * 10.0).round() / 10.0;
+    let mu = (rng.gen_range(0.3..0.8f64) * 100.0).round() / 100.0;
+    // q = −R(θ) p puts the pad's centre at p in the object.
+    let q = |p: [f64; 2], deg: f64| {
+        let (s, c) = deg.to_radians().sin_cos();
+        let r = crate::se2::rotate(c, s, p);
+        [-r[0] + 0.0, -r[1] + 0.0, deg]
+    };
+    let (start, goal) = (q(p0, 0.0), q(p1, theta));
+    let poly: Vec<String> = vertices
+        .iter()
+        .map(|v| format!("[{}, {}]", v[0], v[1]))
+        .collect();
+    Some(format!(
+        "# A random task (seed {seed}, index {index}).\nname = \"random-{seed}-{index}\"\n\n[object]\npolygon = [{}]\nmass = 0.1\nthickness = 20\n\n[fingers]\nradius = {radius}\nfriction = 0.8\ngrasp_force = 15.0\n\n[auto_pushers]\nedges = true\nfriction = {mu}\n\n[task]\nstart = [{}, {}, {}]\ngoal = [{}, {}, {}]\n",
+        poly.join(", "),
+        start[0], start[1], start[2], goal[0], goal[1], goal[2]
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -76,6 +134,23 @@ mod tests {
             assert_eq!(t.usable_pushers().len(), t.pushers.len(), "{}", ex.file);
             assert!(t.warnings().is_empty());
         }
+    }
+
+    #[test]
+    fn random_tasks_are_valid_and_reproducible() {
+        let mut valid = 0;
+        for i in 0..40 {
+            let a = random_task(7, i);
+            assert_eq!(a, random_task(7, i));
+            if let Some(text) = a {
+                let t = crate::io::task_from_toml(&text, "random.toml")
+                    .unwrap_or_else(|e| panic!("{e}\n{text}"));
+                assert!(t.pushers.len() >= 4);
+                valid += 1;
+            }
+        }
+        assert!(valid >= 35, "{valid}");
+        assert_ne!(random_task(7, 0), random_task(8, 0));
     }
 
     #[test]

@@ -108,42 +108,57 @@ pub fn bench_task(
 /// The table.
 pub fn table(rows: &[BenchRow]) -> String {
     let mut s = String::new();
-    let _ = writeln!(
+    let goal = |r: &BenchRow| {
+        format!(
+            "[{}, {}, {}]",
+            short(r.goal[0]),
+            short(r.goal[1]),
+            short(r.goal[2])
+        )
+    };
+    let gw = rows
+        .iter()
+        .map(|r| goal(r).len())
+        .max()
+        .unwrap_or(0)
+        .max(15);
+    let tw = rows.iter().map(|r| r.task.len()).max().unwrap_or(0).max(26);
+    // The paper's columns only when a row is one of the paper's regrasps.
+    let paper = rows.iter().any(|r| r.paper_s.is_some());
+    let _ = write!(
         s,
-        "{:<26} {:<15} {:>9} {:>9} {:>8} {:>8} {:>6} {:>8} {:>15}",
-        "task",
-        "goal",
-        "median ms",
-        "p90 ms",
-        "success",
-        "switches",
-        "pushes",
-        "paper s",
-        "paper switches"
+        "{:<tw$} {:<gw$} {:>9} {:>9} {:>8} {:>8} {:>6}",
+        "task", "goal", "median ms", "p90 ms", "success", "switches", "pushes",
     );
+    if paper {
+        let _ = write!(s, " {:>8} {:>15}", "paper s", "paper switches");
+    }
+    s.push('\n');
     for r in rows {
-        let _ = writeln!(
+        let _ = write!(
             s,
-            "{:<26} {:<15} {:>9.4} {:>9.4} {:>7.0}% {:>8} {:>6} {:>8} {:>15}",
+            "{:<tw$} {:<gw$} {:>9.4} {:>9.4} {:>7.0}% {:>8} {:>6}",
             r.task,
-            format!(
-                "[{}, {}, {}]",
-                short(r.goal[0]),
-                short(r.goal[1]),
-                short(r.goal[2])
-            ),
+            goal(r),
             r.median_s * 1e3,
             r.p90_s * 1e3,
             100.0 * r.solved as f64 / r.runs as f64,
             r.median_switches,
             r.median_steps,
-            r.paper_s
-                .map(|p| format!("{p:.2}"))
-                .unwrap_or_else(|| "-".into()),
-            r.paper_switches
-                .map(|(k, n)| format!("{k} ({n}/{})", r.runs))
-                .unwrap_or_else(|| "-".into())
         );
+        if paper {
+            let _ = write!(
+                s,
+                " {:>8} {:>15}",
+                r.paper_s
+                    .map(|p| format!("{p:.2}"))
+                    .unwrap_or_else(|| "-".into()),
+                r.paper_switches
+                    .map(|(k, n)| format!("{k} ({n}/{})", r.runs))
+                    .unwrap_or_else(|| "-".into())
+            );
+        }
+        s.push('\n');
         if !r.unverified.is_empty() {
             let _ = writeln!(
                 s,
@@ -253,6 +268,7 @@ pub fn compare(
 /// `threads` threads (all cores when `None`).
 pub fn run(
     tasks: &[PathBuf],
+    random: Option<(u64, u64)>,
     seeds: u64,
     args: &PlannerArgs,
     threads: Option<usize>,
@@ -262,7 +278,16 @@ pub fn run(
     }
     let wall = Instant::now();
     let mut rows = Vec::new();
-    if tasks.is_empty() {
+    if let Some((seed, n)) = random {
+        for i in 0..n {
+            let Some(text) = fixtureless::examples::random_task(seed, i) else {
+                continue;
+            };
+            let loaded = LoadedTask::from_toml_str(&text, &format!("random-{seed}-{i}"))?;
+            rows.push(bench_task(&loaded, seeds, args, threads, None)?);
+        }
+    }
+    if tasks.is_empty() && random.is_none() {
         for ex in EXAMPLES {
             rows.push(bench_task(
                 &ex.load()?,
@@ -279,10 +304,18 @@ pub fn run(
         }
     }
     let wall = wall.elapsed().as_secs_f64();
-    println!("Table II on this machine: {seeds} seeds (1..={seeds}) per task, every plan verified");
+    if rows.iter().any(|r| r.paper_s.is_some()) {
+        println!(
+            "Table II on this machine: {seeds} seeds (1..={seeds}) per task, every plan verified"
+        );
+    } else {
+        println!("Planner benchmark: {seeds} seeds (1..={seeds}) per task, every plan verified");
+    }
     print!("{}", table(&rows));
     println!("goal: [x mm, z mm, θ deg]; switches and pushes: medians over the solved seeds");
-    println!("paper s: the paper's median plan time (10 trials, MATLAB, Intel i7 2.8 GHz); paper switches: its plan's count (seeds matching it)");
+    if rows.iter().any(|r| r.paper_s.is_some()) {
+        println!("paper s: the paper's median plan time (10 trials, MATLAB, Intel i7 2.8 GHz); paper switches: its plan's count (seeds matching it)");
+    }
     println!(
         "wall clock: {:.3} s for {} plans on {} thread{}",
         wall,
@@ -301,7 +334,7 @@ pub fn run(
 /// The default job (`cargo run --release`): Table II on the built-in
 /// examples, then the figures of seed 1's plans in `out/figures/`.
 pub fn default_job() -> Result<ExitCode> {
-    let code = run(&[], 100, &PlannerArgs::default(), None)?;
+    let code = run(&[], None, 100, &PlannerArgs::default(), None)?;
     let dir = PathBuf::from("out/figures");
     std::fs::create_dir_all(&dir)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;

@@ -125,12 +125,24 @@ goal = [0, 11, 0]
             "{why}"
         );
         assert!(not_provided(&t, 2).unwrap().contains("point pusher"));
-        // A ledge narrower than the faces provides neither (a face must
-        // rest on it whole).
+        // A ledge narrower than the faces: each rests on the ledge-wide
+        // stretch under the centre of mass, and the narrow ledge fits
+        // inside the groove, so its floor is provided too.
         let narrow = U.replace("[task]", "[feature]\nwidth = 30\n[task]");
         let t = task_from_toml(&narrow, "u.toml").unwrap();
-        assert!(not_provided(&t, 0).unwrap().contains("60.000 mm long"));
-        assert!(not_provided(&t, 1).unwrap().contains("40.000 mm long"));
+        assert_eq!(t.pushers[1].contacts(), vec![[15.0, -5.0], [-15.0, -5.0]]);
+        assert_eq!(t.pushers[0].contacts(), vec![[-15.0, -20.0], [15.0, -20.0]]);
+        assert_eq!(not_provided(&t, 0), None);
+        assert_eq!(not_provided(&t, 1), None);
+        // Given another ledge than the task's, a face longer than it is not
+        // provided.
+        let other = Feature {
+            position: [0.0, 0.0],
+            width: 10.0,
+        };
+        assert!(not_provided_on(&t, 0, &other)
+            .unwrap()
+            .contains("30.000 mm long"));
         // Moved off the ledge's centre line, the outer face still rests on
         // a wide ledge: the block below is what matters, not the world's
         // lowest vertex.

@@ -40,6 +40,10 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     let (start, goal, position_tolerance, angle_tolerance) = start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
     let (feature_position, feature_width) = feature(file, raw.feature.as_ref())?;
+    let pushers = match feature_width {
+        Some(w) => rest_on_ledge(file, pushers, w, &object)?,
+        None => pushers,
+    };
     let task = Task {
         name: raw.name,
         source: file.to_string(),
@@ -310,6 +314,44 @@ fn planner(file: &str, table: Option<toml::Table>) -> Result<PlannerSettings, Er
     })?;
     settings.validate().map_err(|e| e.in_task_file(file))?;
     Ok(settings)
+}
+
+/// A line pusher longer than the ledge is wide rests on part of its face:
+/// the ledge-wide stretch centred under the centre of mass (clamped to the
+/// face), whose ends become the pusher's contacts and friction cone
+/// (docs/design.md §7).
+fn rest_on_ledge(
+    file: &str,
+    pushers: Vec<Pusher>,
+    width: f64,
+    object: &ObjectModel,
+) -> Result<Vec<Pusher>, Error> {
+    pushers
+        .into_iter()
+        .map(|p| {
+            let crate::contact::PusherGeometry::Line { a, b } = *p.geometry() else {
+                return Ok(p);
+            };
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let len = d[0].hypot(d[1]);
+            if len <= width + 1e-9 {
+                return Ok(p);
+            }
+            let t = [d[0] / len, d[1] / len];
+            let c = object.center_of_mass;
+            let along = (c[0] - a[0]) * t[0] + (c[1] - a[1]) * t[1];
+            let s0 = (along - 0.5 * width).clamp(0.0, len - width);
+            let at = |s: f64| [a[0] + s * t[0], a[1] + s * t[1]];
+            Pusher::line(
+                p.name().to_string(),
+                at(s0),
+                at(s0 + width),
+                p.friction(),
+                object.characteristic_length,
+            )
+            .map_err(|e| Error::task(file, format!("pusher \"{}\"", p.name()), e.to_string()))
+        })
+        .collect()
 }
 
 #[allow(clippy::type_complexity)]

@@ -82,7 +82,14 @@ impl TrrtStar {
                 (task.provided_pushers(), PushModel::StablePush(params))
             }
         };
+        let min_switches = match model {
+            PushModel::RobustCone => {
+                super::space::switch_lower_bound(&task, &task.goal_region(), &usable)
+            }
+            PushModel::StablePush(_) => 0,
+        };
         let space = Space {
+            min_switches,
             goal: task.goal_region(),
             validator: MotionValidator::new(&task).with_cone_margin(settings.cone_margin),
             metric: task.metric(),
@@ -115,6 +122,10 @@ impl TrrtStar {
     pub fn with_goal(mut self, goal: Pose) -> Self {
         let t = &self.space.task;
         self.space.goal = GoalRegion::new(goal, t.position_tolerance, t.angle_tolerance);
+        if self.space.model == PushModel::RobustCone {
+            self.space.min_switches =
+                super::space::switch_lower_bound(t, &self.space.goal, &self.space.usable);
+        }
         self.sampler = Self::sampler(&self.space, &self.settings);
         self
     }
@@ -223,13 +234,16 @@ impl TrrtStar {
         started: Instant,
     ) -> (u64, PlannerStatus) {
         let s = &self.settings;
+        // A plan with the proven fewest switches and one push per pusher
+        // cannot be beaten by more than a few 0.1s: accept it at once.
+        let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
         let mut iterations = 0;
         // (iteration of the first solution, of the last improvement, cost)
         let mut progress: Option<(u64, u64, f64)> = search.best.as_ref().map(|b| (0, 0, b.1));
         while iterations < termination.max_iterations {
             if let Some((steps, c)) = &search.best {
                 let c = *c;
-                if c <= s.cost_threshold {
+                if c <= threshold {
                     break;
                 }
                 let (first, last, best) = progress.get_or_insert((iterations, iterations, c));

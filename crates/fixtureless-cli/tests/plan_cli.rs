@@ -344,3 +344,29 @@ fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
     };
     assert_eq!(goals(&out), goals(&stdout(&c)));
 }
+
+#[test]
+fn an_unreachable_goal_is_explained_with_the_pushers_that_would_reach_it() {
+    let o = run(&[
+        "plan",
+        "examples/tasks/hard/l-bracket.toml",
+        "--max-iterations",
+        "50",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("no plan can exist with the usable pushers"),
+        "{err}"
+    );
+    assert!(
+        err.contains("\"face-4\" (not gravity-balanced)")
+            && err.contains("\"face-2\" (cannot rest on the feature)"),
+        "{err}"
+    );
+    // No advice to spend more budget on it.
+    assert!(!err.contains("a larger budget"), "{err}");
+    let o = run(&["check", "examples/tasks/hard/l-bracket.toml"]);
+    assert!(String::from_utf8_lossy(&o.stdout)
+        .contains("pusher switches needed (robust planning): at least 1"));
+}

@@ -105,6 +105,16 @@ pub fn report(task: &Task) -> String {
             fit.clearance
         );
     }
+    let usable = task.usable_pushers();
+    let bound = if usable.is_empty() {
+        "no usable pusher".to_string()
+    } else if fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) > 0 {
+        "at least 1 (no single usable pusher can slide the pad from its start to its goal position)"
+            .to_string()
+    } else {
+        "no lower bound (a single usable pusher's cone contains the pad's displacement)".to_string()
+    };
+    let _ = writeln!(s, "pusher switches needed (robust planning): {bound}");
     let _ = writeln!(
         s,
         "goal tolerance: {} mm, {}°",

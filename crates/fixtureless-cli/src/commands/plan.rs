@@ -180,8 +180,45 @@ pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
         String::new()
     };
     let mut notes = Vec::new();
+    let usable = task.usable_pushers();
+    let needs_switch = !usable.is_empty()
+        && fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) > 0;
+    let goal = task.goal_region();
+    let unreachable =
+        !usable.is_empty() && !fixtureless::planner::pad_can_reach(task, &goal, &usable);
+    if !o.status.is_solved() && unreachable {
+        // Which pushers left out would open the way, and why they are out.
+        let helpers: Vec<String> = (0..task.pushers.len())
+            .filter(|j| !usable.contains(j))
+            .filter(|&j| {
+                let mut with = usable.clone();
+                with.push(j);
+                fixtureless::planner::pad_can_reach(task, &goal, &with)
+            })
+            .map(|j| {
+                let why = match fixtureless::model::not_provided(task, j) {
+                    Some(_) => "cannot rest on the feature",
+                    None => "not gravity-balanced",
+                };
+                format!("\"{}\" ({why})", task.pushers[j].name())
+            })
+            .collect();
+        notes.push(format!(
+            "no plan can exist with the usable pushers: together they can slide the pad over the object only in directions that do not lead from its start to its goal position{}",
+            if helpers.is_empty() {
+                String::new()
+            } else {
+                format!("; pushers that would: {}", helpers.join(", "))
+            }
+        ));
+    } else if !o.status.is_solved() && needs_switch {
+        notes.push(
+            "no single usable pusher can slide the pad from its start to its goal position: the plan needs at least one switch"
+                .to_string(),
+        );
+    }
     match o.status {
-        S::IterationBudgetSpent | S::TimeBudgetSpent | S::Cancelled => notes.push(format!(
+        S::IterationBudgetSpent | S::TimeBudgetSpent | S::Cancelled if !unreachable => notes.push(format!(
             "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget (--max-iterations, --time-limit){more_pushers}{feature}",
             o.status, o.closest_distance
         )),

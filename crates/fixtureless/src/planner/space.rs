@@ -1,6 +1,7 @@
 //! What the planner knows of the problem (OMPL's `SpaceInformation`): the
 //! task, the goal region, the motion validator, the metric, the pushers it
-//! may use and the rule that makes a push valid.
+//! may use, the rule that makes a push valid, and a proven lower bound on
+//! the switches ([`switch_lower_bound`]).
 
 use crate::contact::Pusher;
 use crate::model::{edge_cost, GoalRegion, MotionValidator, PushModel, Task};
@@ -72,7 +73,7 @@ impl Space {
 /// with one pusher only moves the pad inside that cone. The goal region
 /// lets the pad end within `position_tolerance + angle_tolerance · |q_goal|`
 /// of the goal's pad position.
-pub(crate) fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize]) -> usize {
+pub fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize]) -> usize {
     let p0 = task.start.finger_center();
     let p1 = goal.pose.finger_center();
     let d = [p1[0] - p0[0], p1[1] - p0[1]];
@@ -88,6 +89,56 @@ pub(crate) fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize
         distance_to_cone(d, rays) <= slack
     });
     usize::from(!one_pusher)
+}
+
+/// Whether any robust plan, with any number of switches, could carry the
+/// pad from its start to its goal position using only `pushers`: the pad's
+/// displacement must lie in the conic hull of their cones (each push moves
+/// it inside its pusher's cone, and sums of such moves fill the hull), within
+/// the goal's slack. A necessary condition: `false` proves that no plan
+/// exists with these pushers.
+pub fn pad_can_reach(task: &Task, goal: &GoalRegion, pushers: &[usize]) -> bool {
+    let p0 = task.start.finger_center();
+    let p1 = goal.pose.finger_center();
+    let d = [p1[0] - p0[0], p1[1] - p0[1]];
+    let q = goal.pose;
+    let slack = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
+    if d[0].hypot(d[1]) <= slack {
+        return true;
+    }
+    let mut angles: Vec<f64> = Vec::new();
+    for &j in pushers {
+        let p = &task.pushers[j];
+        let (n, t, mu) = (p.normal(), p.tangent(), p.friction());
+        for sgn in [1.0, -1.0] {
+            let r = [-(n[0] + sgn * mu * t[0]), -(n[1] + sgn * mu * t[1])];
+            angles.push(r[1].atan2(r[0]));
+        }
+    }
+    if angles.is_empty() {
+        return false;
+    }
+    angles.sort_by(f64::total_cmp);
+    // The largest angular gap between consecutive rays: the hull is the
+    // rest of the circle.
+    let tau = std::f64::consts::TAU;
+    let (mut gap, mut after) = (angles[0] + tau - angles[angles.len() - 1], angles[0]);
+    for w in angles.windows(2) {
+        if w[1] - w[0] > gap {
+            (gap, after) = (w[1] - w[0], w[1]);
+        }
+    }
+    if gap < std::f64::consts::PI - 1e-12 {
+        return true; // the rays positively span the plane
+    }
+    let span = tau - gap;
+    let ray = |a: f64| [a.cos(), a.sin()];
+    if span >= std::f64::consts::PI - 1e-12 {
+        // A half-plane, counter-clockwise from `after`.
+        let b = ray(after);
+        return b[0] * d[1] - b[1] * d[0] >= -slack;
+    }
+    distance_to_cone(d, [ray(after), ray(after + span)]) <= slack
 }
 
 /// Distance from `x` to the planar cone spanned by `rays` (at most a
@@ -128,6 +179,20 @@ mod tests {
         let d = distance_to_cone([-10.0, 10.0], rays);
         let want = 200.0f64.sqrt() * (45.0f64.to_radians() - 0.5f64.atan()).sin();
         assert!((d - want).abs() < 1e-9, "{d} vs {want}");
+    }
+
+    #[test]
+    fn the_l_brackets_usable_faces_cannot_carry_the_pad_up_the_arm() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tasks/hard/l-bracket.toml");
+        let t = crate::io::load_task(std::path::Path::new(path)).unwrap();
+        let g = t.goal_region();
+        assert!(!pad_can_reach(&t, &g, &t.usable_pushers()));
+        // With every face (the ones that cannot be used included) it could.
+        let all: Vec<usize> = (0..t.pushers.len()).collect();
+        assert!(pad_can_reach(&t, &g, &all));
+        // The paper's T can, with its usable pushers.
+        let t = crate::examples::EXAMPLES[2].task().unwrap();
+        assert!(pad_can_reach(&t, &t.goal_region(), &t.usable_pushers()));
     }
 
     #[test]

@@ -180,12 +180,15 @@ pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
         String::new()
     };
     let mut notes = Vec::new();
+    // The cone bounds hold for robust plans only.
+    let robust = o.plan.propagation == fixtureless::model::Propagation::RobustCones;
     let usable = task.usable_pushers();
-    let needs_switch = !usable.is_empty()
+    let needs_switch = robust
+        && !usable.is_empty()
         && fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) > 0;
     let goal = task.goal_region();
     let unreachable =
-        !usable.is_empty() && !fixtureless::planner::pad_can_reach(task, &goal, &usable);
+        robust && !usable.is_empty() && !fixtureless::planner::pad_can_reach(task, &goal, &usable);
     if !o.status.is_solved() && unreachable {
         // Which pushers left out would open the way, and why they are out.
         let helpers: Vec<String> = (0..task.pushers.len())

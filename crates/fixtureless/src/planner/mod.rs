@@ -6,7 +6,9 @@
 //! status, and batch planning in parallel.
 
 pub mod batch;
+mod long_pushes;
 pub mod nearest;
+mod pad_distance;
 mod propagation;
 mod sampler;
 mod search;

@@ -214,7 +214,7 @@ impl<'p, 'w> Search<'p, 'w> {
         }
     }
 
-    fn record_goal(&mut self, g: usize) {
+    pub(crate) fn record_goal(&mut self, g: usize) {
         self.goal_nodes.push(g);
         let steps = self.tree.path_to(g);
         let pl = self.planner;

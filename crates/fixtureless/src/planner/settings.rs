@@ -75,6 +75,14 @@ pub struct PlannerSettings {
     pub direct_connection: bool,
     /// Shorten each solution by merging steps into straight pushes.
     pub shortcut: bool,
+    /// Robust cones: before T-RRT*, search for the fewest switches over
+    /// long straight pushes, layer by layer (docs/design.md §6, "long
+    /// pushes"); T-RRT* runs only when that search finds no plan.
+    pub long_pushes: bool,
+    /// Poses the long-push search keeps per layer.
+    pub long_push_beam: usize,
+    /// Pushes (layers) after which the long-push search gives up.
+    pub long_push_layers: usize,
 }
 
 impl Default for PlannerSettings {
@@ -104,6 +112,9 @@ impl Default for PlannerSettings {
             min_step_fraction: 0.1,
             direct_connection: true,
             shortcut: true,
+            long_pushes: true,
+            long_push_beam: 12,
+            long_push_layers: 64,
         }
     }
 }
@@ -219,6 +230,8 @@ impl PlannerSettings {
                 format!("must be at most 1000000, got {}", self.max_neighbours),
             );
         }
+        count("long_push_beam", self.long_push_beam as u64, 10_000)?;
+        count("long_push_layers", self.long_push_layers as u64, 10_000)?;
         let [lo, hi] = self.theta_range;
         let m = limits::MAX_ANGLE_DEG;
         if !(lo.is_finite() && hi.is_finite() && lo < hi && lo >= -m && hi <= m) {

@@ -26,6 +26,7 @@
 //! 'static`: hold it in a Python object, share it across threads, plan many
 //! seeds from one instance.
 
+use super::long_pushes::LongPushSettings;
 use super::nearest::LinearNearest;
 use super::propagation::{self, Propagator};
 use super::sampler::Sampler;
@@ -43,6 +44,9 @@ use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
 use std::time::Instant;
+
+/// Random cone mixtures per pusher fan of the long-push search.
+const RANDOM_DIRECTIONS: usize = 3;
 
 /// The T-RRT* regrasp planner for one task.
 #[derive(Debug)]
@@ -212,6 +216,17 @@ impl TrrtStar {
         }
         if self.direct() {
             search.connect_goal(0);
+        }
+        let s = &self.settings;
+        if self.direct() && s.long_pushes && search.best.is_none() {
+            let settings = LongPushSettings {
+                beam: s.long_push_beam,
+                max_pushes: s.long_push_layers,
+                random_directions: RANDOM_DIRECTIONS,
+            };
+            if search.long_pushes(settings, rng) {
+                return search.outcome(PlannerStatus::Solved, 0, started);
+            }
         }
         let (iterations, status) = self.run(&mut search, rng, termination, started);
         search.refresh_best();

@@ -1,0 +1,255 @@
+//! A heuristic for the long-push search ([`super::long_pushes`]): how far
+//! the pad still has to slide over the object, around the object's
+//! notches, to reach its goal position.
+//!
+//! The pad's centre lives in the object eroded by the pad radius. On a grid
+//! over the object's bounding box (at most [`MAX_CELLS_PER_SIDE`] cells a
+//! side) a cell is free when its centre is within half a cell diagonal of
+//! that eroded region (optimistic, so narrow passages stay connected), and
+//! Dijkstra over the 8-connected free cells gives the geodesic distance to
+//! the goal's pad position. A straight-line distance would lead the search
+//! into the notch of a U-channel; the geodesic leads it around.
+
+use crate::geometry::Polygon;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Cells along the longer side of the object's bounding box.
+pub(crate) const MAX_CELLS_PER_SIDE: usize = 64;
+
+/// Geodesic distance (mm) from a pad position to the goal's, over the
+/// pad's free region.
+#[derive(Debug, Clone)]
+pub(crate) struct PadDistance {
+    origin: [f64; 2],
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// Per cell: distance to the goal cell, `INFINITY` when blocked or cut
+    /// off.
+    distance: Vec<f64>,
+    goal: [f64; 2],
+}
+
+#[derive(PartialEq)]
+struct Entry(f64, usize);
+
+impl Eq for Entry {}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // A min-heap on distance, ties by cell index (deterministic).
+        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
+    }
+}
+
+impl PadDistance {
+    /// The distance field towards `goal` (the pad centre in the object
+    /// frame, mm) for a pad of radius `radius` on `polygon`.
+    pub fn new(polygon: &Polygon, radius: f64, goal: [f64; 2]) -> Self {
+        let (lo, hi) = polygon.bounding_box();
+        let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+        let cell = extent / MAX_CELLS_PER_SIDE as f64;
+        let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let slack = 0.5 * std::f64::consts::SQRT_2 * cell;
+        let mut free = vec![false; nx * ny];
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let c = [
+                    lo[0] + (ix as f64 + 0.5) * cell,
+                    lo[1] + (iy as f64 + 0.5) * cell,
+                ];
+                free[iy * nx + ix] = polygon.signed_distance(c) >= radius - slack;
+            }
+        }
+        let mut field = PadDistance {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+            distance: vec![f64::INFINITY; nx * ny],
+            goal,
+        };
+        let g = field.cell_of(goal);
+        free[g] = true;
+        let mut heap = BinaryHeap::new();
+        field.distance[g] = 0.0;
+        heap.push(Entry(0.0, g));
+        let diagonal = std::f64::consts::SQRT_2 * cell;
+        while let Some(Entry(d, k)) = heap.pop() {
+            if d > field.distance[k] {
+                continue;
+            }
+            let (ix, iy) = ((k % nx) as i64, (k / nx) as i64);
+            for (dx, dy) in [
+                (1, 0),
+                (-1, 0),
+                (0, 1),
+                (0, -1),
+                (1, 1),
+                (1, -1),
+                (-1, 1),
+                (-1, -1),
+            ] {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= nx as i64 || jy >= ny as i64 {
+                    continue;
+                }
+                let j = jy as usize * nx + jx as usize;
+                if !free[j] {
+                    continue;
+                }
+                let step = if dx != 0 && dy != 0 { diagonal } else { cell };
+                let nd = d + step;
+                if nd < field.distance[j] {
+                    field.distance[j] = nd;
+                    heap.push(Entry(nd, j));
+                }
+            }
+        }
+        field
+    }
+
+    fn cell_of(&self, p: [f64; 2]) -> usize {
+        let ix = ((p[0] - self.origin[0]) / self.cell).floor();
+        let iy = ((p[1] - self.origin[1]) / self.cell).floor();
+        let ix = (ix.max(0.0) as usize).min(self.nx - 1);
+        let iy = (iy.max(0.0) as usize).min(self.ny - 1);
+        iy * self.nx + ix
+    }
+
+    /// The geodesic distance (mm) from pad position `p` to the goal's: the
+    /// straight distance within the goal's cell and its neighbours, else
+    /// the field at `p`'s cell (or its best neighbour, for a pad on the
+    /// boundary), plus the distance to that cell's centre; `INFINITY` when
+    /// no free cell is near.
+    pub fn at(&self, p: [f64; 2]) -> f64 {
+        let straight = (p[0] - self.goal[0]).hypot(p[1] - self.goal[1]);
+        if straight <= 1.5 * self.cell {
+            return straight;
+        }
+        let k = self.cell_of(p);
+        let (ix, iy) = ((k % self.nx) as i64, (k / self.nx) as i64);
+        let mut best = f64::INFINITY;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
+                    continue;
+                }
+                let j = jy as usize * self.nx + jx as usize;
+                let d = self.distance[j];
+                if !d.is_finite() {
+                    continue;
+                }
+                let c = [
+                    self.origin[0] + (jx as f64 + 0.5) * self.cell,
+                    self.origin[1] + (jy as f64 + 0.5) * self.cell,
+                ];
+                best = best.min(d + (p[0] - c[0]).hypot(p[1] - c[1]));
+            }
+        }
+        best.max(straight)
+    }
+}
+
+impl PadDistance {
+    /// Where the pad should head from `p`: `cells` steps of steepest
+    /// descent over the grid, as a displacement (mm); zero at the goal or
+    /// off the free region.
+    pub fn downhill(&self, p: [f64; 2], cells: usize) -> [f64; 2] {
+        let mut k = self.cell_of(p);
+        if !self.distance[k].is_finite() {
+            return [0.0, 0.0];
+        }
+        for _ in 0..cells {
+            let (ix, iy) = ((k % self.nx) as i64, (k / self.nx) as i64);
+            let mut best = k;
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let (jx, jy) = (ix + dx, iy + dy);
+                    if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
+                        continue;
+                    }
+                    let j = jy as usize * self.nx + jx as usize;
+                    if self.distance[j] < self.distance[best] {
+                        best = j;
+                    }
+                }
+            }
+            if best == k {
+                break;
+            }
+            k = best;
+        }
+        let (ix, iy) = (k % self.nx, k / self.nx);
+        let c = [
+            self.origin[0] + (ix as f64 + 0.5) * self.cell,
+            self.origin[1] + (iy as f64 + 0.5) * self.cell,
+        ];
+        if self.distance[k] == 0.0 {
+            return [self.goal[0] - p[0], self.goal[1] - p[1]];
+        }
+        [c[0] - p[0], c[1] - p[1]]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn u_channel() -> Polygon {
+        Polygon::new(vec![
+            [-30.0, -20.0],
+            [30.0, -20.0],
+            [30.0, 20.0],
+            [18.0, 20.0],
+            [18.0, -4.0],
+            [-18.0, -4.0],
+            [-18.0, 20.0],
+            [-30.0, 20.0],
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn the_geodesic_goes_around_the_notch_of_a_u_channel() {
+        let d = PadDistance::new(&u_channel(), 4.0, [24.0, 14.0]);
+        // Straight across the notch is 48 mm; around it, down 26, across
+        // 48 and up 26: about 100 mm.
+        let h = d.at([-24.0, 14.0]);
+        assert!(h > 90.0 && h < 110.0, "{h}");
+        // Monotone along the way around.
+        assert!(d.at([-24.0, -12.0]) < h);
+        assert!(d.at([0.0, -12.0]) < d.at([-24.0, -12.0]));
+        assert!(d.at([24.0, 0.0]) < d.at([0.0, -12.0]));
+        assert!(d.at([24.0, 13.5]) < 1.0);
+        // Down the left prong, along the bottom, up the right prong.
+        let down = d.downhill([-24.0, 10.0], 4);
+        assert!(down[1] < -2.0 && down[0].abs() < 1.5, "{down:?}");
+        let right = d.downhill([0.0, -12.0], 4);
+        assert!(right[0] > 2.0 && right[1].abs() < 1.5, "{right:?}");
+        let up = d.downhill([24.0, 0.0], 4);
+        assert!(up[1] > 2.0 && up[0].abs() < 1.5, "{up:?}");
+    }
+
+    #[test]
+    fn on_a_convex_object_it_is_the_straight_distance_within_a_few_cells() {
+        let square = Polygon::new(vec![[-20.0, -20.0], [20.0, -20.0], [20.0, 20.0], [-20.0, 20.0]])
+            .unwrap();
+        let d = PadDistance::new(&square, 3.0, [5.0, 5.0]);
+        for p in [[-10.0, -10.0], [10.0, -12.0], [-14.0, 12.0]] {
+            let straight = (p[0] - 5.0f64).hypot(p[1] - 5.0);
+            let h = d.at(p);
+            // 8-connected grids overestimate by at most ~8 %.
+            assert!(h >= straight - 1e-9 && h <= 1.09 * straight + 2.0, "{p:?}: {h}");
+        }
+    }
+}

@@ -126,9 +126,9 @@ fn a_long_run_is_cancelled_from_another_thread_within_10_ms() {
     panic!("the run stopped {seen:?} after the cancel request");
 }
 
-/// The square prism with only its bottom face: the pads can never rise in
-/// the object, so the goal is out of reach and the run goes on until
-/// stopped.
+/// The square prism with only its bottom face, turned a quarter turn about
+/// the pad: the bottom face alone does not get there, and no cone argument
+/// proves it, so the run goes on until stopped.
 const BOTTOM_ONLY: &str = r#"
 name = "bottom-only"
 [object]
@@ -142,7 +142,7 @@ b = [50, -12.5]
 friction = 0.2
 [task]
 start = [0, 0, 0]
-goal = [0, -3, 0]
+goal = [0, 0, 90]
 "#;
 
 #[test]

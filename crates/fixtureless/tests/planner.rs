@@ -103,9 +103,10 @@ fn different_seeds_explore_differently() {
     }
 }
 
-/// The square prism with only its bottom face: that pusher moves the pads
-/// towards the bottom face, never up, so a goal that needs the pads to rise
-/// in the object is out of reach.
+/// The square prism with only its bottom face, turned a quarter turn about
+/// the pad: the bottom face alone does not get there (a second of planning
+/// ends 2 mm away), yet no cone argument proves it impossible, so the run
+/// ends on its budget.
 const BOTTOM_ONLY: &str = r#"
 name = "bottom-only"
 [object]
@@ -119,10 +120,29 @@ b = [50, -12.5]
 friction = 0.2
 [task]
 start = [0, 0, 0]
-goal = [0, -3, 0]
+goal = [0, 0, 90]
 [planner]
 max_iterations = 400
 "#;
+
+#[test]
+fn a_goal_the_usable_cones_cannot_reach_is_refused_before_planning() {
+    // The bottom face moves the pads towards the bottom face, never up: a
+    // goal with the pads higher in the object is proven out of reach.
+    let text = BOTTOM_ONLY.replace("goal = [0, 0, 90]", "goal = [0, -3, 0]");
+    let (task, planner) = load(&text, "bottom-only.toml");
+    let out = TrrtStar::new(task.clone(), planner).unwrap().solve();
+    assert_eq!(out.status, PlannerStatus::GoalUnreachable);
+    assert_eq!(out.status.as_str(), "goal_unreachable");
+    assert_eq!((out.iterations, out.nodes), (0, 1));
+    assert!(out.plan.steps.is_empty() && !out.plan.solved);
+    let report = verify(&task, &PlanFile::from_outcome(&task, 1, &out));
+    assert!(
+        report.faults[0].contains("not solved"),
+        "{:?}",
+        report.faults
+    );
+}
 
 #[test]
 fn unreachable_goal_ends_with_a_budget_status_and_the_closest_pose() {
@@ -169,7 +189,7 @@ fn no_balanced_pusher_is_a_status() {
             "a = [-50, -12.5]\nb = [50, -12.5]",
             "point = [30, -12.5]\nnormal = [0, 1]",
         )
-        .replace("goal = [0, -3, 0]", "goal = [3, 0, 0]");
+        .replace("goal = [0, 0, 90]", "goal = [3, 0, 0]");
     let (task, planner) = load(&text, "t.toml");
     assert!(task.usable_pushers().is_empty());
     assert_eq!(task.warnings().len(), 1);

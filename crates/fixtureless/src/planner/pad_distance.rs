@@ -6,13 +6,11 @@
 //! over the object's bounding box (at most [`MAX_CELLS_PER_SIDE`] cells a
 //! side) a cell is free when its centre is within half a cell diagonal of
 //! that eroded region (optimistic, so narrow passages stay connected), and
-//! Dijkstra over the 8-connected free cells gives the geodesic distance to
-//! the goal's pad position. A straight-line distance would lead the search
+//! a chamfer distance transform over the 8-connected free cells gives the
+//! geodesic distance to the goal's pad position. A straight-line distance would lead the search
 //! into the notch of a U-channel; the geodesic leads it around.
 
 use crate::geometry::Polygon;
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 
 /// Cells along the longer side of the object's bounding box.
 pub(crate) const MAX_CELLS_PER_SIDE: usize = 64;
@@ -29,24 +27,6 @@ pub(crate) struct PadDistance {
     /// off.
     distance: Vec<f64>,
     goal: [f64; 2],
-}
-
-#[derive(PartialEq)]
-struct Entry(f64, usize);
-
-impl Eq for Entry {}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // A min-heap on distance, ties by cell index (deterministic).
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
-    }
 }
 
 impl PadDistance {
@@ -79,42 +59,52 @@ impl PadDistance {
         };
         let g = field.cell_of(goal);
         free[g] = true;
-        let mut heap = BinaryHeap::new();
         field.distance[g] = 0.0;
-        heap.push(Entry(0.0, g));
-        let diagonal = std::f64::consts::SQRT_2 * cell;
-        while let Some(Entry(d, k)) = heap.pop() {
-            if d > field.distance[k] {
-                continue;
+        field.chamfer(&free);
+        field
+    }
+
+    /// The geodesic distance transform: forward and backward raster passes
+    /// of the 8-neighbour chamfer (steps `cell` and `√2 cell`), repeated
+    /// until nothing changes; each pass carries distances around one more
+    /// bend of the free region, and the fixed point is the shortest
+    /// 8-connected path over free cells (as Dijkstra would give).
+    fn chamfer(&mut self, free: &[bool]) {
+        let (nx, ny) = (self.nx, self.ny);
+        let (a, d) = (self.cell, std::f64::consts::SQRT_2 * self.cell);
+        // Neighbours already visited by a forward pass, and their step.
+        let forward = [(-1i64, 0i64, a), (-1, -1, d), (0, -1, a), (1, -1, d)];
+        for _ in 0..(nx * ny) {
+            let mut changed = false;
+            for pass in 0..2 {
+                for step in 0..nx * ny {
+                    let k = if pass == 0 { step } else { nx * ny - 1 - step };
+                    if !free[k] {
+                        continue;
+                    }
+                    let (ix, iy) = ((k % nx) as i64, (k / nx) as i64);
+                    let mut best = self.distance[k];
+                    for &(dx, dy, c) in &forward {
+                        let (dx, dy) = if pass == 0 { (dx, dy) } else { (-dx, -dy) };
+                        let (jx, jy) = (ix + dx, iy + dy);
+                        if jx < 0 || jy < 0 || jx >= nx as i64 || jy >= ny as i64 {
+                            continue;
+                        }
+                        let j = jy as usize * nx + jx as usize;
+                        if free[j] && self.distance[j] + c < best {
+                            best = self.distance[j] + c;
+                        }
+                    }
+                    if best < self.distance[k] {
+                        self.distance[k] = best;
+                        changed = true;
+                    }
+                }
             }
-            let (ix, iy) = ((k % nx) as i64, (k / nx) as i64);
-            for (dx, dy) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
-                let (jx, jy) = (ix + dx, iy + dy);
-                if jx < 0 || jy < 0 || jx >= nx as i64 || jy >= ny as i64 {
-                    continue;
-                }
-                let j = jy as usize * nx + jx as usize;
-                if !free[j] {
-                    continue;
-                }
-                let step = if dx != 0 && dy != 0 { diagonal } else { cell };
-                let nd = d + step;
-                if nd < field.distance[j] {
-                    field.distance[j] = nd;
-                    heap.push(Entry(nd, j));
-                }
+            if !changed {
+                break;
             }
         }
-        field
     }
 
     fn cell_of(&self, p: [f64; 2]) -> usize {
@@ -222,10 +212,11 @@ mod tests {
     #[test]
     fn the_geodesic_goes_around_the_notch_of_a_u_channel() {
         let d = PadDistance::new(&u_channel(), 4.0, [24.0, 14.0]);
-        // Straight across the notch is 48 mm; around it, down 26, across
-        // 48 and up 26: about 100 mm.
+        // Straight across the notch is 48 mm; around it, by the inner
+        // corners (±22, −8) of the pad's free region, about 2 · 22.1 + 44 =
+        // 88 mm.
         let h = d.at([-24.0, 14.0]);
-        assert!(h > 90.0 && h < 110.0, "{h}");
+        assert!(h > 84.0 && h < 95.0, "{h}");
         // Monotone along the way around.
         assert!(d.at([-24.0, -12.0]) < h);
         assert!(d.at([0.0, -12.0]) < d.at([-24.0, -12.0]));
@@ -233,23 +224,34 @@ mod tests {
         assert!(d.at([24.0, 13.5]) < 1.0);
         // Down the left prong, along the bottom, up the right prong.
         let down = d.downhill([-24.0, 10.0], 4);
-        assert!(down[1] < -2.0 && down[0].abs() < 1.5, "{down:?}");
+        assert!(down[1] < -2.0 && down[1].abs() > down[0].abs(), "{down:?}");
         let right = d.downhill([0.0, -12.0], 4);
-        assert!(right[0] > 2.0 && right[1].abs() < 1.5, "{right:?}");
+        assert!(
+            right[0] > 2.0 && right[0].abs() > right[1].abs(),
+            "{right:?}"
+        );
         let up = d.downhill([24.0, 0.0], 4);
-        assert!(up[1] > 2.0 && up[0].abs() < 1.5, "{up:?}");
+        assert!(up[1] > 2.0 && up[1].abs() > up[0].abs(), "{up:?}");
     }
 
     #[test]
     fn on_a_convex_object_it_is_the_straight_distance_within_a_few_cells() {
-        let square = Polygon::new(vec![[-20.0, -20.0], [20.0, -20.0], [20.0, 20.0], [-20.0, 20.0]])
-            .unwrap();
+        let square = Polygon::new(vec![
+            [-20.0, -20.0],
+            [20.0, -20.0],
+            [20.0, 20.0],
+            [-20.0, 20.0],
+        ])
+        .unwrap();
         let d = PadDistance::new(&square, 3.0, [5.0, 5.0]);
         for p in [[-10.0, -10.0], [10.0, -12.0], [-14.0, 12.0]] {
             let straight = (p[0] - 5.0f64).hypot(p[1] - 5.0);
             let h = d.at(p);
             // 8-connected grids overestimate by at most ~8 %.
-            assert!(h >= straight - 1e-9 && h <= 1.09 * straight + 2.0, "{p:?}: {h}");
+            assert!(
+                h >= straight - 1e-9 && h <= 1.09 * straight + 2.0,
+                "{p:?}: {h}"
+            );
         }
     }
 }

@@ -23,6 +23,10 @@ pub enum PlannerStatus {
     /// The caller cancelled the run (a [`super::CancelToken`]) before the
     /// goal was reached.
     Cancelled,
+    /// Proven before planning: the usable pushers' Coulomb cones cannot
+    /// slide the pad from its start to its goal position, so no robust plan
+    /// exists ([`super::pad_can_reach`]).
+    GoalUnreachable,
 }
 
 impl PlannerStatus {
@@ -36,6 +40,7 @@ impl PlannerStatus {
             PlannerStatus::InvalidStart => "invalid_start",
             PlannerStatus::InvalidGoal => "invalid_goal",
             PlannerStatus::Cancelled => "cancelled",
+            PlannerStatus::GoalUnreachable => "goal_unreachable",
         }
     }
 
@@ -61,6 +66,9 @@ impl fmt::Display for PlannerStatus {
             }
             PlannerStatus::InvalidGoal => "invalid goal: the finger pad does not fit on the object",
             PlannerStatus::Cancelled => "cancelled before reaching the goal",
+            PlannerStatus::GoalUnreachable => {
+                "goal unreachable: the usable pushers' friction cones cannot slide the pad from its start to its goal position, so no robust plan exists"
+            }
         };
         f.write_str(s)
     }

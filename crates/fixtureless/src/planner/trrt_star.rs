@@ -46,7 +46,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 /// Random cone mixtures per pusher fan of the long-push search.
-const RANDOM_DIRECTIONS: usize = 3;
+const RANDOM_DIRECTIONS: usize = 2;
 
 /// The T-RRT* regrasp planner for one task.
 #[derive(Debug)]
@@ -204,6 +204,10 @@ impl TrrtStar {
             Some(PlannerStatus::InvalidGoal)
         } else if space.usable.is_empty() {
             Some(PlannerStatus::NoUsablePusher)
+        } else if space.model == PushModel::RobustCone
+            && !super::space::pad_can_reach(&space.task, &space.goal, &space.usable)
+        {
+            Some(PlannerStatus::GoalUnreachable)
         } else {
             None
         };

@@ -30,21 +30,21 @@
 //! 1986) grow the same breadth-first "reachable with k links" layers; here
 //! the links are constrained to the motion cones and the layers are sampled.
 
-use super::pad_distance::PadDistance;
+mod fan;
+mod to_go;
+
 use super::search::Search;
 use super::space::Space;
 use crate::model::edge_cost;
 use crate::se2::{wrap_angle, Pose, Twist};
-use rand::{Rng, RngCore};
+use fan::{backward_fan, fan, longest, reach};
+use rand::RngCore;
 use std::collections::HashSet;
+use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
 
-/// Bisection steps for the longest valid push along a direction.
-const BISECTIONS: u32 = 9;
 /// Points along a push at which the heuristic is sampled for a better
 /// stopping point than its end.
 const STOPS: usize = 6;
-/// Generators are pulled this far towards the cone's axis.
-const INWARD: f64 = 0.12;
 /// Backward poses each kept forward pose tries to reach.
 const BACKWARD_TRIES: usize = 6;
 
@@ -60,10 +60,10 @@ struct Kept {
 /// A pose from which one straight push of `pusher` along `twist` reaches
 /// the goal.
 #[derive(Debug, Clone, Copy)]
-struct Backward {
-    q: Pose,
-    pusher: usize,
-    twist: Twist,
+pub(super) struct Backward {
+    pub(super) q: Pose,
+    pub(super) pusher: usize,
+    pub(super) twist: Twist,
 }
 
 /// A candidate child: from tree node `parent`, pusher, twist, end pose.
@@ -88,260 +88,114 @@ pub(crate) struct LongPushSettings {
     pub random_directions: usize,
 }
 
-struct Heuristic {
-    pad: PadDistance,
-    goal_theta: f64,
-    length: f64,
-}
-
-/// A pose's distance to the goal in two parts: the pad's geodesic (mm) and
-/// the turn left (`L · |Δθ|`, mm).
-#[derive(Debug, Clone, Copy)]
-struct ToGo {
-    pad: f64,
-    turn: f64,
-}
-
-impl ToGo {
-    /// The rank under weight `w` of the turn.
-    fn rank(self, w: f64) -> f64 {
-        self.pad + w * self.turn
-    }
-}
-
-/// Weights of the turn in the two rankings that share the beam: the plain
-/// sum, and one that lets the pad travel first (a narrow passage may need
-/// the object turned on the way).
-const TURN_WEIGHTS: [f64; 2] = [1.0, 0.1];
-
-impl Heuristic {
-    fn new(space: &Space) -> Self {
-        let t = &space.task;
-        Heuristic {
-            pad: PadDistance::new(
-                &t.object.polygon,
-                t.fingers.radius,
-                space.goal.pose.finger_center(),
-            ),
-            goal_theta: space.goal.pose.theta,
-            length: space.metric.length,
-        }
-    }
-
-    fn at(&self, q: Pose) -> ToGo {
-        ToGo {
-            pad: self.pad.at(q.finger_center()),
-            turn: self.length * wrap_angle(q.theta - self.goal_theta).abs(),
-        }
-    }
-
-    /// The twist the search would like from `q`: the pad a few cells down
-    /// the geodesic, the object turned towards the goal's angle by at most
-    /// [`AIM_TURN`].
-    fn aim(&self, q: Pose) -> Twist {
-        let p = q.finger_center();
-        let d = self.pad.downhill(p, AIM_CELLS);
-        let turn = wrap_angle(self.goal_theta - q.theta).clamp(-AIM_TURN, AIM_TURN);
-        q.twist_to(pose_with_pad([p[0] + d[0], p[1] + d[1]], q.theta + turn))
-    }
-}
-
-/// Grid cells of the aim's look-ahead.
-const AIM_CELLS: usize = 4;
-/// The aim's largest turn, rad.
-const AIM_TURN: f64 = 0.3;
-/// Pushers fanned out per pose when there are more: those whose cones
-/// come nearest the aim.
-const FAN_PUSHERS: usize = 6;
-
-/// The configuration with the pad centre at `p` (object frame) and angle
-/// `theta`: the inverse of [`Pose::finger_center`].
-fn pose_with_pad(p: [f64; 2], theta: f64) -> Pose {
-    let (sin, cos) = theta.sin_cos();
-    let t = crate::se2::rotate(cos, sin, p);
-    Pose::new(-t[0], -t[1], theta)
-}
-
-/// The longest valid push from `from` along unit direction `d` (up to
-/// `reach`), or, when `backward`, the longest push ending at `from` along
-/// `d`: the push's length.
-fn longest(space: &Space, from: Pose, d: Twist, j: usize, reach: f64, backward: bool) -> f64 {
-    let valid = |s: f64| {
-        let w = d.scale(s);
-        let q0 = if backward { from.step(w.scale(-1.0)) } else { from };
-        space.validator.state_valid(q0)
-            && space
-                .validator
-                .check_push_and_pad(q0, w, space.pusher(j), space.model)
-                .is_ok()
-    };
-    if valid(reach) {
-        return reach;
-    }
-    let (mut lo, mut hi) = (0.0, reach);
-    for _ in 0..BISECTIONS {
-        let mid = 0.5 * (lo + hi);
-        if valid(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
-}
-
-/// The fan of directions (metric-unit twists) of pusher `j` at `q`; `aim`
-/// is a twist the search would like (projected onto the cone).
-fn fan(space: &Space, q: Pose, j: usize, aim: Twist, random: usize, rng: &mut dyn RngCore) -> Vec<Twist> {
-    let metric = &space.metric;
-    let cone = space.validator.cone(space.pusher(j), q);
-    let unit = |v: [f64; 3]| {
-        let n = metric.twist_norm(Twist::from_array(v));
-        (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
-    };
-    let gens: Vec<[f64; 3]> = cone.generators().iter().filter_map(|g| unit(*g)).collect();
-    if gens.is_empty() {
-        return Vec::new();
-    }
-    let mut axis = [0.0; 3];
-    for g in &gens {
-        for k in 0..3 {
-            axis[k] += g[k];
-        }
-    }
-    let mut out = Vec::new();
-    let mut push = |v: [f64; 3]| {
-        if let Some(u) = unit(v) {
-            out.push(Twist::from_array(u));
-        }
-    };
-    if let Some(axis) = unit(axis) {
-        push(axis);
-        for g in &gens {
-            push([0, 1, 2].map(|k| (1.0 - INWARD) * g[k] + INWARD * axis[k]));
-        }
-        let pr = cone.project(aim, metric).twist.to_array();
-        if let Some(pr) = unit(pr) {
-            push([0, 1, 2].map(|k| (1.0 - INWARD) * pr[k] + INWARD * axis[k]));
-        }
-    }
-    for _ in 0..random {
-        let mut v = [0.0; 3];
-        for g in &gens {
-            let w: f64 = rng.gen::<f64>();
-            for k in 0..3 {
-                v[k] += w * g[k];
-            }
-        }
-        push(v);
-    }
-    out
-}
-
-/// How far a push may reach: across the object and half a turn.
-fn reach(space: &Space) -> f64 {
-    space.task.object.polygon.diameter() + std::f64::consts::PI * space.metric.length
-}
-
-/// Poses from which one straight push reaches the goal.
-fn backward_fan(space: &Space, settings: LongPushSettings, rng: &mut dyn RngCore) -> Vec<Backward> {
-    let goal = space.goal.pose;
-    let start = space.task.start;
-    let reach = reach(space);
-    let mut out = Vec::new();
-    for &j in &space.usable {
-        // Backwards, the search would like to come from the start.
-        let aim = start.twist_to(goal);
-        for d in fan(space, goal, j, aim, settings.random_directions, rng) {
-            let s = longest(space, goal, d, j, reach, true);
-            if s < 1e-6 * reach {
-                continue;
-            }
-            for f in [1.0, 0.5] {
-                let w = d.scale(s * f);
-                out.push(Backward {
-                    q: goal.step(w.scale(-1.0)),
-                    pusher: j,
-                    twist: w,
-                });
-            }
-        }
-    }
-    out
-}
-
 fn cell(space: &Space, q: Pose) -> (i64, i64, i64) {
     let c = 0.125 * space.task.fingers.radius.max(1e-3);
     let p = q.finger_center();
     let a = (wrap_angle(q.theta) / 2f64.to_radians()).floor();
-    ((p[0] / c).floor() as i64, (p[1] / c).floor() as i64, a as i64)
+    (
+        (p[0] / c).floor() as i64,
+        (p[1] / c).floor() as i64,
+        a as i64,
+    )
 }
 
 impl Search<'_, '_> {
     /// The long-push search (module docs). Returns whether it found a plan
     /// (then recorded as the search's best).
-    pub(crate) fn long_pushes(&mut self, settings: LongPushSettings, rng: &mut dyn RngCore) -> bool {
+    pub(crate) fn long_pushes(
+        &mut self,
+        settings: LongPushSettings,
+        rng: &mut dyn RngCore,
+    ) -> bool {
         let space = &self.planner.space;
-        let reach = reach(space);
         let backward = backward_fan(space, settings, rng);
-        let heuristic = Heuristic::new(space);
         let mut visited: HashSet<(i64, i64, i64)> = HashSet::new();
         visited.insert(cell(space, space.task.start));
         let root = Kept { node: 0, pushes: 0 };
         // (pushes of the plan, goal node)
         let mut found: Option<(usize, usize)> = None;
         self.try_goal(root, &backward, &mut found);
+        // A plan with the proven fewest switches cannot be beaten.
+        let least = space.min_switches + 1;
+        if found.is_some_and(|(k, _)| k <= least) {
+            let g = found.expect("just checked").1;
+            self.record_goal(g);
+            return true;
+        }
+        // Built at the first layer that needs it.
+        let mut heuristic: Option<Heuristic> = None;
         let mut frontier = vec![root];
         let mut pushers: Vec<(f64, usize)> = Vec::new();
         for layer in 1..=settings.max_pushes {
-            if found.is_some_and(|(k, _)| k <= layer) || frontier.is_empty() {
+            if found.is_some_and(|(k, _)| k <= layer.max(least)) || frontier.is_empty() {
                 break;
             }
             if self.watch.stop_now() {
                 break;
             }
+            // The first layer of a task that needs one switch first tries
+            // without the heuristic (see below).
+            if heuristic.is_none() && !(layer == 1 && least == 2) {
+                heuristic = Some(Heuristic::new(space));
+            }
+            // The longest pushes of the fans, from every pose of the layer.
+            let mut raw = self.fans(&frontier, heuristic.as_ref(), settings, &mut pushers, rng);
+            if heuristic.is_none() && least == 2 {
+                // Before paying for the heuristic: the ends of the first
+                // pushes may reach the goal with the one switch needed.
+                'pre: for f in [1.0, 0.5] {
+                    for &(k, j, d, s) in &raw {
+                        let w = d.scale(f * s);
+                        let q = self.tree.node(k.node).q.step(w);
+                        let gd = space.metric.distance(q, space.goal.pose);
+                        let node = self.tree.add(k.node, j, q, w, 1.0, gd);
+                        self.try_goal(Kept { node, pushes: 1 }, &backward, &mut found);
+                        if found.is_some_and(|(f, _)| f <= least) {
+                            break 'pre;
+                        }
+                    }
+                }
+                if let Some((f, g)) = found {
+                    if f <= least {
+                        self.record_goal(g);
+                        return true;
+                    }
+                }
+            }
+            if heuristic.is_none() {
+                // The first layer again, aimed by the heuristic.
+                heuristic = Some(Heuristic::new(space));
+                raw = self.fans(&frontier, heuristic.as_ref(), settings, &mut pushers, rng);
+            }
+            let heuristic = heuristic.as_ref().expect("built above");
             let mut children: Vec<Child> = Vec::new();
-            for k in &frontier {
-                let node = self.tree.node(k.node);
-                let (q, parent_pusher) = (node.q, node.pusher);
-                let aim = heuristic.aim(q);
-                self.fan_pushers(q, parent_pusher, aim, &mut pushers);
-                for &(_, j) in &pushers {
-                    if self.watch.stop() {
-                        break;
-                    }
-                    for d in fan(space, q, j, aim, settings.random_directions, rng) {
-                        let s = longest(space, q, d, j, reach, false);
-                        if s < 1e-6 * reach {
-                            continue;
-                        }
-                        // The end, and the best stops along the way under
-                        // each ranking.
-                        let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
-                        for w in TURN_WEIGHTS {
-                            let best = (1..STOPS)
-                                .map(|m| {
-                                    let sm = s * m as f64 / STOPS as f64;
-                                    (sm, heuristic.at(q.step(d.scale(sm))))
-                                })
-                                .min_by(|a, b| a.1.rank(w).total_cmp(&b.1.rank(w)));
-                            if let Some(b) = best {
-                                if b.1.rank(w) < stops[0].1.rank(w) && !stops.iter().any(|x| x.0 == b.0) {
-                                    stops.push(b);
-                                }
-                            }
-                        }
-                        for (sm, to_go) in stops {
-                            children.push(Child {
-                                parent: k.node,
-                                pushes: k.pushes + 1,
-                                pusher: j,
-                                twist: d.scale(sm),
-                                q: q.step(d.scale(sm)),
-                                to_go,
-                            });
+            for &(k, j, d, s) in &raw {
+                let q = self.tree.node(k.node).q;
+                // The end, and the best stops along the way under each
+                // ranking.
+                let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
+                for w in TURN_WEIGHTS {
+                    let best = (1..STOPS)
+                        .map(|m| {
+                            let sm = s * m as f64 / STOPS as f64;
+                            (sm, heuristic.at(q.step(d.scale(sm))))
+                        })
+                        .min_by(|a, b| a.1.rank(w).total_cmp(&b.1.rank(w)));
+                    if let Some(b) = best {
+                        if b.1.rank(w) < stops[0].1.rank(w) && !stops.iter().any(|x| x.0 == b.0) {
+                            stops.push(b);
                         }
                     }
+                }
+                for (sm, to_go) in stops {
+                    children.push(Child {
+                        parent: k.node,
+                        pushes: k.pushes + 1,
+                        pusher: j,
+                        twist: d.scale(sm),
+                        q: q.step(d.scale(sm)),
+                        to_go,
+                    });
                 }
             }
             // One child per unvisited cell; the beam is shared by the
@@ -351,7 +205,10 @@ impl Search<'_, '_> {
                 .map(|&w| {
                     let mut order: Vec<usize> = (0..children.len()).collect();
                     order.sort_by(|&a, &b| {
-                        children[a].to_go.rank(w).total_cmp(&children[b].to_go.rank(w))
+                        children[a]
+                            .to_go
+                            .rank(w)
+                            .total_cmp(&children[b].to_go.rank(w))
                     });
                     order
                 })
@@ -404,6 +261,43 @@ impl Search<'_, '_> {
         }
     }
 
+    /// The longest pushes of the fans from every pose of `frontier`: the
+    /// pose, pusher, unit direction and length. Without a heuristic the
+    /// fans aim at the goal.
+    fn fans(
+        &mut self,
+        frontier: &[Kept],
+        heuristic: Option<&Heuristic>,
+        settings: LongPushSettings,
+        pushers: &mut Vec<(f64, usize)>,
+        rng: &mut dyn RngCore,
+    ) -> Vec<(Kept, usize, Twist, f64)> {
+        let space = &self.planner.space;
+        let reach = reach(space);
+        let mut raw = Vec::new();
+        for k in frontier {
+            let node = self.tree.node(k.node);
+            let (q, parent_pusher) = (node.q, node.pusher);
+            let aim = match heuristic {
+                Some(h) => h.aim(q),
+                None => q.twist_to(space.goal.pose),
+            };
+            self.fan_pushers(q, parent_pusher, aim, pushers);
+            for &(_, j) in pushers.iter() {
+                if self.watch.stop() {
+                    break;
+                }
+                for d in fan(space, q, j, aim, settings.random_directions, rng) {
+                    let s = longest(space, q, d, j, reach, false);
+                    if s >= 1e-6 * reach {
+                        raw.push((*k, j, d, s));
+                    }
+                }
+            }
+        }
+        raw
+    }
+
     /// The pushers to fan out from `q` (not the one that led there): all of
     /// them, or the [`FAN_PUSHERS`] whose cones come nearest `aim`.
     fn fan_pushers(&self, q: Pose, parent: Option<usize>, aim: Twist, out: &mut Vec<(f64, usize)>) {
@@ -435,7 +329,8 @@ impl Search<'_, '_> {
         let goal = space.goal.pose;
         let node = self.tree.node(k.node);
         let (q, p) = (node.q, node.pusher);
-        let better = |pushes: usize, found: &Option<(usize, usize)>| found.is_none_or(|(f, _)| pushes < f);
+        let better =
+            |pushes: usize, found: &Option<(usize, usize)>| found.is_none_or(|(f, _)| pushes < f);
         if space.goal.reached(q) {
             if better(k.pushes, found) {
                 *found = Some((k.pushes, k.node));
@@ -458,8 +353,14 @@ impl Search<'_, '_> {
             .enumerate()
             .map(|(i, b)| (space.metric.distance(q, b.q), i))
             .collect();
-        order.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for &(_, i) in order.iter().take(BACKWARD_TRIES) {
+        if order.len() > BACKWARD_TRIES {
+            order.select_nth_unstable_by(BACKWARD_TRIES, |a, b| {
+                a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
+            });
+            order.truncate(BACKWARD_TRIES);
+        }
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for &(_, i) in &order {
             let b = backward[i];
             // The best this backward pose can do: a push of its own pusher.
             let least = k.pushes + usize::from(p != Some(b.pusher));
@@ -480,4 +381,3 @@ impl Search<'_, '_> {
         }
     }
 }
-

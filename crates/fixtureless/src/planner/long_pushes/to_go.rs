@@ -1,0 +1,81 @@
+//! The long-push search's sense of direction: how far a pose is from the
+//! goal (the pad's geodesic over the object, [`super::super::pad_distance`],
+//! and the turn left), and the twist it would like to take.
+
+use super::super::pad_distance::PadDistance;
+use super::super::space::Space;
+use crate::se2::{wrap_angle, Pose, Twist};
+
+pub(super) struct Heuristic {
+    pad: PadDistance,
+    goal_theta: f64,
+    length: f64,
+}
+
+/// A pose's distance to the goal in two parts: the pad's geodesic (mm) and
+/// the turn left (`L · |Δθ|`, mm).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ToGo {
+    pad: f64,
+    turn: f64,
+}
+
+impl ToGo {
+    /// The rank under weight `w` of the turn.
+    pub(super) fn rank(self, w: f64) -> f64 {
+        self.pad + w * self.turn
+    }
+}
+
+/// Weights of the turn in the two rankings that share the beam: the plain
+/// sum, and one that lets the pad travel first (a narrow passage may need
+/// the object turned on the way).
+pub(super) const TURN_WEIGHTS: [f64; 2] = [1.0, 0.1];
+
+impl Heuristic {
+    pub(super) fn new(space: &Space) -> Self {
+        let t = &space.task;
+        Heuristic {
+            pad: PadDistance::new(
+                &t.object.polygon,
+                t.fingers.radius,
+                space.goal.pose.finger_center(),
+            ),
+            goal_theta: space.goal.pose.theta,
+            length: space.metric.length,
+        }
+    }
+
+    pub(super) fn at(&self, q: Pose) -> ToGo {
+        ToGo {
+            pad: self.pad.at(q.finger_center()),
+            turn: self.length * wrap_angle(q.theta - self.goal_theta).abs(),
+        }
+    }
+
+    /// The twist the search would like from `q`: the pad a few cells down
+    /// the geodesic, the object turned towards the goal's angle by at most
+    /// [`AIM_TURN`].
+    pub(super) fn aim(&self, q: Pose) -> Twist {
+        let p = q.finger_center();
+        let d = self.pad.downhill(p, AIM_CELLS);
+        let turn = wrap_angle(self.goal_theta - q.theta).clamp(-AIM_TURN, AIM_TURN);
+        q.twist_to(pose_with_pad([p[0] + d[0], p[1] + d[1]], q.theta + turn))
+    }
+}
+
+/// Grid cells of the aim's look-ahead.
+const AIM_CELLS: usize = 4;
+/// The aim's largest turn, rad.
+const AIM_TURN: f64 = 0.3;
+/// Pushers fanned out per pose when there are more: those whose cones
+/// come nearest the aim.
+pub(super) const FAN_PUSHERS: usize = 6;
+
+/// The configuration with the pad centre at `p` (object frame) and angle
+/// `theta`: the inverse of [`Pose::finger_center`].
+fn pose_with_pad(p: [f64; 2], theta: f64) -> Pose {
+    let (sin, cos) = theta.sin_cos();
+    let t = crate::se2::rotate(cos, sin, p);
+    Pose::new(-t[0], -t[1], theta)
+}

@@ -150,9 +150,17 @@ fn unsolved_plan_exits_2_with_status_and_closest() {
     );
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["solved"], false);
-    assert_eq!(v["status"], "iteration_budget_spent");
+    // Proven before planning: the two faces' cones cannot carry the pad
+    // there.
+    assert_eq!(v["status"], "goal_unreachable");
+    assert_eq!(v["stats"]["iterations"], 0);
     assert_eq!(v["closest"].as_array().unwrap().len(), 3);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("not gravity-balanced"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("not gravity-balanced"), "{err}");
+    assert!(
+        err.contains("no plan can exist with the usable pushers"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -24,6 +24,8 @@ pub(crate) struct Search<'p, 'w> {
     transition: TransitionTest,
     /// Scratch buffer of neighbour indices.
     scratch: Vec<usize>,
+    /// Fans of the long-push search so far (they count as iterations).
+    pub fans: u64,
     pub watch: Watch<'w>,
 }
 
@@ -41,6 +43,7 @@ impl<'p, 'w> Search<'p, 'w> {
                 s.max_failures,
             ),
             scratch: Vec::new(),
+            fans: 0,
             watch,
         }
     }

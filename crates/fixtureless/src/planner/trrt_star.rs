@@ -227,9 +227,11 @@ impl TrrtStar {
                 beam: s.long_push_beam,
                 max_pushes: s.long_push_layers,
                 random_directions: RANDOM_DIRECTIONS,
+                max_fans: termination.max_iterations,
             };
             if search.long_pushes(settings, rng) {
-                return search.outcome(PlannerStatus::Solved, 0, started);
+                let fans = search.fans;
+                return search.outcome(PlannerStatus::Solved, fans, started);
             }
         }
         let (iterations, status) = self.run(&mut search, rng, termination, started);
@@ -256,7 +258,8 @@ impl TrrtStar {
         // A plan with the proven fewest switches and one push per pusher
         // cannot be beaten by more than a few 0.1s: accept it at once.
         let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
-        let mut iterations = 0;
+        // The long-push search's fans count against the budget.
+        let mut iterations = search.fans;
         // (iteration of the first solution, of the last improvement, cost)
         let mut progress: Option<(u64, u64, f64)> = search.best.as_ref().map(|b| (0, 0, b.1));
         while iterations < termination.max_iterations {

@@ -86,6 +86,9 @@ pub(crate) struct LongPushSettings {
     pub max_pushes: usize,
     /// Random cone mixtures per pusher fan.
     pub random_directions: usize,
+    /// Fans (one pusher from one pose) before the search gives up: each
+    /// counts as one iteration of the planner's budget.
+    pub max_fans: u64,
 }
 
 fn cell(space: &Space, q: Pose) -> (i64, i64, i64) {
@@ -130,7 +133,7 @@ impl Search<'_, '_> {
             if found.is_some_and(|(k, _)| k <= layer.max(least)) || frontier.is_empty() {
                 break;
             }
-            if self.watch.stop_now() {
+            if self.fans >= settings.max_fans || self.watch.stop_now() {
                 break;
             }
             // The first layer of a task that needs one switch first tries
@@ -284,9 +287,10 @@ impl Search<'_, '_> {
             };
             self.fan_pushers(q, parent_pusher, aim, pushers);
             for &(_, j) in pushers.iter() {
-                if self.watch.stop() {
+                if self.fans >= settings.max_fans || self.watch.stop() {
                     break;
                 }
+                self.fans += 1;
                 for d in fan(space, q, j, aim, settings.random_directions, rng) {
                     let s = longest(space, q, d, j, reach, false);
                     if s >= 1e-6 * reach {

@@ -87,12 +87,16 @@ fn the_same_seed_gives_the_same_plan_and_another_seed_may_not() {
 
 #[test]
 fn long_push_settings_are_validated_by_name() {
-    let mut s = PlannerSettings::default();
-    s.long_push_beam = 0;
+    let s = PlannerSettings {
+        long_push_beam: 0,
+        ..Default::default()
+    };
     let e = s.validate().unwrap_err();
     assert_eq!(e.field(), "planner.long_push_beam", "{e}");
-    let mut s = PlannerSettings::default();
-    s.long_push_layers = 1_000_000;
+    let s = PlannerSettings {
+        long_push_layers: 1_000_000,
+        ..Default::default()
+    };
     let e = s.validate().unwrap_err();
     assert_eq!(e.field(), "planner.long_push_layers", "{e}");
     assert!(e.to_string().contains("at most 10000"), "{e}");

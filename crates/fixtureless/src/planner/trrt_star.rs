@@ -45,6 +45,10 @@ use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
 use std::time::Instant;
 
+/// Rounds of improvement patience T-RRT* gets on a plan of the long-push
+/// search (one round: `improvement_iterations` iterations).
+const SEEDED_ROUNDS: u64 = 5;
+
 /// Random cone mixtures per pusher fan of the long-push search.
 const RANDOM_DIRECTIONS: usize = 2;
 
@@ -229,7 +233,13 @@ impl TrrtStar {
                 random_directions: RANDOM_DIRECTIONS,
                 max_fans: termination.max_iterations,
             };
-            if search.long_pushes(settings, rng) {
+            // A plan within one switch of the proven bound is returned at
+            // once; a longer one is T-RRT*'s to improve, with its patience.
+            let near_bound = |b: &(Vec<crate::model::PlanStep>, f64)| {
+                crate::model::pusher_switches(b.0.iter().map(|s| s.pusher))
+                    <= self.space.min_switches + 1
+            };
+            if search.long_pushes(settings, rng) && search.best.as_ref().is_some_and(near_bound) {
                 let fans = search.fans;
                 return search.outcome(PlannerStatus::Solved, fans, started);
             }
@@ -260,6 +270,7 @@ impl TrrtStar {
         let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
         // The long-push search's fans count against the budget.
         let mut iterations = search.fans;
+        let seeded = search.best.is_some() && search.fans > 0;
         // (iteration of the first solution, of the last improvement, cost)
         let mut progress: Option<(u64, u64, f64)> = search.best.as_ref().map(|b| (0, 0, b.1));
         while iterations < termination.max_iterations {
@@ -273,10 +284,15 @@ impl TrrtStar {
                     (*last, *best) = (iterations, c);
                 }
                 let switches = crate::model::pusher_switches(steps.iter().map(|s| s.pusher));
-                let patience = s
-                    .improvement_iterations
-                    .max(*first)
-                    .saturating_mul(1 + switches as u64);
+                // A plan of the long-push search is already short: T-RRT*
+                // gets at most `SEEDED_ROUNDS` rounds of patience to beat it.
+                let rounds = 1 + switches as u64;
+                let rounds = if seeded {
+                    rounds.min(SEEDED_ROUNDS)
+                } else {
+                    rounds
+                };
+                let patience = s.improvement_iterations.max(*first).saturating_mul(rounds);
                 if iterations - *last >= patience {
                     break;
                 }

@@ -22,8 +22,10 @@
 //! goal position ([`super::pad_distance`]) plus `L · |Δθ|`. The first
 //! layer that reaches the goal ends the search, after the rest of the layer
 //! has had its chance at fewer switches. Every kept pose joins the T-RRT*
-//! tree, so when the search fails (the beam dies out, or its layers run
-//! out) T-RRT* starts from a roadmap of long pushes.
+//! tree: a plan more than one switch above the proven bound is T-RRT*'s to
+//! improve ([`super::TrrtStar`]), and when the search fails (the beam dies
+//! out, or its layers or the budget run out) T-RRT* starts from a roadmap
+//! of long pushes.
 //!
 //! Related: minimum-link paths in polygons (S. Suri, "A linear time
 //! algorithm for minimum link paths inside a simple polygon", CVGIP 35,

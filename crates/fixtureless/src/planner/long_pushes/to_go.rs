@@ -70,7 +70,7 @@ const AIM_CELLS: usize = 4;
 const AIM_TURN: f64 = 0.3;
 /// Pushers fanned out per pose when there are more: those whose cones
 /// come nearest the aim.
-pub(super) const FAN_PUSHERS: usize = 6;
+pub(super) const FAN_PUSHERS: usize = 4;
 
 /// The configuration with the pad centre at `p` (object frame) and angle
 /// `theta`: the inverse of [`Pose::finger_center`].

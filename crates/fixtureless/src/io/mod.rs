@@ -16,7 +16,7 @@ pub use task_file::{load_task, task_from_toml, LoadedTask};
 /// The text of a task or plan file: at most
 /// [`crate::limits::MAX_FILE_BYTES`], UTF-8. The error is the problem, for
 /// the caller to name the file.
-pub(crate) fn read_text(path: &std::path::Path) -> Result<String, String> {
+pub fn read_text(path: &std::path::Path) -> Result<String, String> {
     use std::io::Read;
     let limit = crate::limits::MAX_FILE_BYTES;
     let file = std::fs::File::open(path).map_err(|e| format!("cannot read the file: {e}"))?;

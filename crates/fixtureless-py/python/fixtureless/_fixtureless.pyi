@@ -1,0 +1,129 @@
+"""Types of the native module (PyO3); see ``fixtureless`` for the API."""
+
+from os import PathLike
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+Pose = Union[Sequence[float], npt.NDArray[np.float64]]
+
+class TaskError(ValueError):
+    """An invalid task file or planner setting."""
+
+    file: Optional[str]
+    field: str
+    problem: str
+
+class PlanError(ValueError):
+    """An unreadable or invalid plan."""
+
+    file: Optional[str]
+    field: str
+    problem: str
+
+class Task:
+    """A validated regrasp task and its ``[planner]`` settings."""
+
+    @staticmethod
+    def load(path: Union[str, PathLike[str]]) -> Task:
+        """Reads and validates a task file (TOML); raises ``TaskError``."""
+    @staticmethod
+    def from_toml(text: str, name: Optional[str] = None) -> Task:
+        """Parses and validates a task from TOML text; ``name`` labels messages."""
+    def with_goal(self, goal: Pose) -> Task:
+        """The same task aimed at ``goal`` (x mm, z mm, θ deg)."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def source(self) -> str:
+        """The path, or the name given to ``from_toml``."""
+    @property
+    def pushers(self) -> List[str]:
+        """Pusher names, in file order."""
+    @property
+    def usable_pushers(self) -> List[str]:
+        """Pushers robust planning may use."""
+    @property
+    def warnings(self) -> List[str]: ...
+    @property
+    def start(self) -> npt.NDArray[np.float64]:
+        """(3,): x mm, z mm, θ deg."""
+    @property
+    def goal(self) -> npt.NDArray[np.float64]:
+        """(3,): x mm, z mm, θ deg."""
+    def check(self) -> Dict[str, Any]:
+        """What ``fixtureless check --json`` prints."""
+    def cone(self, at: Pose) -> Dict[str, Any]:
+        """``{"finger_center": (2,) mm, "pushers": {name: {"balanced": bool,
+        "generators": (k, 3) [v_x, v_z, ω rad]}}}``."""
+    def _repr_svg_(self) -> str: ...
+
+class Plan:
+    """A regrasp plan, as ``fixtureless plan --json`` writes it."""
+
+    @staticmethod
+    def from_json(text: str, task: Optional[Task] = None) -> Plan:
+        """Reads a plan; raises ``PlanError``."""
+    def to_json(self) -> str:
+        """Exactly what ``fixtureless plan --json`` prints."""
+    @property
+    def solved(self) -> bool: ...
+    @property
+    def status(self) -> str:
+        """``solved``, ``iteration_budget_spent``, ``time_budget_spent``,
+        ``cancelled``, ``no_usable_pusher``, ``invalid_start``,
+        ``invalid_goal`` or ``goal_unreachable``."""
+    @property
+    def cost(self) -> float: ...
+    @property
+    def pusher_switches(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def plan_time_s(self) -> float:
+        """Planning time, seconds."""
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def closest(self) -> Optional[npt.NDArray[np.float64]]:
+        """(3,) the pose nearest the goal, for an unsolved plan."""
+    @property
+    def poses(self) -> npt.NDArray[np.float64]:
+        """(n+1, 3): the start, then each push's end; x mm, z mm, θ deg."""
+    @property
+    def twists(self) -> npt.NDArray[np.float64]:
+        """(n, 3): body twists [v_x mm, v_z mm, ω rad]."""
+    @property
+    def pushers(self) -> List[str]:
+        """The pusher of each push."""
+    @property
+    def task_name(self) -> str: ...
+    def _repr_svg_(self) -> Optional[str]: ...
+
+def plan(
+    task: Task,
+    seed: int = 1,
+    goal: Optional[Pose] = None,
+    time_limit: Optional[float] = None,
+    **planner_settings: Any,
+) -> Plan:
+    """Plans a regrasp; ``time_limit`` in seconds; any ``[planner]`` key as a
+    keyword. Ctrl-C raises ``KeyboardInterrupt``."""
+
+def plan_many(
+    task: Task,
+    goals: Optional[Union[Sequence[Pose], npt.NDArray[np.float64]]] = None,
+    seeds: Optional[Sequence[int]] = None,
+    threads: Optional[int] = None,
+    time_limit: Optional[float] = None,
+    **planner_settings: Any,
+) -> List[List[Plan]]:
+    """``plans[goal][seed]``, in parallel with the GIL released."""
+
+def verify(task: Task, plan: Plan) -> List[str]:
+    """The plan's faults; empty when certified."""
+
+def execute(task: Task, plan: Plan) -> Dict[str, Any]:
+    """The motion against the task's ledge: ``t`` (m,) s, ``gripper`` and
+    ``object`` (m, 3) world poses, ``phase`` and ``pusher`` lists."""

@@ -1,0 +1,27 @@
+//! Python bindings of `fixtureless` (PyO3): `Task`, `Plan`, `plan`,
+//! `plan_many`, `verify`, `execute` and the exceptions `TaskError` and
+//! `PlanError`. The pure-Python package `fixtureless` re-exports them;
+//! `python/fixtureless/_fixtureless.pyi` types them.
+
+mod errors;
+mod json;
+mod plan;
+mod planning;
+mod task;
+
+use pyo3::prelude::*;
+
+/// The native module `fixtureless._fixtureless`.
+#[pymodule]
+fn _fixtureless(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<task::Task>()?;
+    m.add_class::<plan::Plan>()?;
+    m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::plan_many, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::verify, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::execute, m)?)?;
+    m.add("TaskError", py.get_type::<errors::TaskError>())?;
+    m.add("PlanError", py.get_type::<errors::PlanError>())?;
+    Ok(())
+}

@@ -1,0 +1,231 @@
+//! `fixtureless.Task`: a validated task file, its planner settings and the
+//! text it came from (so it pickles).
+
+use crate::errors::IntoPy;
+use crate::json;
+use fixtureless::cone::MotionCone;
+use fixtureless::io::{LoadedTask, ResolvedTask};
+use fixtureless::model::Task as CoreTask;
+use fixtureless::planner::PlannerSettings;
+use fixtureless::se2::Pose;
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use std::path::Path;
+use std::sync::Arc;
+
+/// A regrasp task: the object, the fingers, the pushers, start and goal,
+/// and the planner settings of its `[planner]` table. Poses are
+/// `[x mm, z mm, θ deg]` (the object's pose in the gripper frame).
+#[pyclass(module = "fixtureless._fixtureless", frozen)]
+pub struct Task {
+    pub task: Arc<CoreTask>,
+    pub settings: PlannerSettings,
+    /// The TOML text and the name it was read under.
+    pub text: String,
+    pub source: String,
+    /// A goal replacing the file's (`Task.with_goal`), `[x mm, z mm, θ deg]`.
+    pub goal: Option<[f64; 3]>,
+}
+
+impl Task {
+    fn from_text(text: String, source: String) -> PyResult<Self> {
+        let LoadedTask { task, settings } = LoadedTask::from_toml_str(&text, &source).py()?;
+        Ok(Task {
+            task: Arc::new(task),
+            settings,
+            text,
+            source,
+            goal: None,
+        })
+    }
+
+    /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`, finite).
+    pub fn aimed(&self, goal: [f64; 3]) -> Task {
+        Task {
+            task: Arc::new(self.task.with_goal(Pose::from_mm_deg(goal))),
+            settings: self.settings.clone(),
+            text: self.text.clone(),
+            source: self.source.clone(),
+            goal: Some(goal),
+        }
+    }
+}
+
+/// `[x mm, z mm, θ deg]` as a numpy array.
+pub fn pose_array<'py>(py: Python<'py>, q: [f64; 3]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_vec(py, q.to_vec())
+}
+
+#[pymethods]
+impl Task {
+    /// Reads and validates a task file (TOML). Raises `TaskError` naming
+    /// the file, the field and the problem.
+    #[staticmethod]
+    fn load(path: std::path::PathBuf) -> PyResult<Self> {
+        let source = path.display().to_string();
+        let text = fixtureless::io::read_text(Path::new(&path)).map_err(|problem| {
+            crate::errors::to_py(fixtureless::error::Error::task(&source, "", problem))
+        })?;
+        Task::from_text(text, source)
+    }
+
+    /// Parses and validates a task from TOML text; `name` names it in
+    /// messages (default `"<string>"`).
+    #[staticmethod]
+    #[pyo3(signature = (text, name = None))]
+    fn from_toml(text: String, name: Option<String>) -> PyResult<Self> {
+        Task::from_text(text, name.unwrap_or_else(|| "<string>".to_string()))
+    }
+
+    /// The same task with another goal (`[x mm, z mm, θ deg]`), the file's
+    /// tolerances.
+    fn with_goal(&self, goal: [f64; 3]) -> PyResult<Task> {
+        if goal.iter().any(|x| !x.is_finite()) {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "goal: the pose must be finite, got {goal:?}"
+            )));
+        }
+        Ok(self.aimed(goal))
+    }
+
+    /// Rebuilds a pickled task.
+    #[staticmethod]
+    #[pyo3(signature = (text, source, goal = None))]
+    fn _restore(text: String, source: String, goal: Option<[f64; 3]>) -> PyResult<Task> {
+        let t = Task::from_text(text, source)?;
+        Ok(match goal {
+            Some(g) => t.aimed(g),
+            None => t,
+        })
+    }
+
+    /// The task's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.task.name.clone()
+    }
+
+    /// Where the task was read from (a path, or the name given to
+    /// `from_toml`).
+    #[getter]
+    fn source(&self) -> String {
+        self.source.clone()
+    }
+
+    /// The pushers' names, in file order.
+    #[getter]
+    fn pushers(&self) -> Vec<String> {
+        self.task.pushers.iter().map(|p| p.name().to_string()).collect()
+    }
+
+    /// The pushers robust planning may use (balanced, and provided by the
+    /// feature).
+    #[getter]
+    fn usable_pushers(&self) -> Vec<String> {
+        self.task
+            .usable_pushers()
+            .into_iter()
+            .map(|j| self.task.pushers[j].name().to_string())
+            .collect()
+    }
+
+    /// What `fixtureless check` warns of (pushers left out of planning).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.task.warnings()
+    }
+
+    /// The start pose, `np.ndarray (3,)`: x mm, z mm, θ deg.
+    #[getter]
+    fn start<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        pose_array(py, self.task.start.to_mm_deg())
+    }
+
+    /// The goal pose, `np.ndarray (3,)`: x mm, z mm, θ deg.
+    #[getter]
+    fn goal<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        pose_array(py, self.task.goal.to_mm_deg())
+    }
+
+    /// The resolved task as a dict: exactly what `fixtureless check --json`
+    /// prints (defaults filled in, derived quantities, the settings).
+    fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json::loads(py, &ResolvedTask::new(&self.task, &self.settings).to_json())
+    }
+
+    /// The robust motion cones at pose `at` (`[x mm, z mm, θ deg]`): a dict
+    /// with `"finger_center"` (`np.ndarray (2,)`, mm, object frame) and
+    /// `"pushers"`: `{name: {"balanced": bool, "generators": np.ndarray
+    /// (k, 3)}}`, unit generators `[v_x, v_z, ω rad]` (docs/design.md §4).
+    fn cone<'py>(&self, py: Python<'py>, at: [f64; 3]) -> PyResult<Bound<'py, PyDict>> {
+        if at.iter().any(|x| !x.is_finite()) {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "at: the pose must be finite, got {at:?}"
+            )));
+        }
+        let p = Pose::from_mm_deg(at).finger_center();
+        let out = PyDict::new(py);
+        out.set_item("finger_center", PyArray1::from_vec(py, p.to_vec()))?;
+        let pushers = PyDict::new(py);
+        let fingers = self.task.limit_surface();
+        for (j, pusher) in self.task.pushers.iter().enumerate() {
+            let gens = MotionCone::new(pusher, fingers, p).unit_generators();
+            let flat: Vec<f64> = gens.iter().flatten().copied().collect();
+            let entry = PyDict::new(py);
+            entry.set_item("balanced", self.task.balance(j).balanced)?;
+            entry.set_item(
+                "generators",
+                PyArray1::from_vec(py, flat).reshape([gens.len(), 3])?,
+            )?;
+            pushers.set_item(pusher.name(), entry)?;
+        }
+        out.set_item("pushers", pushers)?;
+        Ok(out)
+    }
+
+    /// The object with its pushers and their cones at the start (the
+    /// figure of `fixtureless cone`), for Jupyter.
+    fn _repr_svg_(&self) -> String {
+        fixtureless::render::cone_svg(&self.task, self.task.start.to_mm_deg())
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Task(name={:?}, source={:?}, pushers={:?})",
+            self.task.name,
+            self.source,
+            self.pushers()
+        )
+    }
+
+    /// Tasks are equal when read from the same text under the same name,
+    /// with the same goal.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Task>()
+            .map(|o| {
+                let o = o.get();
+                o.text == self.text && o.source == self.source && o.goal == self.goal
+            })
+            .unwrap_or(false)
+    }
+
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.text.hash(&mut h);
+        self.source.hash(&mut h);
+        self.goal.map(|g| g.map(f64::to_bits)).hash(&mut h);
+        h.finish()
+    }
+
+    /// Pickles as its text, name and goal.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let ctor = slf.get_type().getattr("_restore")?;
+        let me = slf.get();
+        let args = (me.text.clone(), me.source.clone(), me.goal).into_pyobject(py)?;
+        PyTuple::new(py, [ctor, args.into_any()])
+    }
+}

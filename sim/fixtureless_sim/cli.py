@@ -35,13 +35,19 @@ def _factors(text, name):
 
 
 def plan_is_sampled(path):
-    """Whether a plan file records the sampled-dynamics propagation."""
+    """Whether a plan file records the sampled-dynamics propagation (read
+    by the ``fixtureless`` bindings)."""
+    try:
+        import fixtureless
+    except ImportError:
+        raise UsageError("the fixtureless Python package is needed to read plan files: "
+                         "pip install ./crates/fixtureless-py") from None
     try:
         with open(path) as f:
-            plan = json.load(f)
+            text = f.read()
+        return fixtureless.Plan.from_json(text).propagation == "sampled-dynamics"
     except (OSError, ValueError) as e:
         raise UsageError(f"{path}: not a plan file: {e}") from None
-    return plan.get("propagation") == "sampled-dynamics"
 
 
 def table(results):
@@ -119,8 +125,8 @@ def main(argv=None):
 def run(argv=None):
     ap = argparse.ArgumentParser(prog="fixtureless-sim", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", help="the task file (TOML; resolved by `fixtureless check --json`, "
-                    "found as $FIXTURELESS_BIN or on the PATH), or that command's JSON")
+    ap.add_argument("task", help="the task file (TOML; read by the fixtureless Python package), "
+                    "or the JSON of `fixtureless check TASK --json`")
     ap.add_argument("motion", help="motion.json from `fixtureless execute`")
     ap.add_argument("--point", action="store_true", help="only the task's nominal parameters")
     ap.add_argument("--grasp-force", default=",".join(map(str, GRASP_FORCE_FACTORS)),

@@ -4,17 +4,14 @@ The simulation does not parse task files itself: it reads the validated,
 resolved task that ``fixtureless check TASK --json`` prints (every default
 filled in, the centre of mass and the pushers as the planner uses them), so
 there is one task format and one set of defaults. ``load`` accepts either
-that JSON or a task file, for which it runs the ``fixtureless`` binary
-(``$FIXTURELESS_BIN``, else ``fixtureless`` on the PATH).
+that JSON or a task file, which the ``fixtureless`` Python package (the
+bindings, ``pip install ./crates/fixtureless-py``) reads and resolves.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import os
-import shutil
-import subprocess
 from dataclasses import dataclass
 
 
@@ -49,25 +46,19 @@ class Task:
     goal: tuple  # (x mm, z mm, theta deg)
 
 
-def fixtureless_binary():
-    """The ``fixtureless`` command: ``$FIXTURELESS_BIN`` or the PATH's."""
-    exe = os.environ.get("FIXTURELESS_BIN") or shutil.which("fixtureless")
-    if not exe:
-        raise TaskError("fixtureless", "", "cannot find the fixtureless binary: set FIXTURELESS_BIN, "
-                        "put it on the PATH, or pass the JSON of `fixtureless check TASK --json`")
-    return exe
-
-
 def resolve(path):
     """The resolved task of a task file, as ``fixtureless check --json``
-    prints it (a dict)."""
-    exe = fixtureless_binary()
-    out = subprocess.run([exe, "check", str(path), "--json"], capture_output=True, text=True)
-    if out.returncode != 0:
-        msg = out.stderr.strip()
-        msg = msg[len("error: "):] if msg.startswith("error: ") else msg
-        raise TaskError(path, "", msg or f"`{exe} check --json` failed ({out.returncode})")
-    return json.loads(out.stdout)
+    prints it (a dict), by the ``fixtureless`` bindings."""
+    try:
+        import fixtureless
+    except ImportError:
+        raise TaskError(path, "", "the fixtureless Python package is needed to read task files: "
+                        "pip install ./crates/fixtureless-py (or pass the JSON of "
+                        "`fixtureless check TASK --json`)") from None
+    try:
+        return fixtureless.Task.load(path).check()
+    except fixtureless.TaskError as e:
+        raise TaskError(e.file or path, e.field, e.problem) from None
 
 
 def from_resolved(d, source):
@@ -103,7 +94,8 @@ def from_resolved(d, source):
 
 def load(path):
     """Reads a task: the JSON of ``fixtureless check TASK --json`` (a
-    ``.json`` file), or a task file resolved by the ``fixtureless`` binary."""
+    ``.json`` file), or a task file resolved by the ``fixtureless``
+    bindings."""
     if str(path).endswith(".json"):
         try:
             with open(path) as f:

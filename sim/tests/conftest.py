@@ -1,8 +1,9 @@
-"""Test support: the `fixtureless` binary that resolves task files.
+"""Test support: the `fixtureless` bindings that read task and plan files,
+and the `fixtureless` binary (for the JSON its commands print).
 
-Found as $FIXTURELESS_BIN, else a build in the repository's target/; a test
-that needs it is skipped without one, except under CI (`CI` set), where
-`.ci/run` builds it first and a missing binary is a failure.
+The binary is $FIXTURELESS_BIN, else a build in the repository's target/.
+A test that needs either is skipped without it, except under CI (`CI`
+set), where `.ci/run` installs both first and a missing one is a failure.
 """
 
 import os
@@ -32,3 +33,15 @@ def fixtureless_bin():
         pytest.skip("no fixtureless binary: run `cargo build -p fixtureless-cli` or set FIXTURELESS_BIN")
     os.environ["FIXTURELESS_BIN"] = exe
     return exe
+
+
+@pytest.fixture(scope="session")
+def bindings():
+    """The `fixtureless` Python package (pip install ./crates/fixtureless-py)."""
+    try:
+        import fixtureless
+    except ImportError:
+        if os.environ.get("CI"):
+            pytest.fail("the fixtureless bindings are required under CI (pip install ./crates/fixtureless-py)")
+        pytest.skip("no fixtureless bindings: pip install ./crates/fixtureless-py")
+    return fixtureless

@@ -1,15 +1,19 @@
 import json
+import pathlib
 
 import pytest
 
 from fixtureless_sim.cli import UsageError, _factors, main, plan_is_sampled
 
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
-def test_sampled_plans_are_recognised(tmp_path):
+
+def test_sampled_plans_are_recognised(tmp_path, bindings):
+    t = bindings.Task.load(ROOT / "examples" / "tasks" / "t-shape.toml")
     p = tmp_path / "s.json"
-    p.write_text(json.dumps({"task": "t", "propagation": "sampled-dynamics", "steps": []}))
+    p.write_text(bindings.plan(t, seed=1, propagation="sampled-dynamics").to_json())
     assert plan_is_sampled(p)
-    p.write_text(json.dumps({"task": "t", "steps": []}))
+    p.write_text(bindings.plan(t, seed=1).to_json())
     assert not plan_is_sampled(p)
     p.write_text("not json")
     with pytest.raises(UsageError, match="not a plan file"):

@@ -13,7 +13,7 @@ def load(name):
     return task.load(ROOT / "examples" / "tasks" / f"{name}.toml")
 
 
-def test_scene_compiles_with_one_geom_per_convex_piece(fixtureless_bin):
+def test_scene_compiles_with_one_geom_per_convex_piece(bindings):
     t = load("t-shape")
     xml = scene.build(t, {"position": [0, 0], "width": 70}, (0, 50, 0), (0, 50, 0))
     m = mujoco.MjModel.from_xml_string(xml)
@@ -34,7 +34,7 @@ def test_theta_y_convention_maps_to_mujoco():
     assert x_axis == pytest.approx([0, 0, -1], abs=1e-12)
 
 
-def test_missing_thickness_is_named(tmp_path, fixtureless_bin):
+def test_missing_thickness_is_named(tmp_path, bindings):
     text = (ROOT / "examples" / "tasks" / "t-shape.toml").read_text().replace("thickness = 25\n", "")
     p = tmp_path / "t.toml"
     p.write_text(text)

@@ -49,8 +49,14 @@ def test_missing_values_and_bad_files_are_exceptions_naming_the_field(tmp_path):
         load_motion(tmp_path / "m.json")
 
 
-def test_an_invalid_task_file_reports_the_binarys_message(fixtureless_bin, tmp_path):
+def test_an_invalid_task_file_reports_the_bindings_message(bindings, tmp_path):
     p = tmp_path / "t.toml"
     p.write_text((ROOT / "examples" / "tasks" / "t-shape.toml").read_text().replace("radius = 8", "radius = -8"))
-    with pytest.raises(task.TaskError, match="fingers.radius: must be > 0"):
+    with pytest.raises(task.TaskError, match="fingers.radius: must be > 0") as e:
         task.load(p)
+    assert e.value.field == "fingers.radius"
+
+
+def test_a_task_file_is_read_by_the_bindings_as_check_json_prints_it(bindings, fixtureless_bin):
+    path = ROOT / "examples" / "tasks" / "t-shape.toml"
+    assert task.resolve(path) == resolved(fixtureless_bin, "t-shape")

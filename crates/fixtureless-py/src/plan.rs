@@ -5,7 +5,7 @@
 use crate::errors::IntoPy;
 use crate::task::Task;
 use fixtureless::io::PlanFile;
-use numpy::{PyArray1, PyArrayMethods, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -88,6 +88,18 @@ impl Plan {
     #[getter]
     fn plan_time_s(&self) -> f64 {
         self.file.stats.plan_time_s
+    }
+
+    /// The propagation the plan was made with: `"robust-cones"` (certified
+    /// for any mass, grasp force and finger friction) or
+    /// `"sampled-dynamics"` (the prior planners', for the `parameters` it
+    /// assumed).
+    #[getter]
+    fn propagation(&self) -> &'static str {
+        match self.file.propagation() {
+            fixtureless::model::Propagation::RobustCones => "robust-cones",
+            fixtureless::model::Propagation::SampledDynamics => "sampled-dynamics",
+        }
     }
 
     /// Planner iterations.
@@ -177,13 +189,7 @@ impl Plan {
             Some(t) => t.clone_ref(py).into_bound(py).into_any(),
             None => py.None().into_bound(py),
         };
-        let args = PyTuple::new(
-            py,
-            [
-                me.file.to_json().into_pyobject(py)?.into_any(),
-                task,
-            ],
-        )?;
+        let args = PyTuple::new(py, [me.file.to_json().into_pyobject(py)?.into_any(), task])?;
         PyTuple::new(py, [ctor, args.into_any()])
     }
 }

@@ -13,8 +13,8 @@ use fixtureless::error::Error;
 use fixtureless::execute::{execute as core_execute, ExecuteSettings};
 use fixtureless::io::{MotionFile, PlanFile};
 use fixtureless::planner::{
-    plan_many as core_plan_many, BatchOptions, CancelToken, PlannerOutcome, PlannerSettings,
-    Query, Termination, TrrtStar,
+    plan_many as core_plan_many, BatchOptions, CancelToken, PlannerOutcome, PlannerSettings, Query,
+    Termination, TrrtStar,
 };
 use fixtureless::se2::Pose;
 use numpy::{PyArray1, PyArrayMethods};
@@ -139,24 +139,12 @@ fn wait<T: Send>(py: Python<'_>, slot: &Slot<T>, cancel: &CancelToken) -> PyResu
     }
 }
 
-/// The plan of `out`, tied to `task`, or to `task` aimed at `goal` when
-/// the call gave one (so `verify` and the figure use that goal).
-fn plan_of(
-    py: Python<'_>,
-    task: &Bound<'_, Task>,
-    goal: Option<[f64; 3]>,
-    seed: u64,
-    out: &PlannerOutcome,
-) -> PyResult<Plan> {
-    let t = task.get();
-    let file = PlanFile::from_outcome(&t.task, seed, out);
-    let task = match goal {
+/// `task` aimed at `goal` when the call gave one (so `verify` and the
+/// figure of its plans use that goal), else `task`.
+fn task_for(py: Python<'_>, task: &Bound<'_, Task>, goal: Option<[f64; 3]>) -> PyResult<Py<Task>> {
+    Ok(match goal {
         None => task.clone().unbind(),
-        Some(g) => Py::new(py, t.aimed(g))?,
-    };
-    Ok(Plan {
-        file,
-        task: Some(task),
+        Some(g) => Py::new(py, task.get().aimed(g))?,
     })
 }
 
@@ -191,7 +179,10 @@ pub fn plan(
     let put = Arc::clone(&slot);
     rayon::spawn(move || put.put(planner.solve_with(&termination)));
     let out = wait(py, &slot, &cancel)?;
-    plan_of(py, task, goal, seed, &out)
+    Ok(Plan {
+        file: PlanFile::from_outcome(&t.task, seed, &out),
+        task: Some(task_for(py, task, goal)?),
+    })
 }
 
 /// Plans every (goal, seed) pair in parallel, with the GIL released:
@@ -234,18 +225,39 @@ pub fn plan_many(
     };
     let arc = Arc::clone(&t.task);
     let slot = Slot::new();
-    let outcomes = std::thread::scope(|scope| {
-        scope.spawn(|| slot.put(core_plan_many(&arc, &s, &queries, &options)));
+    // The plan files are made (and the outcomes dropped) on the workers too.
+    let sequential = threads == Some(1);
+    let files = std::thread::scope(|scope| {
+        scope.spawn(|| {
+            let files = core_plan_many(&arc, &s, &queries, &options).map(|outs| {
+                let file =
+                    |(o, q): (PlannerOutcome, &Query)| PlanFile::from_outcome(&arc, q.seed, &o);
+                if sequential {
+                    outs.into_iter().zip(&queries).map(file).collect::<Vec<_>>()
+                } else {
+                    use rayon::prelude::*;
+                    outs.into_par_iter()
+                        .zip(queries.par_iter())
+                        .map(file)
+                        .collect()
+                }
+            });
+            slot.put(files)
+        });
         wait(py, &slot, &cancel)
     })?
     .py()?;
     let mut rows = Vec::with_capacity(goals.len());
-    let mut it = queries.iter().zip(outcomes.iter());
+    let mut it = files.into_iter();
     for g in &goals {
+        let owner = task_for(py, task, *g)?;
         let mut row = Vec::with_capacity(seeds.len());
         for _ in 0..seeds.len() {
-            let (q, out) = it.next().expect("one outcome per query");
-            row.push(plan_of(py, task, *g, q.seed, out)?);
+            let file = it.next().expect("one plan per query");
+            row.push(Plan {
+                file,
+                task: Some(owner.clone_ref(py)),
+            });
         }
         rows.push(row);
     }
@@ -285,10 +297,13 @@ pub fn execute<'py>(
     let ts: Vec<f64> = file.waypoints.iter().map(|w| w.t).collect();
     out.set_item("t", PyArray1::from_vec(py, ts))?;
     for (key, pick) in [
-        ("gripper", (|w| w.gripper) as fn(&fixtureless::io::WaypointRecord) -> [f64; 3]),
+        (
+            "gripper",
+            (|w| w.gripper) as fn(&fixtureless::io::WaypointRecord) -> [f64; 3],
+        ),
         ("object", |w| w.object),
     ] {
-        let flat: Vec<f64> = file.waypoints.iter().flat_map(|w| pick(w)).collect();
+        let flat: Vec<f64> = file.waypoints.iter().flat_map(pick).collect();
         out.set_item(key, PyArray1::from_vec(py, flat).reshape([m, 3])?)?;
     }
     let phases: Vec<String> = file

@@ -116,7 +116,11 @@ impl Task {
     /// The pushers' names, in file order.
     #[getter]
     fn pushers(&self) -> Vec<String> {
-        self.task.pushers.iter().map(|p| p.name().to_string()).collect()
+        self.task
+            .pushers
+            .iter()
+            .map(|p| p.name().to_string())
+            .collect()
     }
 
     /// The pushers robust planning may use (balanced, and provided by the

@@ -84,6 +84,9 @@ class Plan:
     def plan_time_s(self) -> float:
         """Planning time, seconds."""
     @property
+    def propagation(self) -> str:
+        """``robust-cones`` or ``sampled-dynamics``."""
+    @property
     def iterations(self) -> int: ...
     @property
     def closest(self) -> Optional[npt.NDArray[np.float64]]:

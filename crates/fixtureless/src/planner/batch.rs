@@ -69,8 +69,15 @@ pub fn plan_many(
         planner.solve_with(&termination)
     };
     match options.threads {
-        // rayon's global pool: all cores, no start-up cost per batch.
+        // rayon's global pool: all cores, no start-up cost per batch (nor
+        // cold allocator arenas in fresh threads); also when it has the
+        // number of threads asked for.
         None => Ok(queries.par_iter().map(run).collect()),
+        Some(n) if n == 0 || n == rayon::current_num_threads() => {
+            Ok(queries.par_iter().map(run).collect())
+        }
+        // One thread: the calling one.
+        Some(1) => Ok(queries.iter().map(run).collect()),
         Some(n) => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)

@@ -215,3 +215,17 @@ def test_any_goal_gives_a_status_and_solved_plans_are_certified(x, z, theta, see
         assert fx.verify(task.with_goal([x, z, theta]), plan) == []
         np.testing.assert_allclose(plan.poses[-1][:2], [x, z], atol=0.5)
     assert fx.Plan.from_json(plan.to_json()) == fx.Plan.from_json(plan.to_json())
+
+
+def test_the_readme_example_runs_and_prints_a_solved_plan(capsys, monkeypatch):
+    import os
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[3]
+    readme = (root / "README.md").read_text()
+    block = re.search(r"## Python.*?```python\n(.*?)```", readme, re.S).group(1)
+    monkeypatch.chdir(root)
+    exec(compile(block, "README.md", "exec"), {})
+    out = capsys.readouterr().out
+    assert out.startswith("solved 1 ")

@@ -179,12 +179,16 @@ impl Search<'_, '_> {
                 // The end, and the best stops along the way under each
                 // ranking.
                 let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
+                let along: Vec<(f64, ToGo)> = (1..STOPS)
+                    .map(|m| {
+                        let sm = s * m as f64 / STOPS as f64;
+                        (sm, heuristic.at(q.step(d.scale(sm))))
+                    })
+                    .collect();
                 for w in TURN_WEIGHTS {
-                    let best = (1..STOPS)
-                        .map(|m| {
-                            let sm = s * m as f64 / STOPS as f64;
-                            (sm, heuristic.at(q.step(d.scale(sm))))
-                        })
+                    let best = along
+                        .iter()
+                        .copied()
                         .min_by(|a, b| a.1.rank(w).total_cmp(&b.1.rank(w)));
                     if let Some(b) = best {
                         if b.1.rank(w) < stops[0].1.rank(w) && !stops.iter().any(|x| x.0 == b.0) {

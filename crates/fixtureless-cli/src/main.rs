@@ -71,6 +71,9 @@ enum Command {
         /// Print the plan as JSON.
         #[arg(long)]
         json: bool,
+        /// Plan to this goal instead of the task's: X,Z,THETA (mm, mm, deg).
+        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
+        goal: Option<[f64; 3]>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -80,6 +83,10 @@ enum Command {
         task: PathBuf,
         /// The plan file (JSON).
         plan: PathBuf,
+        /// Check against this goal instead of the task's (a plan made with
+        /// `plan --goal`): X,Z,THETA (mm, mm, deg).
+        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
+        goal: Option<[f64; 3]>,
     },
     /// The paper's Table II on this machine (default: the built-in examples).
     Bench {
@@ -178,9 +185,10 @@ fn main() -> ExitCode {
             seed,
             output,
             json,
+            goal,
             planner,
-        }) => commands::plan::run(&task, seed, output.as_ref(), json, &planner),
-        Some(Command::Verify { task, plan }) => commands::verify::run(&task, &plan),
+        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner),
+        Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),
         Some(Command::Bench {
             tasks,
             seeds,

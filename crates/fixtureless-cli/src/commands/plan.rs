@@ -1,4 +1,4 @@
-//! `fixtureless plan TASK [--seed N] [-o plan.json] [--json]`.
+//! `fixtureless plan TASK [--seed N] [--goal X,Z,THETA] [-o plan.json] [--json]`.
 
 use crate::format;
 use anyhow::{Context, Result};
@@ -125,10 +125,15 @@ pub fn run(
     seed: Option<u64>,
     output: Option<&PathBuf>,
     json: bool,
+    goal: Option<[f64; 3]>,
     args: &PlannerArgs,
 ) -> Result<ExitCode> {
     let loaded = super::load(path)?;
-    let task = Arc::new(loaded.task);
+    let task = match goal {
+        Some(g) => loaded.task.with_goal(fixtureless::se2::Pose::from_mm_deg(g)),
+        None => loaded.task,
+    };
+    let task = Arc::new(task);
     super::print_warnings(&task);
     let settings = args.apply(&loaded.settings, &task.source, seed)?;
     let seed = settings.seed;

@@ -31,9 +31,45 @@ pub fn parse_configuration(s: &str) -> Result<[f64; 3], String> {
     Ok(q)
 }
 
+/// Parses `MIN:MAX:N`: two finite numbers and a count of at least 1.
+pub fn parse_range(s: &str) -> Result<(f64, f64, usize), String> {
+    let parts: Vec<&str> = s.split(':').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "expected MIN:MAX:N (N points from MIN to MAX inclusive), got '{s}'"
+        ));
+    }
+    let num = |p: &str, name: &str| -> Result<f64, String> {
+        let v: f64 = p
+            .parse()
+            .map_err(|_| format!("{name} is not a number: '{p}' (in '{s}')"))?;
+        if !v.is_finite() || v.abs() > fixtureless::limits::MAX_COORDINATE {
+            return Err(format!(
+                "{name} must be a finite number within ±{}, got '{p}'",
+                fixtureless::limits::MAX_COORDINATE
+            ));
+        }
+        Ok(v)
+    };
+    let (min, max) = (num(parts[0], "MIN")?, num(parts[1], "MAX")?);
+    let n: usize = parts[2]
+        .parse()
+        .map_err(|_| format!("N is not a whole number: '{}' (in '{s}')", parts[2]))?;
+    Ok((min, max, n))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ranges_parse_and_reject() {
+        assert_eq!(parse_range("-10:10:5").unwrap(), (-10.0, 10.0, 5));
+        assert!(parse_range("0:1").is_err());
+        assert!(parse_range("0:1:x").is_err());
+        assert!(parse_range("0:1:-2").is_err());
+        assert!(parse_range("nan:1:2").is_err());
+    }
 
     #[test]
     fn parses_and_rejects() {

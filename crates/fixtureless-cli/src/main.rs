@@ -112,6 +112,32 @@ enum Command {
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
+    /// The regrasp atlas: plan from the start to every goal of a grid, in
+    /// parallel, keeping per cell the best plan over seeds 1..=K.
+    Map {
+        /// The task file (TOML).
+        task: PathBuf,
+        /// Goal x values: MIN:MAX:N (mm, N points, both ends included).
+        #[arg(long, value_name = "MIN:MAX:N", value_parser = args::parse_range, allow_hyphen_values = true)]
+        x: (f64, f64, usize),
+        /// Goal z values: MIN:MAX:N (mm).
+        #[arg(long, value_name = "MIN:MAX:N", value_parser = args::parse_range, allow_hyphen_values = true)]
+        z: (f64, f64, usize),
+        /// Goal angles: MIN:MAX:N (degrees; default: the task goal's angle).
+        #[arg(long, value_name = "MIN:MAX:N", value_parser = args::parse_range, allow_hyphen_values = true)]
+        theta: Option<(f64, f64, usize)>,
+        /// Seeds 1..=K per cell; the best plan is kept.
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        seeds: u64,
+        /// Worker threads (default: all cores).
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        threads: Option<u64>,
+        /// Where to write the atlas (JSON).
+        #[arg(short = 'o', long = "output", value_name = "ATLAS.json")]
+        output: PathBuf,
+        #[command(flatten)]
+        planner: commands::plan::PlannerArgs,
+    },
     /// Turn a plan into the gripper's motion in the world against the ledge.
     Execute {
         /// The task file (TOML).
@@ -188,6 +214,25 @@ fn main() -> ExitCode {
             goal,
             planner,
         }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner),
+        Some(Command::Map {
+            task,
+            x,
+            z,
+            theta,
+            seeds,
+            threads,
+            output,
+            planner,
+        }) => commands::map::run(&commands::map::MapArgs {
+            task,
+            x,
+            z,
+            theta,
+            seeds,
+            threads: threads.map(|t| t as usize),
+            output,
+            planner,
+        }),
         Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),
         Some(Command::Bench {
             tasks,

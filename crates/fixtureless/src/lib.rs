@@ -61,6 +61,7 @@ pub mod se2;
 pub mod model;
 
 // Layer 2: algorithms.
+pub mod atlas;
 pub mod execute;
 pub mod planner;
 pub mod sweep;

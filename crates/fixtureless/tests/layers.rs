@@ -24,6 +24,7 @@ const LAYERS: &[(&str, u32)] = &[
     ("verify", 6),
     ("sweep", 6),
     ("execute", 6),
+    ("atlas", 6),
     // Presentation and files.
     ("render", 7),
     ("io", 7),

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod check;
 pub mod cone;
 pub mod execute;
+pub mod map;
 pub mod plan;
 pub mod render;
 pub mod sweep;

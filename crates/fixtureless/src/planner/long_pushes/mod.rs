@@ -114,6 +114,12 @@ impl Search<'_, '_> {
     ) -> bool {
         let space = &self.planner.space;
         let backward = backward_fan(space, settings, rng);
+        // Each backward fan (one per usable pusher) counts too.
+        self.fans += space.usable.len() as u64;
+        if self.fans >= settings.max_fans {
+            self.fans = settings.max_fans;
+            return false;
+        }
         let mut visited: HashSet<(i64, i64, i64)> = HashSet::new();
         visited.insert(cell(space, space.task.start));
         let root = Kept { node: 0, pushes: 0 };

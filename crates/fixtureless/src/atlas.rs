@@ -328,8 +328,20 @@ mod tests {
         assert_eq!(a.values(), vec![-10.0, -5.0, 0.0, 5.0, 10.0]);
         assert_eq!(Axis::new(3.0, 3.0, 1, "--x").unwrap().values(), vec![3.0]);
         // 0.1 steps do not drift past the end.
-        assert_eq!(*Axis::new(0.0, 0.7, 8, "--x").unwrap().values().last().unwrap(), 0.7);
-        for (min, max, n) in [(0.0, 1.0, 0), (1.0, 0.0, 3), (2.0, 2.0, 3), (f64::NAN, 1.0, 2)] {
+        assert_eq!(
+            *Axis::new(0.0, 0.7, 8, "--x")
+                .unwrap()
+                .values()
+                .last()
+                .unwrap(),
+            0.7
+        );
+        for (min, max, n) in [
+            (0.0, 1.0, 0),
+            (1.0, 0.0, 3),
+            (2.0, 2.0, 3),
+            (f64::NAN, 1.0, 2),
+        ] {
             let e = Axis::new(min, max, n, "--z").unwrap_err();
             assert_eq!(e.field(), "--z");
         }

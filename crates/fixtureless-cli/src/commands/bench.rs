@@ -278,18 +278,32 @@ pub fn run(
     }
     let wall = Instant::now();
     let mut rows = Vec::new();
+    // A bar over the tasks on a terminal's stderr; nothing otherwise.
+    let count = random.map_or(0, |(_, n)| n as usize)
+        + if tasks.is_empty() && random.is_none() {
+            EXAMPLES.len()
+        } else {
+            tasks.len()
+        };
+    let bar = super::map::progress_bar(count as u64, "tasks");
+    let mut push = |row: BenchRow| {
+        bar.set_message(row.task.clone());
+        bar.inc(1);
+        rows.push(row);
+    };
     if let Some((seed, n)) = random {
         for i in 0..n {
             let Some(text) = fixtureless::examples::random_task(seed, i) else {
+                bar.inc(1);
                 continue;
             };
             let loaded = LoadedTask::from_toml_str(&text, &format!("random-{seed}-{i}"))?;
-            rows.push(bench_task(&loaded, seeds, args, threads, None)?);
+            push(bench_task(&loaded, seeds, args, threads, None)?);
         }
     }
     if tasks.is_empty() && random.is_none() {
         for ex in EXAMPLES {
-            rows.push(bench_task(
+            push(bench_task(
                 &ex.load()?,
                 seeds,
                 args,
@@ -300,9 +314,10 @@ pub fn run(
     } else {
         for t in tasks {
             let loaded = super::load(t)?;
-            rows.push(bench_task(&loaded, seeds, args, threads, None)?);
+            push(bench_task(&loaded, seeds, args, threads, None)?);
         }
     }
+    bar.finish_and_clear();
     let wall = wall.elapsed().as_secs_f64();
     if rows.iter().any(|r| r.paper_s.is_some()) {
         println!(

@@ -91,7 +91,11 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
 /// The human summary of an atlas.
 pub fn summary(name: &str, atlas: &Atlas, file: &AtlasFile) -> String {
     let s = &file.stats;
-    let mut switches: Vec<usize> = file.cells.iter().filter_map(|c| c.pusher_switches).collect();
+    let mut switches: Vec<usize> = file
+        .cells
+        .iter()
+        .filter_map(|c| c.pusher_switches)
+        .collect();
     switches.sort_unstable();
     let hist = |k: usize| switches.iter().filter(|&&v| v == k).count();
     let more = switches.iter().filter(|&&v| v >= 3).count();

@@ -130,7 +130,9 @@ pub fn run(
 ) -> Result<ExitCode> {
     let loaded = super::load(path)?;
     let task = match goal {
-        Some(g) => loaded.task.with_goal(fixtureless::se2::Pose::from_mm_deg(g)),
+        Some(g) => loaded
+            .task
+            .with_goal(fixtureless::se2::Pose::from_mm_deg(g)),
         None => loaded.task,
     };
     let task = Arc::new(task);

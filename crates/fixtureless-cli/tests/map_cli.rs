@@ -1,0 +1,257 @@
+//! `fixtureless map` (the regrasp atlas) and `plan --goal`, as a user runs
+//! them: the JSON contract, cell order, determinism across thread counts,
+//! invalid and unsolved cells, and every solved plan certified.
+
+mod common;
+
+use common::run;
+use serde_json::Value;
+use std::path::Path;
+
+fn map(dir: &Path, name: &str, extra: &[&str]) -> Value {
+    let out = dir.join(name);
+    let mut args = vec![
+        "map",
+        "examples/tasks/t-shape.toml",
+        "--x",
+        "0:25:6",
+        "--z",
+        "0:17.5:3",
+        "-o",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("atlas of t-shape: 18 cells"), "{stdout}");
+    // Not a terminal: no progress bar on stderr.
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("cells,"));
+    serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap()
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    v.as_object().unwrap().keys().map(String::as_str).collect()
+}
+
+/// The atlas without its timings and thread count.
+fn untimed(mut v: Value) -> Value {
+    v["stats"]["wall_s"] = Value::Null;
+    v["stats"]["threads"] = Value::Null;
+    for c in v["cells"].as_array_mut().unwrap() {
+        c["plan_time_s"] = Value::Null;
+        if c["plan"].is_object() {
+            c["plan"]["stats"]["plan_time_s"] = Value::Null;
+        }
+    }
+    v
+}
+
+#[test]
+fn the_atlas_json_has_exactly_the_contract_shape_and_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let v = map(dir.path(), "a.json", &["--seeds", "2"]);
+    assert_eq!(
+        keys(&v),
+        ["task", "start", "axes", "seeds", "cells", "stats"]
+    );
+    assert_eq!(v["task"], "t-shape");
+    assert_eq!(v["start"], serde_json::json!([0.0, 0.0, 0.0]));
+    assert_eq!(keys(&v["axes"]), ["x", "z", "theta"]);
+    assert_eq!(
+        v["axes"]["x"],
+        serde_json::json!([0.0, 5.0, 10.0, 15.0, 20.0, 25.0])
+    );
+    assert_eq!(v["axes"]["z"], serde_json::json!([0.0, 8.75, 17.5]));
+    // θ defaults to the task goal's angle.
+    assert_eq!(v["axes"]["theta"], serde_json::json!([0.0]));
+    assert_eq!(v["seeds"], 2);
+    assert_eq!(
+        keys(&v["stats"]),
+        [
+            "cells",
+            "solved",
+            "not_solved",
+            "invalid",
+            "wall_s",
+            "threads"
+        ]
+    );
+    let cells = v["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 18);
+    assert_eq!(v["stats"]["cells"], 18);
+    let mut k = 0;
+    for x in [0.0, 5.0, 10.0, 15.0, 20.0, 25.0] {
+        for z in [0.0, 8.75, 17.5] {
+            let c = &cells[k];
+            assert_eq!(
+                keys(c),
+                [
+                    "goal",
+                    "status",
+                    "seed",
+                    "pusher_switches",
+                    "pushes",
+                    "plan_time_s",
+                    "plan",
+                    "reason"
+                ]
+            );
+            assert_eq!(c["goal"], serde_json::json!([x, z, 0.0]), "cell {k}");
+            k += 1;
+        }
+    }
+    let count = |s: &str| cells.iter().filter(|c| c["status"] == s).count();
+    assert_eq!(
+        count("solved"),
+        v["stats"]["solved"].as_u64().unwrap() as usize
+    );
+    assert_eq!(
+        count("invalid-goal"),
+        v["stats"]["invalid"].as_u64().unwrap() as usize
+    );
+    assert!(count("solved") >= 8 && count("invalid-goal") >= 4);
+    for c in cells {
+        match c["status"].as_str().unwrap() {
+            "solved" => {
+                assert!(c["reason"].is_null() && c["plan"]["solved"] == true);
+                assert_eq!(c["pushes"], c["plan"]["steps"].as_array().unwrap().len());
+                assert_eq!(c["pusher_switches"], c["plan"]["pusher_switches"]);
+                assert!(c["seed"] == 1 || c["seed"] == 2);
+            }
+            "invalid-goal" => {
+                assert!(c["plan"].is_null() && c["seed"].is_null());
+                assert!(c["reason"].as_str().unwrap().contains("does not fit"));
+            }
+            other => panic!("unexpected status {other}"),
+        }
+    }
+}
+
+#[test]
+fn the_atlas_is_the_same_on_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = map(dir.path(), "1.json", &["--threads", "1", "--seeds", "2"]);
+    let two = map(dir.path(), "2.json", &["--threads", "2", "--seeds", "2"]);
+    assert_eq!(one["stats"]["threads"], 1);
+    assert_eq!(two["stats"]["threads"], 2);
+    assert_eq!(untimed(one), untimed(two));
+}
+
+#[test]
+fn a_tiny_budget_gives_not_solved_cells_beside_invalid_ones() {
+    let dir = tempfile::tempdir().unwrap();
+    let v = map(dir.path(), "t.json", &["--max-iterations", "2"]);
+    let cells = v["cells"].as_array().unwrap();
+    let not_solved: Vec<&Value> = cells
+        .iter()
+        .filter(|c| c["status"] == "not-solved")
+        .collect();
+    assert!(!not_solved.is_empty());
+    assert!(cells.iter().any(|c| c["status"] == "invalid-goal"));
+    assert_eq!(v["stats"]["not_solved"], not_solved.len());
+    for c in not_solved {
+        assert!(
+            c["reason"].as_str().unwrap().contains("iteration budget"),
+            "{c}"
+        );
+        assert_eq!(c["plan"]["solved"], false);
+        assert!(c["plan"]["closest"].is_array());
+        assert!(c["pusher_switches"].is_null() && c["pushes"].is_null());
+    }
+}
+
+#[test]
+fn every_solved_cell_verifies_against_its_goal() {
+    let dir = tempfile::tempdir().unwrap();
+    let v = map(dir.path(), "v.json", &[]);
+    let mut checked = 0;
+    for (k, c) in v["cells"].as_array().unwrap().iter().enumerate() {
+        if c["status"] != "solved" {
+            continue;
+        }
+        let plan = dir.path().join(format!("cell-{k}.json"));
+        std::fs::write(&plan, serde_json::to_string(&c["plan"]).unwrap()).unwrap();
+        let g = c["goal"].as_array().unwrap();
+        let goal = format!("{},{},{}", g[0], g[1], g[2]);
+        let o = run(&[
+            "verify",
+            "examples/tasks/t-shape.toml",
+            plan.to_str().unwrap(),
+            "--goal",
+            &goal,
+        ]);
+        assert!(
+            o.status.success(),
+            "cell {k}: {}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+        checked += 1;
+    }
+    assert!(checked >= 8);
+}
+
+#[test]
+fn bad_grids_name_the_flag() {
+    for (flag, value, needle) in [
+        ("--x", "0:25", "MIN:MAX:N"),
+        ("--z", "5:0:3", "--z: MAX (0) is below MIN (5)"),
+        ("--x", "0:1:0", "--x: N must be from 1"),
+        ("--theta", "0:0:4", "--theta: 4 points need MAX > MIN"),
+    ] {
+        let mut args = vec!["map", "examples/tasks/t-shape.toml", "-o", "/dev/null"];
+        for f in ["--x", "--z"] {
+            if f != flag {
+                args.extend_from_slice(&[f, "0:1:2"]);
+            }
+        }
+        args.extend_from_slice(&[flag, value]);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(1), "{flag} {value}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{flag} {value}: {err}");
+    }
+}
+
+#[test]
+fn plan_goal_overrides_the_task_goal() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("p.json");
+    let o = run(&[
+        "plan",
+        "examples/tasks/t-shape.toml",
+        "--goal",
+        "20,15,0",
+        "-o",
+        plan.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let ok = run(&[
+        "verify",
+        "examples/tasks/t-shape.toml",
+        plan.to_str().unwrap(),
+        "--goal",
+        "20,15,0",
+    ]);
+    assert!(ok.status.success());
+    // Against the file's own goal it ends elsewhere.
+    let bad = run(&[
+        "verify",
+        "examples/tasks/t-shape.toml",
+        plan.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    // A goal where the pad does not fit is a status, exit 2.
+    let off = run(&[
+        "plan",
+        "examples/tasks/t-shape.toml",
+        "--goal",
+        "45,30,0",
+        "--json",
+    ]);
+    assert_eq!(off.status.code(), Some(2));
+    let v: Value = serde_json::from_slice(&off.stdout).unwrap();
+    assert_eq!(v["status"], "invalid_goal");
+    let bad_flag = run(&["plan", "examples/tasks/t-shape.toml", "--goal", "1,2"]);
+    assert_eq!(bad_flag.status.code(), Some(1));
+}

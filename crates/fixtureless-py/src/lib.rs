@@ -21,6 +21,7 @@ fn _fixtureless(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(planning::plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(planning::verify, m)?)?;
     m.add_function(wrap_pyfunction!(planning::execute, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::_atlas, m)?)?;
     m.add("TaskError", py.get_type::<errors::TaskError>())?;
     m.add("PlanError", py.get_type::<errors::PlanError>())?;
     Ok(())

@@ -264,6 +264,56 @@ pub fn plan_many(
     Ok(rows)
 }
 
+/// The regrasp atlas as `fixtureless map` writes it (a dict of the
+/// `atlas.json` shape); `x`, `z` and `theta` are `(min, max, n)` (mm, mm,
+/// degrees; `theta` defaults to the task goal's angle), `cells` an optional
+/// `(start, end)` range of cell indices (one shard). `fixtureless.atlas`
+/// wraps it and adds the `switches` array.
+#[pyfunction]
+#[pyo3(signature = (task, x, z, theta = None, seeds = 1, threads = None, time_limit = None, cells = None, **settings_kwargs))]
+#[allow(clippy::too_many_arguments)]
+pub fn _atlas<'py>(
+    py: Python<'py>,
+    task: &Bound<'py, Task>,
+    x: (f64, f64, usize),
+    z: (f64, f64, usize),
+    theta: Option<(f64, f64, usize)>,
+    seeds: u64,
+    threads: Option<usize>,
+    time_limit: Option<f64>,
+    cells: Option<(usize, usize)>,
+    settings_kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use fixtureless::atlas::{atlas, AtlasOptions, Axis, Grid};
+    let t = task.get();
+    let s = settings(t, 1, time_limit, settings_kwargs)?;
+    let g = t.task.goal.to_mm_deg()[2];
+    let axis = |(min, max, n): (f64, f64, usize), name: &str| Axis::new(min, max, n, name).py();
+    let grid = Grid {
+        x: axis(x, "x")?,
+        z: axis(z, "z")?,
+        theta: axis(theta.unwrap_or((g, g, 1)), "theta")?,
+    };
+    let cancel = CancelToken::new();
+    let options = AtlasOptions {
+        threads,
+        cancel: Some(cancel.clone()),
+        cells: cells.map(|(a, b)| a..b),
+    };
+    let arc = Arc::clone(&t.task);
+    let slot = Slot::new();
+    let text = std::thread::scope(|scope| {
+        scope.spawn(|| {
+            let out = atlas(&arc, &s, &grid, seeds, &options, &|_| {})
+                .map(|a| fixtureless::io::AtlasFile::new(&arc, &a).to_json());
+            slot.put(out)
+        });
+        wait(py, &slot, &cancel)
+    })?
+    .py()?;
+    crate::json::loads(py, &text)
+}
+
 /// Checks `plan` against `task` as `fixtureless verify` does: returns the
 /// faults, empty when the plan is certified (every push inside its robust
 /// cone, or eq. (7) for sampled-dynamics plans, the pad on the object all

@@ -164,7 +164,8 @@ pub struct Atlas {
     pub grid: Grid,
     /// Seeds `1..=seeds` per cell.
     pub seeds: u64,
-    /// One cell per goal, in [`Grid::goals`] order.
+    /// One cell per goal, in [`Grid::goals`] order (only those of
+    /// [`AtlasOptions::cells`] when given).
     pub cells: Vec<Cell>,
     /// Wall-clock time of the whole atlas, seconds.
     pub wall_s: f64,
@@ -179,6 +180,9 @@ pub struct AtlasOptions {
     pub threads: Option<usize>,
     /// A flag that stops every remaining run.
     pub cancel: Option<CancelToken>,
+    /// Plan only these cells (indices into [`Grid::goals`]): one shard of
+    /// an atlas spread over machines. `None`: all of them.
+    pub cells: Option<std::ops::Range<usize>>,
 }
 
 /// Whether outcome `a` (of seed `sa`) is a better plan than `b` (of `sb`):
@@ -286,7 +290,21 @@ pub fn atlas(
             format!("{} cells is more than {MAX_CELLS}", grid.len()),
         ));
     }
-    let goals = grid.goals();
+    let mut goals = grid.goals();
+    if let Some(r) = &options.cells {
+        if r.start > r.end || r.end > goals.len() {
+            return Err(Error::argument(
+                "cells",
+                format!(
+                    "{}..{} is not a range of the grid's {} cells",
+                    r.start,
+                    r.end,
+                    goals.len()
+                ),
+            ));
+        }
+        goals = goals[r.clone()].to_vec();
+    }
     let run = || -> Vec<Cell> {
         goals
             .par_iter()

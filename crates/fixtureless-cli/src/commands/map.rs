@@ -76,7 +76,7 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
     };
     let options = AtlasOptions {
         threads: args.threads,
-        cancel: None,
+        ..AtlasOptions::default()
     };
     let result = atlas(&task, &settings, &grid, args.seeds, &options, &progress)?;
     bar.finish_and_clear();

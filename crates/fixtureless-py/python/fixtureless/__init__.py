@@ -25,8 +25,10 @@ from ._fixtureless import (
     plan_many,
     verify,
 )
+from ._atlas import atlas
 
 __all__ = [
+    "atlas",
     "Plan",
     "PlanError",
     "Task",

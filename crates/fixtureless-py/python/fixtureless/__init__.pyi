@@ -9,4 +9,7 @@ from ._fixtureless import (
     verify as verify,
 )
 
+from ._atlas import atlas as atlas
+from . import ray as ray
+
 __version__: str

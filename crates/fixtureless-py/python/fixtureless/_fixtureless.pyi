@@ -1,7 +1,7 @@
 """Types of the native module (PyO3); see ``fixtureless`` for the API."""
 
 from os import PathLike
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -130,3 +130,16 @@ def verify(task: Task, plan: Plan) -> List[str]:
 def execute(task: Task, plan: Plan) -> Dict[str, Any]:
     """The motion against the task's ledge: ``t`` (m,) s, ``gripper`` and
     ``object`` (m, 3) world poses, ``phase`` and ``pusher`` lists."""
+
+def _atlas(
+    task: Task,
+    x: Tuple[float, float, int],
+    z: Tuple[float, float, int],
+    theta: Optional[Tuple[float, float, int]] = None,
+    seeds: int = 1,
+    threads: Optional[int] = None,
+    time_limit: Optional[float] = None,
+    cells: Optional[Tuple[int, int]] = None,
+    **planner_settings: Any,
+) -> Dict[str, Any]:
+    """The atlas as ``atlas.json`` holds it; ``cells``: a shard's range."""

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates the README's PNGs: runs the default job (which writes the
-# figures of seed 1's plans to out/figures/) and screenshots them in headless
-# chromium. Needs Debian's chromium.
+# figures of seed 1's plans to out/figures/) and the T-shape's atlas, and
+# screenshots them in headless chromium. Needs Debian's chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo run --release --quiet > /dev/null
+mkdir -p out/atlas
+cargo run --release --quiet -- map examples/tasks/t-shape.toml \
+  --x -6:50:29 --z -6:32:20 --theta -20:20:3 --seeds 2 \
+  -o out/atlas/t-shape.json --svg out/atlas/t-shape.svg > /dev/null
 profile=$(mktemp -d)
 shot() { # URL OUT WIDTH HEIGHT
   chromium --headless --no-sandbox --disable-gpu --no-first-run \
@@ -17,5 +21,6 @@ shot "file://$fig/t-shape.svg" docs/figures/t-shape-plan.png 860 500
 shot "file://$fig/rectangular-prism-general.svg" docs/figures/rectangular-prism-plan.png 820 500
 shot "file://$fig/t-shape-cones.svg" docs/figures/t-shape-cones.png 1400 430
 shot "file://$fig/t-shape.html#frame=60&tree" docs/figures/t-shape-page.png 960 1000
+shot "file://$PWD/out/atlas/t-shape.svg" docs/figures/t-shape-atlas.png 1300 500
 rm -rf "$profile"
 ls -l docs/figures

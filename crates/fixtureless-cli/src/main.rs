@@ -135,6 +135,9 @@ enum Command {
         /// Where to write the atlas (JSON).
         #[arg(short = 'o', long = "output", value_name = "ATLAS.json")]
         output: PathBuf,
+        /// Also draw the atlas (SVG): a cell per goal, coloured by switches.
+        #[arg(long, value_name = "ATLAS.svg")]
+        svg: Option<PathBuf>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -222,6 +225,7 @@ fn main() -> ExitCode {
             seeds,
             threads,
             output,
+            svg,
             planner,
         }) => commands::map::run(&commands::map::MapArgs {
             task,
@@ -231,6 +235,7 @@ fn main() -> ExitCode {
             seeds,
             threads: threads.map(|t| t as usize),
             output,
+            svg,
             planner,
         }),
         Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),

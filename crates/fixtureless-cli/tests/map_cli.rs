@@ -24,7 +24,7 @@ fn map(dir: &Path, name: &str, extra: &[&str]) -> Value {
     let o = run(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("atlas of t-shape: 18 cells"), "{stdout}");
+    assert!(stdout.starts_with("atlas of t-shape: "), "{stdout}");
     // Not a terminal: no progress bar on stderr.
     assert!(!String::from_utf8_lossy(&o.stderr).contains("cells,"));
     serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap()
@@ -254,4 +254,57 @@ fn plan_goal_overrides_the_task_goal() {
     assert_eq!(v["status"], "invalid_goal");
     let bad_flag = run(&["plan", "examples/tasks/t-shape.toml", "--goal", "1,2"]);
     assert_eq!(bad_flag.status.code(), Some(1));
+}
+
+#[test]
+fn the_atlas_figure_has_a_cell_per_goal_and_a_legend() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("a.svg");
+    let v = map(
+        dir.path(),
+        "s.json",
+        &[
+            "--theta",
+            "0:10:2",
+            "--max-iterations",
+            "2",
+            "--svg",
+            svg.to_str().unwrap(),
+        ],
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("the figure is XML");
+    let cells: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("cell"))
+        .collect();
+    assert_eq!(cells.len(), 36);
+    assert_eq!(v["cells"].as_array().unwrap().len(), 36);
+    for (k, c) in v["cells"].as_array().unwrap().iter().enumerate() {
+        let node = cells
+            .iter()
+            .find(|n| n.attribute("data-k") == Some(&k.to_string()))
+            .unwrap_or_else(|| panic!("cell {k} not drawn"));
+        assert_eq!(node.attribute("data-status"), c["status"].as_str());
+        if c["status"] == "not-solved" {
+            assert_eq!(node.attribute("fill"), Some("url(#hatch)"));
+        }
+    }
+    let legend = doc
+        .descendants()
+        .find(|n| n.attribute("class") == Some("legend"))
+        .expect("a legend");
+    let labels: Vec<&str> = legend.descendants().filter_map(|n| n.text()).collect();
+    for want in [
+        "0 switches",
+        "1 switch",
+        "2 switches",
+        "3 or more",
+        "not solved",
+    ] {
+        assert!(labels.contains(&want), "{labels:?}");
+    }
+    assert!(doc
+        .descendants()
+        .any(|n| n.attribute("class") == Some("start")));
 }

@@ -1,5 +1,6 @@
 //! `fixtureless map TASK --x MIN:MAX:N --z MIN:MAX:N [--theta MIN:MAX:N]
-//! [--seeds K] [--threads T] -o atlas.json`: the regrasp atlas.
+//! [--seeds K] [--threads T] -o atlas.json [--svg atlas.svg]`: the regrasp
+//! atlas.
 
 use super::plan::PlannerArgs;
 use anyhow::{Context, Result};
@@ -22,6 +23,7 @@ pub struct MapArgs {
     pub seeds: u64,
     pub threads: Option<usize>,
     pub output: PathBuf,
+    pub svg: Option<PathBuf>,
     pub planner: PlannerArgs,
 }
 
@@ -85,6 +87,11 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
         .with_context(|| format!("cannot write the atlas to {}", args.output.display()))?;
     print!("{}", summary(&task.name, &result, &file));
     println!("atlas written to {}", args.output.display());
+    if let Some(svg) = &args.svg {
+        std::fs::write(svg, fixtureless::render::atlas_svg(&task, &result))
+            .with_context(|| format!("cannot write the atlas figure to {}", svg.display()))?;
+        println!("figure written to {}", svg.display());
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -1,13 +1,15 @@
 //! Pictures of tasks and plans, as files that open anywhere with no network:
 //! the paper's Figs. 4–6 as SVG ([`plan_svg`]), its Fig. 3 as SVG
-//! ([`cone_svg`]), and an animated, self-contained HTML page
-//! ([`plan_html`]).
+//! ([`cone_svg`]), an animated, self-contained HTML page ([`plan_html`]),
+//! and the regrasp atlas ([`atlas_svg`]).
 
+mod atlas_figure;
 mod cone_figure;
 mod page;
 mod plan_figure;
 pub mod svg;
 
+pub use atlas_figure::{atlas_svg, switch_colour, SWITCH_COLOURS};
 pub use cone_figure::cone_svg;
 pub use page::{plan_html, TreeView};
 pub use plan_figure::plan_svg;

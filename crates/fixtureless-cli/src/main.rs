@@ -138,6 +138,10 @@ enum Command {
         /// Also draw the atlas (SVG): a cell per goal, coloured by switches.
         #[arg(long, value_name = "ATLAS.svg")]
         svg: Option<PathBuf>,
+        /// Also write the atlas page (HTML): hover a goal for its numbers,
+        /// click it to play its plan.
+        #[arg(long, value_name = "ATLAS.html")]
+        html: Option<PathBuf>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -226,6 +230,7 @@ fn main() -> ExitCode {
             threads,
             output,
             svg,
+            html,
             planner,
         }) => commands::map::run(&commands::map::MapArgs {
             task,
@@ -236,6 +241,7 @@ fn main() -> ExitCode {
             threads: threads.map(|t| t as usize),
             output,
             svg,
+            html,
             planner,
         }),
         Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),

@@ -196,3 +196,74 @@ fn page_runs_in_a_real_browser() {
         "the two screenshots barely differ ({differing} pixels)"
     );
 }
+
+#[test]
+fn atlas_page_hovers_and_plays_in_a_real_browser() {
+    let Some(chrome) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required under CI (.ci/run installs Debian's chromium)"
+        );
+        eprintln!("skipped: no chromium on this machine");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("a.json");
+    let page = dir.path().join("a.html");
+    fixtureless(&[
+        "map",
+        "examples/tasks/t-shape.toml",
+        "--x",
+        "0:25:6",
+        "--z",
+        "0:17.5:3",
+        "-o",
+        json.to_str().unwrap(),
+        "--html",
+        page.to_str().unwrap(),
+    ]);
+    let atlas: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    // A goal that needs a switch: its plan has two pushes to play.
+    let k = atlas["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|c| c["pusher_switches"] == 1)
+        .expect("a one-switch cell");
+    let url = format!("file://{}", page.display());
+    let dom_of = |hash: &str| {
+        let o = browse(&chrome, &format!("{url}#{hash}"), &["--dump-dom"]);
+        let dom = String::from_utf8_lossy(&o.stdout).into_owned();
+        let log = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(
+            dom.contains("data-ready=\"1\""),
+            "the page's script did not finish:\n{log}"
+        );
+        assert!(!dom.contains("data-errors="), "errors on the page");
+        for line in log.lines() {
+            assert!(
+                !line.contains("Uncaught") && !line.contains(":CONSOLE"),
+                "console message: {line}"
+            );
+        }
+        dom
+    };
+    let idle = dom_of("");
+    assert!(idle.contains("no goal selected") && !idle.contains("id=\"object\""));
+    // Hovering shows the cell's numbers.
+    let hover = dom_of(&format!("hover={k}"));
+    assert!(
+        hover.contains("status solved"),
+        "hover did not show the cell"
+    );
+    assert!(hover.contains("1 pusher switch, "));
+    // Clicking plays its plan: the object moves between frames.
+    let first = dom_of(&format!("click={k}&frame=0"));
+    let last = dom_of(&format!("click={k}&frame=end"));
+    assert_ne!(
+        attr(&first, "object", "points"),
+        attr(&last, "object", "points")
+    );
+    assert!(first.contains("class=\"cell selected\""));
+}

@@ -1,6 +1,6 @@
 //! `fixtureless map TASK --x MIN:MAX:N --z MIN:MAX:N [--theta MIN:MAX:N]
-//! [--seeds K] [--threads T] -o atlas.json [--svg atlas.svg]`: the regrasp
-//! atlas.
+//! [--seeds K] [--threads T] -o atlas.json [--svg atlas.svg] [--html
+//! atlas.html]`: the regrasp atlas.
 
 use super::plan::PlannerArgs;
 use anyhow::{Context, Result};
@@ -24,6 +24,7 @@ pub struct MapArgs {
     pub threads: Option<usize>,
     pub output: PathBuf,
     pub svg: Option<PathBuf>,
+    pub html: Option<PathBuf>,
     pub planner: PlannerArgs,
 }
 
@@ -91,6 +92,11 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
         std::fs::write(svg, fixtureless::render::atlas_svg(&task, &result))
             .with_context(|| format!("cannot write the atlas figure to {}", svg.display()))?;
         println!("figure written to {}", svg.display());
+    }
+    if let Some(html) = &args.html {
+        std::fs::write(html, fixtureless::render::atlas_html(&task, &result))
+            .with_context(|| format!("cannot write the atlas page to {}", html.display()))?;
+        println!("page written to {}", html.display());
     }
     Ok(ExitCode::SUCCESS)
 }

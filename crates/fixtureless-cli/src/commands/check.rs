@@ -71,12 +71,15 @@ pub fn report(task: &Task) -> String {
             PusherGeometry::Point { point } => format!("point {}", format::point(*point)),
         };
         let b = task.balance(j);
+        let mu = match p.friction_range() {
+            Some([lo, hi]) => format!("μ_p in [{lo}, {hi}] (planned with {lo}, the worst)"),
+            None => format!("μ_p = {}", p.friction()),
+        };
         let _ = writeln!(
             s,
-            "  {:<12} {kind}, normal {}, μ_p = {}",
+            "  {:<12} {kind}, normal {}, {mu}",
             p.name(),
             format::point(p.normal()),
-            p.friction()
         );
         let _ = writeln!(
             s,

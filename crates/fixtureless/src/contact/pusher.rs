@@ -69,6 +69,9 @@ pub struct Pusher {
     normal: [f64; 2],
     tangent: [f64; 2],
     friction: f64,
+    /// The interval `[low, high]` the task gave for `μ_p`, when it gave one;
+    /// `friction` is then `low`, the worst value (docs/design.md §3).
+    friction_range: Option<[f64; 2]>,
     generators: Vec<Vec3>,
     /// `W` with moments divided by `moment_scale`, for well-scaled margins.
     cone_scaled: PolyCone,
@@ -186,6 +189,7 @@ impl Pusher {
             normal: n,
             tangent: t,
             friction,
+            friction_range: None,
             generators,
             cone_scaled,
             moment_scale: scale,
@@ -217,9 +221,24 @@ impl Pusher {
         self.tangent
     }
 
-    /// Pusher friction coefficient `μ_p`.
+    /// Pusher friction coefficient `μ_p` the mechanics uses: the value the
+    /// task gave, or the low end of its interval (a push that sticks with
+    /// the smallest friction cone sticks with every larger one).
     pub fn friction(&self) -> f64 {
         self.friction
+    }
+
+    /// The interval `[low, high]` the task gave for `μ_p`, if any.
+    pub fn friction_range(&self) -> Option<[f64; 2]> {
+        self.friction_range
+    }
+
+    /// The same pusher known to have friction anywhere in `range`; it must
+    /// have been built with `range[0]`, the worst value.
+    pub fn with_friction_range(mut self, range: [f64; 2]) -> Self {
+        debug_assert_eq!(range[0], self.friction);
+        self.friction_range = Some(range);
+        self
     }
 
     /// The contact points: `[a, b]` or `[point]`.

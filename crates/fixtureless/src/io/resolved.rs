@@ -89,8 +89,12 @@ pub struct ResolvedPusher {
     pub normal: [f64; 2],
     /// Unit tangent.
     pub tangent: [f64; 2],
-    /// Pusher friction `μ_p`.
+    /// Pusher friction `μ_p` the mechanics uses (the interval's low end
+    /// when the task gave one).
     pub friction: f64,
+    /// The interval `[low, high]` the task gave, when it gave one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub friction_range: Option<[f64; 2]>,
     /// Gravity-balanced (usable robustly).
     pub balanced: bool,
     /// The balance offset, mm (see `GravityBalance::offset`).
@@ -162,6 +166,7 @@ impl ResolvedTask {
                         normal: p.normal(),
                         tangent: p.tangent(),
                         friction: p.friction(),
+                        friction_range: p.friction_range(),
                         balanced: b.balanced,
                         balance_offset: b.offset,
                         balance: describe_balance(p, b),

@@ -7,7 +7,7 @@
 //! automatic one.
 
 use super::schema::{AutoPushersSection, PusherSection};
-use super::values::friction;
+use super::values::friction_spec;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::geometry::{segment_distance, Polygon};
@@ -48,7 +48,11 @@ pub(super) fn auto_pushers(
     explicit: &[PusherSection],
     moment_scale: f64,
 ) -> Result<Vec<Pusher>, Error> {
-    let mu = friction(file, "auto_pushers.friction", sec.friction)?;
+    let (mu, range) = friction_spec(file, "auto_pushers.friction", sec.friction)?;
+    let with_range = |p: Pusher| match range {
+        Some(r) => p.with_friction_range(r),
+        None => p,
+    };
     let tol = 1e-6 * polygon.diameter();
     let mut out = Vec::new();
     let fail = |e: crate::contact::PusherError| Error::task(file, "auto_pushers", e.to_string());
@@ -61,7 +65,9 @@ pub(super) fn auto_pushers(
                 _ => false,
             });
             if !replaced {
-                out.push(Pusher::line(format!("face-{k}"), a, b, mu, moment_scale).map_err(fail)?);
+                out.push(with_range(
+                    Pusher::line(format!("face-{k}"), a, b, mu, moment_scale).map_err(fail)?,
+                ));
             }
         }
     }
@@ -86,10 +92,10 @@ pub(super) fn auto_pushers(
                     .is_some_and(|s| (s.0[0] - q[0]).hypot(s.0[1] - q[1]) <= tol)
             });
             if !replaced {
-                out.push(
+                out.push(with_range(
                     Pusher::point(format!("vertex-{i}"), q, normal, mu, moment_scale)
                         .map_err(fail)?,
-                );
+                ));
             }
         }
     }

@@ -2,7 +2,7 @@
 //! polygon's order, with an inward normal.
 
 use super::schema::PusherSection;
-use super::values::{finite, friction};
+use super::values::{finite, friction_spec};
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::geometry::{segment_distance, Polygon};
@@ -58,7 +58,11 @@ pub(super) fn validate_pusher(
         format!("pusher[{i}] \"{}\"", sec.name)
     };
     let field = |f: &str| format!("{label}.{f}");
-    let mu = friction(file, &field("friction"), sec.friction)?;
+    let (mu, range) = friction_spec(file, &field("friction"), sec.friction)?;
+    let with_range = |p: Pusher| match range {
+        Some(r) => p.with_friction_range(r),
+        None => p,
+    };
     let polygon = &object.polygon;
     let tol = 1e-6 * polygon.diameter();
     let scale = object.characteristic_length;
@@ -105,6 +109,7 @@ pub(super) fn validate_pusher(
                 return Err(Error::task(file, label.clone(), problem));
             }
             Pusher::line(sec.name.clone(), a, b, mu, scale)
+                .map(with_range)
                 .map_err(|e| Error::task(file, label.clone(), e.to_string()))
         }
         (None, None, Some(s), Some(n)) => {
@@ -159,6 +164,7 @@ pub(super) fn validate_pusher(
                 ));
             }
             Pusher::point(sec.name.clone(), s, nu, mu, scale)
+                .map(with_range)
                 .map_err(|e| Error::task(file, label.clone(), e.to_string()))
         }
         _ => Err(Error::task(

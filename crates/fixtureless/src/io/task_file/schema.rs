@@ -20,6 +20,51 @@ impl<'de, const N: usize> Deserialize<'de> for Exact<N> {
     }
 }
 
+/// A friction coefficient as a file gives it: one number, or an interval
+/// `[low, high]` the plan must hold over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrictionSpec {
+    /// One value.
+    One(f64),
+    /// Every value in `[low, high]`.
+    Range(f64, f64),
+}
+
+impl<'de> Deserialize<'de> for FrictionSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = FrictionSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a friction coefficient or an interval [low, high]")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<FrictionSpec, E> {
+                Ok(FrictionSpec::One(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<FrictionSpec, E> {
+                Ok(FrictionSpec::One(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<FrictionSpec, E> {
+                Ok(FrictionSpec::One(v as f64))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> Result<FrictionSpec, A::Error> {
+                let v = Vec::<f64>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))?;
+                match v.as_slice() {
+                    [lo, hi] => Ok(FrictionSpec::Range(*lo, *hi)),
+                    _ => Err(A::Error::invalid_length(
+                        v.len(),
+                        &"an interval of exactly 2 numbers [low, high]",
+                    )),
+                }
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
 /// A whole task file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -58,8 +103,8 @@ pub struct AutoPushersSection {
     /// index), its normal along the corner's inward bisector.
     #[serde(default)]
     pub vertices: bool,
-    /// Their pusher friction `μ_p`.
-    pub friction: f64,
+    /// Their pusher friction `μ_p`, or an interval of it.
+    pub friction: FrictionSpec,
 }
 
 /// `[feature]`: a horizontal ledge whose top surface is `z = 0` in the world.
@@ -116,8 +161,8 @@ pub struct PusherSection {
     pub point: Option<Exact<2>>,
     /// Point pusher: the inward normal.
     pub normal: Option<Exact<2>>,
-    /// Pusher friction `μ_p`.
-    pub friction: f64,
+    /// Pusher friction `μ_p`, or an interval of it.
+    pub friction: FrictionSpec,
 }
 
 /// `[task]`.

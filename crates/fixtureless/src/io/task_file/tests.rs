@@ -106,3 +106,65 @@ fn auto_pushers_refuse_a_name_clash_and_an_empty_table() {
     let e = task_from_toml(&bad, "t.toml").unwrap_err();
     assert_eq!(e.field(), "auto_pushers.friction");
 }
+
+#[test]
+fn a_pusher_friction_interval_plans_with_its_low_end() {
+    let t = task_from_toml(
+        &SPLIT_FACE.replace("friction = 0.2", "friction = [0.2, 0.6]"),
+        "i.toml",
+    )
+    .unwrap();
+    assert_eq!(t.pushers[0].friction(), 0.2);
+    assert_eq!(t.pushers[0].friction_range(), Some([0.2, 0.6]));
+    // The same mechanics as the low end alone: the same cone everywhere.
+    let low = task_from_toml(SPLIT_FACE, "l.toml").unwrap();
+    assert_eq!(low.pushers[0].friction_range(), None);
+    assert_eq!(
+        t.pushers[0].wrench_generators(),
+        low.pushers[0].wrench_generators()
+    );
+    // A number is still a number.
+    let one = task_from_toml(
+        &SPLIT_FACE.replace("friction = 0.2", "friction = 1"),
+        "o.toml",
+    )
+    .unwrap();
+    assert_eq!(one.pushers[0].friction(), 1.0);
+}
+
+#[test]
+fn bad_friction_intervals_name_the_field() {
+    for (bad, needle) in [
+        ("friction = [0.6, 0.2]", "runs backwards"),
+        ("friction = [-0.1, 0.2]", "negative"),
+        ("friction = [0.1, 1000]", "at most"),
+    ] {
+        let e = task_from_toml(&SPLIT_FACE.replace("friction = 0.2", bad), "b.toml").unwrap_err();
+        assert_eq!(e.field(), "pusher[0] \"bottom\".friction", "{bad}: {e}");
+        assert!(e.problem().contains(needle), "{bad}: {e}");
+    }
+    let e = task_from_toml(
+        &SPLIT_FACE.replace("friction = 0.2", "friction = [0.2]"),
+        "b.toml",
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("[low, high]"), "{e}");
+}
+
+#[test]
+fn auto_pushers_take_a_friction_interval_too() {
+    let t = task_from_toml(
+        &TRAPEZOID.replace("friction = 0.5", "friction = [0.4, 0.6]"),
+        "trap.toml",
+    )
+    .unwrap();
+    let auto: Vec<_> = t
+        .pushers
+        .iter()
+        .filter(|p| p.name().starts_with("face-"))
+        .collect();
+    assert!(!auto.is_empty());
+    for p in auto {
+        assert_eq!((p.friction(), p.friction_range()), (0.4, Some([0.4, 0.6])));
+    }
+}

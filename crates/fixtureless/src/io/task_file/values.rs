@@ -135,6 +135,34 @@ pub(super) fn length(file: &str, field: &str, v: f64) -> Result<f64, Error> {
     Ok(v)
 }
 
+/// A pusher friction as a file gives it: the value the mechanics uses (the
+/// number, or the interval's low end, the worst) and the interval, if any.
+pub(super) fn friction_spec(
+    file: &str,
+    field: &str,
+    v: super::schema::FrictionSpec,
+) -> Result<(f64, Option<[f64; 2]>), Error> {
+    use super::schema::FrictionSpec;
+    match v {
+        FrictionSpec::One(mu) => Ok((friction(file, field, mu)?, None)),
+        FrictionSpec::Range(lo, hi) => {
+            let (lo, hi) = (friction(file, field, lo)?, friction(file, field, hi)?);
+            if lo > hi {
+                return Err(Error::task(
+                    file,
+                    field,
+                    format!(
+                        "the interval [{}, {}] runs backwards: give [low, high]",
+                        limits::show(lo),
+                        limits::show(hi)
+                    ),
+                ));
+            }
+            Ok((lo, Some([lo, hi])))
+        }
+    }
+}
+
 /// A friction coefficient in `[0, limits::MAX_FRICTION]`.
 pub(super) fn friction(file: &str, field: &str, v: f64) -> Result<f64, Error> {
     let vs = limits::show(v);

@@ -70,6 +70,12 @@ impl<'t> StepChecker<'t> {
             faults.push(format!(
                 "step {n}: pusher \"{name}\" is not gravity-balanced, so it cannot be used robustly"
             ));
+        } else if !self.sampled && !self.task.tolerates_orientation_error(j) {
+            faults.push(format!(
+                "step {n}: pusher \"{name}\" balances gravity only within {:.3}° of its planned direction, less than the task's orientation error of {:.3}°",
+                self.task.orientation_tolerance(j).unwrap_or(0.0).to_degrees(),
+                self.task.orientation_error.to_degrees()
+            ));
         }
         let twist = st.twist;
         let expect = st.from.twist_to(st.to);

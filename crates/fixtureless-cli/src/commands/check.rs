@@ -92,6 +92,22 @@ pub fn report(task: &Task) -> String {
             },
             describe_balance(p, b)
         );
+        if let Some(d) = task.orientation_tolerance(j) {
+            let verdict = if task.tolerates_orientation_error(j) {
+                String::new()
+            } else {
+                format!(
+                    " (NOT the task's {:.3}°: left out of robust planning)",
+                    task.orientation_error.to_degrees()
+                )
+            };
+            let _ = writeln!(
+                s,
+                "  {:<12} tolerates a gripper orientation error up to {:.3}°{verdict}",
+                "",
+                d.to_degrees()
+            );
+        }
         let feature = match not_provided(task, j) {
             None => "the ledge can provide it".to_string(),
             Some(why) => format!("NOT provided by the ledge (left out of planning): {why}"),

@@ -41,20 +41,6 @@ pub enum PusherError {
     FrictionTooLarge(f64),
 }
 
-/// Whether gravity, with the pusher's normal turned straight up in the world,
-/// is carried by the pusher alone (docs/design.md §1, condition 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GravityBalance {
-    /// `−m g` lies in the pusher's generalized friction cone for any mass.
-    pub balanced: bool,
-    /// For a line pusher, the signed distance (mm) from the point where the
-    /// line through the centre of mass along `n` meets the pusher's line to
-    /// the nearer end of the segment: positive inside the segment. For a
-    /// point pusher, minus the lateral offset (mm) of the centre of mass from
-    /// the line through the point along `n` (0 when balanced).
-    pub offset: f64,
-}
-
 /// A pusher: a contact of the object with the environment feature that
 /// sticks while the fingers slide (docs/design.md §3).
 ///
@@ -291,29 +277,6 @@ impl Pusher {
     pub fn contains_wrench(&self, w: Vec3, tol: f64) -> bool {
         self.wrench_margin(w) >= -tol
     }
-
-    /// Gravity balance for centre of mass `com`, with tolerance `tol` mm.
-    pub fn gravity_balance(&self, com: [f64; 2], tol: f64) -> GravityBalance {
-        let t = self.tangent;
-        match self.geometry {
-            PusherGeometry::Line { a, b } => {
-                let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-                let s = (com[0] - a[0]) * t[0] + (com[1] - a[1]) * t[1];
-                let offset = s.min(len - s);
-                GravityBalance {
-                    balanced: offset >= -tol,
-                    offset,
-                }
-            }
-            PusherGeometry::Point { point } => {
-                let lateral = ((com[0] - point[0]) * t[0] + (com[1] - point[1]) * t[1]).abs();
-                GravityBalance {
-                    balanced: lateral <= tol,
-                    offset: -lateral,
-                }
-            }
-        }
-    }
 }
 
 #[cfg(test)]
@@ -332,19 +295,6 @@ mod tests {
         assert_eq!(g[1], [1.0, 0.2, 12.5 * 1.0 - (-50.0) * 0.2]);
         assert_eq!(g[2][1], -0.2);
         assert_eq!(g[3][1], 0.2);
-    }
-
-    #[test]
-    fn balance_matches_the_friction_cone() {
-        // (n, c × n) ∈ W exactly when the line through c along n meets the segment.
-        let p = Pusher::line("bottom", [-50.0, -12.5], [50.0, -12.5], 0.2, 30.0).unwrap();
-        for (cx, expect) in [(0.0, true), (49.0, true), (51.0, false), (-60.0, false)] {
-            let c = [cx, 3.0];
-            let n = p.normal();
-            let w = [n[0], n[1], moment(c, n)];
-            assert_eq!(p.contains_wrench(w, 1e-9), expect, "cx = {cx}");
-            assert_eq!(p.gravity_balance(c, 1e-9).balanced, expect, "cx = {cx}");
-        }
     }
 
     #[test]

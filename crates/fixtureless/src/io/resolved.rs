@@ -36,10 +36,20 @@ pub struct ResolvedTask {
     pub goal_fit: ResolvedFit,
     /// The ledge (defaults filled in).
     pub feature: Feature,
+    /// `[uncertainty]` (defaults filled in).
+    pub uncertainty: ResolvedUncertainty,
     /// The planner settings (defaults filled in).
     pub planner: PlannerSettings,
     /// Warnings (pushers left out of robust planning).
     pub warnings: Vec<String>,
+}
+
+/// What the task knows only to within bounds.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResolvedUncertainty {
+    /// How far gravity may be off its planned direction, degrees (0 when
+    /// the file gives none).
+    pub orientation_error: f64,
 }
 
 /// The object.
@@ -101,6 +111,9 @@ pub struct ResolvedPusher {
     pub balance_offset: f64,
     /// The balance, as a sentence.
     pub balance: String,
+    /// The largest gripper orientation error (deg) it tolerates while
+    /// balancing gravity alone; `null` when it does not balance it.
+    pub orientation_tolerance_deg: Option<f64>,
     /// Whether the feature can provide it (a flat ledge: a face that rests
     /// on it with the object clear of it).
     pub provided: bool,
@@ -170,6 +183,9 @@ impl ResolvedTask {
                         balanced: b.balanced,
                         balance_offset: b.offset,
                         balance: describe_balance(p, b),
+                        orientation_tolerance_deg: task
+                            .orientation_tolerance(j)
+                            .map(f64::to_degrees),
                         provided: not_provided(task, j).is_none(),
                         not_provided: not_provided(task, j),
                     }
@@ -182,6 +198,9 @@ impl ResolvedTask {
             start_fit: task.pad_fit(task.start).into(),
             goal_fit: task.pad_fit(task.goal).into(),
             feature: task.feature(),
+            uncertainty: ResolvedUncertainty {
+                orientation_error: task.orientation_error.to_degrees(),
+            },
             planner: settings.clone(),
             warnings: task.warnings(),
         }

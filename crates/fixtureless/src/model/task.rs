@@ -93,6 +93,11 @@ pub struct Task {
     pub feature_position: Option<[f64; 2]>,
     /// Ledge width, mm, as written.
     pub feature_width: Option<f64>,
+    /// How far (rad) gravity may be off its planned direction in the
+    /// gripper frame (`[uncertainty] orientation_error`; 0 when not given):
+    /// a pusher is usable robustly only if it tolerates this much
+    /// ([`Task::orientation_tolerance`]).
+    pub orientation_error: f64,
 }
 
 /// Pad fit at one configuration.
@@ -191,8 +196,28 @@ impl Task {
     /// provided by the feature.
     pub fn usable_pushers(&self) -> Vec<usize> {
         (0..self.pushers.len())
-            .filter(|&j| self.balance(j).balanced && super::not_provided(self, j).is_none())
+            .filter(|&j| {
+                self.balance(j).balanced
+                    && self.tolerates_orientation_error(j)
+                    && super::not_provided(self, j).is_none()
+            })
             .collect()
+    }
+
+    /// The largest orientation error (rad) pusher `j` tolerates while
+    /// balancing gravity alone, or `None` when it does not balance it
+    /// ([`Pusher::orientation_tolerance`], exact).
+    pub fn orientation_tolerance(&self, j: usize) -> Option<f64> {
+        self.pushers[j].orientation_tolerance(self.object.center_of_mass, self.balance_tolerance())
+    }
+
+    /// Whether pusher `j` balances gravity for every orientation within the
+    /// task's `orientation_error`.
+    pub fn tolerates_orientation_error(&self, j: usize) -> bool {
+        self.orientation_error == 0.0
+            || self
+                .orientation_tolerance(j)
+                .is_some_and(|d| d >= self.orientation_error - 1e-12)
     }
 
     /// Warnings about the task: pushers left out of planning.
@@ -206,10 +231,17 @@ impl Task {
                     ));
                 }
                 let b = self.balance(j);
-                (!b.balanced).then(|| {
-                    format!(
+                if !b.balanced {
+                    return Some(format!(
                         "pusher \"{name}\" is not gravity-balanced ({}); it is left out of robust planning",
                         describe_balance(&self.pushers[j], b)
+                    ));
+                }
+                (!self.tolerates_orientation_error(j)).then(|| {
+                    format!(
+                        "pusher \"{name}\" balances gravity only within {:.3}° of its planned direction, less than the task's orientation error of {:.3}°; it is left out of robust planning",
+                        self.orientation_tolerance(j).unwrap_or(0.0).to_degrees(),
+                        self.orientation_error.to_degrees()
                     )
                 })
             })

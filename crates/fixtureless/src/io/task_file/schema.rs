@@ -89,6 +89,18 @@ pub struct TaskFile {
     /// Pushers made from the polygon itself.
     #[serde(default)]
     pub auto_pushers: Option<AutoPushersSection>,
+    /// What the user knows only to within bounds.
+    #[serde(default)]
+    pub uncertainty: Option<UncertaintySection>,
+}
+
+/// `[uncertainty]`: the bounds a plan must hold over.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintySection {
+    /// How far, in degrees, gravity may be off its planned direction in the
+    /// gripper frame (the wrist's orientation error).
+    pub orientation_error: Option<f64>,
 }
 
 /// `[auto_pushers]`: every face and/or every convex vertex a pusher.

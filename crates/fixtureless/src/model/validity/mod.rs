@@ -103,6 +103,9 @@ pub struct MotionValidator {
     /// Margin (the pusher's normalised wrench margin) a twist must keep
     /// inside the cone all along a motion; 0 for plain membership.
     cone_margin: f64,
+    /// The task's orientation error (rad): eq. (7) must hold for every
+    /// gravity direction within it.
+    orientation_error: f64,
 }
 
 /// Relative tolerance of cone checks along motions.
@@ -124,6 +127,7 @@ impl MotionValidator {
             metric: task.metric(),
             fingers: task.limit_surface(),
             cone_margin: 0.0,
+            orientation_error: task.orientation_error,
         }
     }
 
@@ -239,16 +243,33 @@ impl MotionValidator {
             GravityOrientation::Balancing => gravity_balancing_direction(pusher),
             GravityOrientation::Upright => upright_gravity_direction(from.theta + s * v.omega),
         };
-        stable_push_check(
-            pusher,
-            self.fingers,
-            path.at(s),
-            self.center_of_mass,
-            g,
-            params,
-            v,
-        )
-        .margin
+        let margin = |g: [f64; 2]| {
+            stable_push_check(
+                pusher,
+                self.fingers,
+                path.at(s),
+                self.center_of_mass,
+                g,
+                params,
+                v,
+            )
+            .margin
+        };
+        let d = self.orientation_error;
+        if d == 0.0 {
+            return margin(g);
+        }
+        // Gravity anywhere on the arc of directions within `d` of `g`: the
+        // arc lies in the triangle of its ends and the meeting point of its
+        // end tangents, `g / cos d`; eq. (7)'s pusher wrench is affine in
+        // the gravity vector and `W` is convex, so the push holds over the
+        // arc if it holds at the three corners (sound; docs/design.md §4).
+        let turn = |a: f64| {
+            let (sn, cs) = a.sin_cos();
+            [cs * g[0] - sn * g[1], sn * g[0] + cs * g[1]]
+        };
+        let apex = [g[0] / d.cos(), g[1] / d.cos()];
+        margin(turn(d)).min(margin(turn(-d))).min(margin(apex))
     }
 
     /// Eq. (7) along the whole motion, at [`MotionValidator::dynamics_points`]:

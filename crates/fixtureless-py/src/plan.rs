@@ -91,14 +91,16 @@ impl Plan {
     }
 
     /// The propagation the plan was made with: `"robust-cones"` (certified
-    /// for any mass, grasp force and finger friction) or
+    /// for any mass, grasp force and finger friction),
     /// `"sampled-dynamics"` (the prior planners', for the `parameters` it
-    /// assumed).
+    /// assumed) or `"box-cones"` (for every parameter of its `uncertainty`
+    /// box).
     #[getter]
     fn propagation(&self) -> &'static str {
         match self.file.propagation() {
             fixtureless::model::Propagation::RobustCones => "robust-cones",
             fixtureless::model::Propagation::SampledDynamics => "sampled-dynamics",
+            fixtureless::model::Propagation::BoxCones => "box-cones",
         }
     }
 

@@ -20,6 +20,46 @@ pub struct PhysicalParameters {
     pub finger_friction: f64,
 }
 
+/// A box of physical parameters a plan must hold over
+/// (`[uncertainty]`): every mass, grasp force and finger friction in the
+/// ranges, each `[low, high]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParameterBox {
+    /// Object mass, kg.
+    pub mass: [f64; 2],
+    /// Grasp force of each finger, N.
+    pub grasp_force: [f64; 2],
+    /// Finger friction coefficient.
+    pub finger_friction: [f64; 2],
+}
+
+impl ParameterBox {
+    /// The parameters at which eq. (7) decides the whole box. For a fixed
+    /// twist the pusher wrench `w_p = k H(p) v − m g (ĝ, c × ĝ)`, with
+    /// `k = 2 μ_c N / |·|`, is affine in `(μ_c N, m)`, and `W` is convex, so
+    /// `w_p ∈ W` over the box iff it holds at the four corners of the
+    /// rectangle `[μ_lo N_lo, μ_hi N_hi] × [m_lo, m_hi]`.
+    pub fn corners(&self) -> [PhysicalParameters; 4] {
+        let [m_lo, m_hi] = self.mass;
+        let lo = (self.grasp_force[0], self.finger_friction[0]);
+        let hi = (self.grasp_force[1], self.finger_friction[1]);
+        let p = |(n, mu): (f64, f64), m: f64| PhysicalParameters {
+            mass: m,
+            grasp_force: n,
+            finger_friction: mu,
+        };
+        [p(lo, m_lo), p(lo, m_hi), p(hi, m_lo), p(hi, m_hi)]
+    }
+
+    /// Whether every parameter of `other` is in this box.
+    pub fn contains(&self, other: &ParameterBox) -> bool {
+        let within = |a: [f64; 2], b: [f64; 2]| a[0] <= b[0] && b[1] <= a[1];
+        within(self.mass, other.mass)
+            && within(self.grasp_force, other.grasp_force)
+            && within(self.finger_friction, other.finger_friction)
+    }
+}
+
 /// The outcome of the eq. (7) check for one twist.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PushCheck {

@@ -41,17 +41,20 @@ pub struct StepChecker<'t> {
 }
 
 impl<'t> StepChecker<'t> {
-    /// The checker of a plan with `propagation` and `parameters`.
+    /// The checker of a plan with `propagation`, `parameters` (sampled
+    /// dynamics) and `uncertainty` (box cones).
     pub fn new(
         task: &'t Task,
         propagation: Propagation,
         parameters: Option<crate::dynamics::PhysicalParameters>,
+        uncertainty: Option<crate::dynamics::ParameterBox>,
     ) -> Self {
         StepChecker {
             task,
             validator: MotionValidator::new(task),
-            sampled: propagation == Propagation::SampledDynamics,
-            model: PushModel::of(propagation, parameters),
+            // Only robust plans need balanced pushers.
+            sampled: propagation != Propagation::RobustCones,
+            model: PushModel::of(propagation, parameters, uncertainty),
         }
     }
 
@@ -121,6 +124,32 @@ pub fn goal_fault(task: &Task, end: Pose) -> Option<String> {
     })
 }
 
+/// The faults of a box-cones plan's box: missing, or not covering the
+/// task's `[uncertainty]` box (a plan that holds over a larger box holds
+/// over the task's).
+pub fn uncertainty_faults(
+    task: &Task,
+    propagation: Propagation,
+    b: Option<crate::dynamics::ParameterBox>,
+) -> Vec<String> {
+    if propagation != Propagation::BoxCones {
+        return Vec::new();
+    }
+    let Some(b) = b else {
+        return vec!["the plan is a box-cones plan but records no uncertainty box".to_string()];
+    };
+    match task.uncertainty.parameter_box() {
+        Err(field) => vec![format!(
+            "the plan holds over a box of parameters, but the task gives no {field}"
+        )],
+        Ok(t) if !b.contains(&t) => vec![format!(
+            "the plan holds over mass {:?} kg, grasp force {:?} N, finger friction {:?}, which does not cover the task's box (mass {:?} kg, grasp force {:?} N, finger friction {:?})",
+            b.mass, b.grasp_force, b.finger_friction, t.mass, t.grasp_force, t.finger_friction
+        )],
+        Ok(_) => Vec::new(),
+    }
+}
+
 /// The fault of a plan that records no parameters though it needs them.
 pub fn parameters_fault(plan_propagation: Propagation, has_parameters: bool) -> Option<String> {
     (plan_propagation == Propagation::SampledDynamics && !has_parameters)
@@ -182,7 +211,8 @@ pub fn verify(task: &Task, plan: &Plan) -> VerifyReport {
     if let Some(p) = plan.parameters {
         faults.extend(parameters_mismatch(task, p));
     }
-    let checker = StepChecker::new(task, plan.propagation, plan.parameters);
+    faults.extend(uncertainty_faults(task, plan.propagation, plan.uncertainty));
+    let checker = StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
     for (i, st) in plan.steps.iter().enumerate() {
         let n = i + 1;
         checker.check(n, st, &mut faults);

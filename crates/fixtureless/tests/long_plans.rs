@@ -33,6 +33,7 @@ fn plan(steps: usize, cost: f64) -> PlanFile {
         closest: Some([0.0, 0.0, 0.0]),
         propagation: None,
         parameters: None,
+        uncertainty: None,
     }
 }
 

@@ -295,6 +295,7 @@ fn verify_reports_the_pad_leaving_the_object() {
         closest: Some(to.to_mm_deg()),
         propagation: None,
         parameters: None,
+        uncertainty: None,
     };
     let faults = verify(&task, &file).faults;
     assert!(

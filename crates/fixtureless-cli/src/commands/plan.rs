@@ -15,9 +15,10 @@ use std::sync::Arc;
 /// `[planner]` value.
 #[derive(Debug, Clone, Default, Args)]
 pub struct PlannerArgs {
-    /// Unit-step propagation: robust motion cones (default) or the prior
-    /// planners' sampled dynamics (needs mass, grasp force, finger friction).
-    #[arg(long, value_parser = ["robust-cones", "sampled-dynamics"])]
+    /// Unit-step propagation: robust motion cones (default), the prior
+    /// planners' sampled dynamics (needs mass, grasp force, finger
+    /// friction), or box cones (every pusher; needs the [uncertainty] box).
+    #[arg(long, value_parser = ["robust-cones", "sampled-dynamics", "box-cones"])]
     pub propagation: Option<String>,
     /// Sampled dynamics: candidate twists per pusher and step.
     #[arg(long)]
@@ -81,6 +82,7 @@ impl PlannerArgs {
         if let Some(p) = &self.propagation {
             s.propagation = match p.as_str() {
                 "sampled-dynamics" => Propagation::SampledDynamics,
+                "box-cones" => Propagation::BoxCones,
                 _ => Propagation::RobustCones,
             };
         }
@@ -259,12 +261,16 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
         o.plan_time_s * 1e3,
         o.iterations,
         o.nodes,
-        match o.plan.parameters {
-            None => "robust cones".to_string(),
-            Some(p) => format!(
+        match (o.plan.parameters, o.plan.uncertainty) {
+            (Some(p), _) => format!(
                 "sampled dynamics for {} kg, {} N, μ_c {}",
                 p.mass, p.grasp_force, p.finger_friction
             ),
+            (None, Some(b)) => format!(
+                "box cones for {:?} kg, {:?} N, μ_c {:?}",
+                b.mass, b.grasp_force, b.finger_friction
+            ),
+            (None, None) => "robust cones".to_string(),
         }
     );
     let steps = &o.plan.steps;

@@ -11,7 +11,7 @@ pub mod task_file;
 
 pub use atlas_file::{AtlasFile, AtlasStats, AxesRecord, CellRecord};
 pub use motion_file::{MotionFile, WaypointRecord};
-pub use plan_file::{ParametersRecord, PlanFile, PlanStats, StepRecord};
+pub use plan_file::{ParametersRecord, PlanFile, PlanStats, StepRecord, UncertaintyRecord};
 pub use resolved::ResolvedTask;
 pub use task_file::{load_task, task_from_toml, LoadedTask};
 

@@ -83,6 +83,41 @@ pub struct PlanFile {
     /// The parameters a sampled-dynamics plan assumed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub parameters: Option<ParametersRecord>,
+    /// The box of parameters a box-cones plan holds over.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<UncertaintyRecord>,
+}
+
+/// The box a box-cones plan holds over: each `[low, high]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintyRecord {
+    /// Object mass, kg.
+    pub mass: [f64; 2],
+    /// Grasp force, N.
+    pub grasp_force: [f64; 2],
+    /// Finger friction.
+    pub finger_friction: [f64; 2],
+}
+
+impl From<crate::dynamics::ParameterBox> for UncertaintyRecord {
+    fn from(b: crate::dynamics::ParameterBox) -> Self {
+        UncertaintyRecord {
+            mass: b.mass,
+            grasp_force: b.grasp_force,
+            finger_friction: b.finger_friction,
+        }
+    }
+}
+
+impl From<UncertaintyRecord> for crate::dynamics::ParameterBox {
+    fn from(b: UncertaintyRecord) -> Self {
+        crate::dynamics::ParameterBox {
+            mass: b.mass,
+            grasp_force: b.grasp_force,
+            finger_friction: b.finger_friction,
+        }
+    }
 }
 
 /// Mass (kg), grasp force (N) and finger friction a plan assumed.
@@ -140,9 +175,9 @@ impl PlanFile {
                 .collect(),
             status: (!solved).then(|| outcome.status.as_str().to_string()),
             closest: (!solved).then(|| outcome.closest.to_mm_deg()),
-            propagation: (plan.propagation == Propagation::SampledDynamics)
-                .then_some(Propagation::SampledDynamics),
+            propagation: (plan.propagation != Propagation::RobustCones).then_some(plan.propagation),
             parameters: plan.parameters.map(ParametersRecord::from),
+            uncertainty: plan.uncertainty.map(UncertaintyRecord::from),
         }
     }
 
@@ -217,6 +252,7 @@ impl PlanFile {
             steps,
             propagation: self.propagation(),
             parameters: self.parameters.map(Into::into),
+            uncertainty: self.uncertainty.map(Into::into),
         })
     }
 
@@ -243,7 +279,13 @@ impl PlanFile {
         if let Some(p) = params {
             faults.extend(crate::verify::parameters_mismatch(task, p));
         }
-        let checker = StepChecker::new(task, self.propagation(), params);
+        let b = self.uncertainty.map(Into::into);
+        faults.extend(crate::verify::uncertainty_faults(
+            task,
+            self.propagation(),
+            b,
+        ));
+        let checker = StepChecker::new(task, self.propagation(), params, b);
         let mut indices = Vec::with_capacity(self.steps.len());
         for (i, st) in self.steps.iter().enumerate() {
             let n = i + 1;

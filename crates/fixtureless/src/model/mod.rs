@@ -16,8 +16,9 @@ pub use plan::{
     SWITCH_COST,
 };
 pub use task::{
-    describe_balance, Feature, Fingers, ObjectModel, PadFit, Task, DEFAULT_ANGLE_TOLERANCE_DEG,
-    DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT, GEOMETRY_TOLERANCE,
+    describe_balance, Feature, Fingers, ObjectModel, PadFit, Task, Uncertainty,
+    DEFAULT_ANGLE_TOLERANCE_DEG, DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT,
+    GEOMETRY_TOLERANCE,
 };
 pub use validity::{
     GravityOrientation, MotionFault, MotionValidator, PushModel, DYNAMICS_RESOLUTION,

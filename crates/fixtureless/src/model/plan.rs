@@ -68,6 +68,11 @@ pub enum Propagation {
     /// each push passes eq. (7) for the mass, grasp force and finger
     /// friction the plan assumes.
     SampledDynamics,
+    /// Box cones: every pusher, balanced or not, in the gravity-balancing
+    /// orientation, each push passing eq. (7) at every parameter of the
+    /// task's `[uncertainty]` box (decided at the box's corners,
+    /// [`crate::dynamics::ParameterBox::corners`]).
+    BoxCones,
 }
 
 impl Propagation {
@@ -76,6 +81,7 @@ impl Propagation {
         match self {
             Propagation::RobustCones => "robust-cones",
             Propagation::SampledDynamics => "sampled-dynamics",
+            Propagation::BoxCones => "box-cones",
         }
     }
 }
@@ -132,6 +138,8 @@ pub struct Plan {
     /// The mass, grasp force and finger friction a sampled-dynamics plan
     /// assumes; robust plans assume none.
     pub parameters: Option<PhysicalParameters>,
+    /// The box of parameters a box-cones plan holds over.
+    pub uncertainty: Option<crate::dynamics::ParameterBox>,
 }
 
 impl Plan {
@@ -193,6 +201,7 @@ mod tests {
             steps: vec![step(1), step(1), step(0), step(1)],
             propagation: Propagation::RobustCones,
             parameters: None,
+            uncertainty: None,
         };
         let s: Vec<(usize, usize, usize)> = plan
             .segments()

@@ -98,6 +98,31 @@ pub struct Task {
     /// a pusher is usable robustly only if it tolerates this much
     /// ([`Task::orientation_tolerance`]).
     pub orientation_error: f64,
+    /// `[uncertainty]`'s parameter ranges (for box cones).
+    pub uncertainty: Uncertainty,
+}
+
+/// `[uncertainty]`'s parameter ranges, each `[low, high]` when given.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Uncertainty {
+    /// Object mass, kg.
+    pub mass: Option<[f64; 2]>,
+    /// Grasp force, N.
+    pub grasp_force: Option<[f64; 2]>,
+    /// Finger friction.
+    pub finger_friction: Option<[f64; 2]>,
+}
+
+impl Uncertainty {
+    /// The box, when all three ranges are given; else the field of the
+    /// first missing one.
+    pub fn parameter_box(&self) -> Result<crate::dynamics::ParameterBox, &'static str> {
+        Ok(crate::dynamics::ParameterBox {
+            mass: self.mass.ok_or("uncertainty.mass")?,
+            grasp_force: self.grasp_force.ok_or("uncertainty.grasp_force")?,
+            finger_friction: self.finger_friction.ok_or("uncertainty.finger_friction")?,
+        })
+    }
 }
 
 /// Pad fit at one configuration.

@@ -280,6 +280,7 @@ impl<'p, 'w> Search<'p, 'w> {
                 steps,
                 propagation: pl.settings.propagation,
                 parameters: pl.parameters(),
+                uncertainty: pl.uncertainty(),
             },
             cost,
             closest_distance: space.metric.distance(closest_q, space.goal.pose),

@@ -89,12 +89,22 @@ impl TrrtStar {
                     .expect("all three parameters were checked");
                 (task.provided_pushers(), PushModel::StablePush(params))
             }
+            Propagation::BoxCones => {
+                let b = task.uncertainty.parameter_box().map_err(|field| {
+                    Error::task(
+                        &task.source,
+                        field,
+                        "is required by the box-cones propagation (its pushes hold over the [uncertainty] box of mass, grasp force and finger friction)",
+                    )
+                })?;
+                (task.provided_pushers(), PushModel::BoxCones(b))
+            }
         };
         let min_switches = match model {
             PushModel::RobustCone => {
                 super::space::switch_lower_bound(&task, &task.goal_region(), &usable)
             }
-            PushModel::StablePush(_) => 0,
+            PushModel::StablePush(_) | PushModel::BoxCones(_) => 0,
         };
         let space = Space {
             min_switches,
@@ -157,8 +167,17 @@ impl TrrtStar {
     /// (sampled dynamics only).
     pub fn parameters(&self) -> Option<PhysicalParameters> {
         match self.space.model {
-            PushModel::RobustCone => None,
+            PushModel::RobustCone | PushModel::BoxCones(_) => None,
             PushModel::StablePush(p) => Some(p),
+        }
+    }
+
+    /// The box of parameters the propagation's pushes hold over (box cones
+    /// only).
+    pub fn uncertainty(&self) -> Option<crate::dynamics::ParameterBox> {
+        match self.space.model {
+            PushModel::BoxCones(b) => Some(b),
+            _ => None,
         }
     }
 

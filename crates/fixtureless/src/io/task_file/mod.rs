@@ -7,6 +7,7 @@
 pub mod auto;
 mod pusher;
 pub mod schema;
+mod uncertainty;
 mod validate;
 mod values;
 

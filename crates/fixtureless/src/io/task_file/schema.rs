@@ -101,6 +101,12 @@ pub struct UncertaintySection {
     /// How far, in degrees, gravity may be off its planned direction in the
     /// gripper frame (the wrist's orientation error).
     pub orientation_error: Option<f64>,
+    /// Object mass range `[low, high]`, kg.
+    pub mass: Option<Exact<2>>,
+    /// Grasp force range, N.
+    pub grasp_force: Option<Exact<2>>,
+    /// Finger friction range.
+    pub finger_friction: Option<Exact<2>>,
 }
 
 /// `[auto_pushers]`: every face and/or every convex vertex a pusher.

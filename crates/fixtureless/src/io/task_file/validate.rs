@@ -19,9 +19,6 @@ use crate::model::{
 use crate::planner::PlannerSettings;
 use crate::se2::Pose;
 
-/// The largest `[uncertainty] orientation_error`, degrees.
-pub const MAX_ORIENTATION_ERROR_DEG: f64 = 45.0;
-
 /// Validates a parsed task file.
 pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     if raw.name.trim().is_empty() {
@@ -43,22 +40,8 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     let (start, goal, position_tolerance, angle_tolerance) = start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
     let (feature_position, feature_width) = feature(file, raw.feature.as_ref())?;
-    let orientation_error = match raw.uncertainty.as_ref().and_then(|u| u.orientation_error) {
-        None => 0.0,
-        Some(deg) => {
-            if !(deg.is_finite() && (0.0..=MAX_ORIENTATION_ERROR_DEG).contains(&deg)) {
-                return Err(Error::task(
-                    file,
-                    "uncertainty.orientation_error",
-                    format!(
-                        "must be from 0 to {MAX_ORIENTATION_ERROR_DEG} degrees, got {}",
-                        crate::limits::show(deg)
-                    ),
-                ));
-            }
-            deg.to_radians()
-        }
-    };
+    let (orientation_error, uncertainty) =
+        super::uncertainty::uncertainty(file, raw.uncertainty.as_ref())?;
     let pushers = match feature_width {
         Some(w) => rest_on_ledge(file, pushers, w, &object)?,
         None => pushers,
@@ -76,6 +59,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         feature_position,
         feature_width,
         orientation_error,
+        uncertainty,
     };
     for (field, q) in [("task.start", start), ("task.goal", goal)] {
         let fit = task.pad_fit(q);

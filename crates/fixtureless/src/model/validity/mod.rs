@@ -23,7 +23,6 @@ mod pad_path;
 
 pub use fault::MotionFault;
 
-use super::plan::Propagation;
 use super::task::{Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
@@ -35,55 +34,8 @@ use crate::se2::{Metric, Pose, Twist};
 use pad_path::{fraction_in_interval, PadPath};
 use std::f64::consts::PI;
 
-/// Which way gravity points in the object frame during a push.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GravityOrientation {
-    /// The pusher's normal points straight up (robust plans): `ĝ = −n`.
-    Balancing,
-    /// The gripper stays upright (prior planners): `ĝ = R(θ)ᵀ (0, −1)`.
-    Upright,
-}
-
-impl GravityOrientation {
-    /// The orientation a plan of `propagation` pushes in.
-    pub fn of(propagation: Propagation) -> Self {
-        match propagation {
-            Propagation::RobustCones => GravityOrientation::Balancing,
-            Propagation::SampledDynamics => GravityOrientation::Upright,
-        }
-    }
-
-    /// `gravity-balancing` or `upright`.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            GravityOrientation::Balancing => "gravity-balancing",
-            GravityOrientation::Upright => "upright",
-        }
-    }
-}
-
-/// What makes a push valid: the one rule per propagation that the planner,
-/// `verify` and `sweep` all apply.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum PushModel {
-    /// The twist stays in the pusher's robust motion cone (robust plans).
-    RobustCone,
-    /// Eq. (7) holds along the push for these parameters with the gripper
-    /// upright (the prior planners' sampled dynamics).
-    StablePush(PhysicalParameters),
-}
-
-impl PushModel {
-    /// The model of a plan of `propagation` that assumes `parameters`;
-    /// `None` for a sampled-dynamics plan without parameters (which cannot
-    /// be checked).
-    pub fn of(propagation: Propagation, parameters: Option<PhysicalParameters>) -> Option<Self> {
-        match propagation {
-            Propagation::RobustCones => Some(PushModel::RobustCone),
-            Propagation::SampledDynamics => parameters.map(PushModel::StablePush),
-        }
-    }
-}
+mod push_model;
+pub use push_model::{GravityOrientation, PushModel};
 
 /// Spacing (mm, in the task's metric) of the points at which eq. (7) is
 /// checked along a motion; eq. (7) is not a cone in twist space, so it is
@@ -272,6 +224,34 @@ impl MotionValidator {
         margin(turn(d)).min(margin(turn(-d))).min(margin(apex))
     }
 
+    /// The eq. (7) margin of `model` at fraction `s` of the motion: the
+    /// parameters' (gripper upright), or the worst over the box's corners
+    /// (pusher normal up); `None` for the robust-cone model, which has no
+    /// eq. (7).
+    pub fn model_margin_at(
+        &self,
+        from: Pose,
+        v: Twist,
+        s: f64,
+        pusher: &Pusher,
+        model: PushModel,
+    ) -> Option<f64> {
+        match model {
+            PushModel::RobustCone => None,
+            PushModel::StablePush(p) => {
+                Some(self.push_margin_at(from, v, s, pusher, p, GravityOrientation::Upright))
+            }
+            PushModel::BoxCones(b) => Some(
+                b.corners()
+                    .into_iter()
+                    .map(|p| {
+                        self.push_margin_at(from, v, s, pusher, p, GravityOrientation::Balancing)
+                    })
+                    .fold(f64::INFINITY, f64::min),
+            ),
+        }
+    }
+
     /// Eq. (7) along the whole motion, at [`MotionValidator::dynamics_points`]:
     /// the pusher sticks for the given parameters and orientation.
     pub fn check_stable_push(
@@ -307,6 +287,9 @@ impl MotionValidator {
             PushModel::StablePush(params) => {
                 self.check_stable_push(from, v, pusher, params, GravityOrientation::Upright)
             }
+            PushModel::BoxCones(b) => b.corners().into_iter().try_for_each(|params| {
+                self.check_stable_push(from, v, pusher, params, GravityOrientation::Balancing)
+            }),
         }
     }
 

@@ -47,7 +47,7 @@ pub(crate) fn for_settings(settings: &PlannerSettings) -> Box<dyn Propagator> {
             min_step_fraction: settings.min_step_fraction,
             step: settings.step,
         }),
-        Propagation::SampledDynamics => Box::new(sampled::SampledPush {
+        Propagation::SampledDynamics | Propagation::BoxCones => Box::new(sampled::SampledPush {
             samples_per_pusher: settings.samples_per_pusher,
             sample_spread: settings.sample_spread,
         }),

@@ -3,11 +3,13 @@
 //! pusher drawn around the desired one (the desired twist itself first),
 //! kept when eq. (7) holds at the parent with the gripper upright; the one
 //! whose end pose is nearest `q_sample` wins, once it holds all along the
-//! step with the pad on the object.
+//! step with the pad on the object. Box cones use the same sampling, with
+//! eq. (7) at every corner of the `[uncertainty]` box and the pusher's
+//! normal up.
 
 use super::{Propagator, UnitStep};
 use crate::cone::MEMBERSHIP_TOLERANCE;
-use crate::model::{GravityOrientation, PushModel};
+use crate::model::PushModel;
 use crate::planner::space::Space;
 use crate::planner::termination::Watch;
 use crate::se2::Twist;
@@ -28,9 +30,12 @@ impl Propagator for SampledPush {
         watch: &mut Watch<'_>,
     ) -> Option<(usize, Twist)> {
         let UnitStep { q, v, q_sample, .. } = step;
-        let PushModel::StablePush(params) = space.model else {
+        if !matches!(
+            space.model,
+            PushModel::StablePush(_) | PushModel::BoxCones(_)
+        ) {
             return None;
-        };
+        }
         let metric = &space.metric;
         let len = metric.twist_norm(v);
         let spread = self.sample_spread * len;
@@ -51,14 +56,10 @@ impl Propagator for SampledPush {
                         v.omega + rng.gen_range(-spread_w..=spread_w),
                     )
                 };
-                let m = space.validator.push_margin_at(
-                    q,
-                    cand,
-                    0.0,
-                    pusher,
-                    params,
-                    GravityOrientation::Upright,
-                );
+                let m = space
+                    .validator
+                    .model_margin_at(q, cand, 0.0, pusher, space.model)
+                    .unwrap_or(f64::NEG_INFINITY);
                 if m >= -MEMBERSHIP_TOLERANCE {
                     passing.push((metric.distance(q.step(cand), q_sample), j, cand));
                 }

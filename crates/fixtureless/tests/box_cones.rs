@@ -1,0 +1,167 @@
+//! Box cones: pushes that stick for every mass, grasp force and finger
+//! friction of the task's `[uncertainty]` box, with every pusher the ledge
+//! provides, balanced or not. Eq. (7) is affine in `(μ_c N, m)` for a fixed
+//! twist, so the box's four corners decide it; these tests check that
+//! against random parameters inside the box, and that box plans exist where
+//! no robust plan can.
+
+use fixtureless::dynamics::PhysicalParameters;
+use fixtureless::execute::{execute, ExecuteSettings};
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::model::{GravityOrientation, MotionValidator, Propagation};
+use fixtureless::planner::{PlannerStatus, TrrtStar};
+use fixtureless::verify::verify;
+use rand::{Rng, SeedableRng};
+
+const BOX: &str =
+    "\n[uncertainty]\nmass = [0.05, 0.2]\ngrasp_force = [10, 20]\nfinger_friction = [0.4, 0.8]\n";
+
+fn hard(name: &str, extra: &str) -> LoadedTask {
+    let path = format!("{}/tasks/hard/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).unwrap() + extra;
+    LoadedTask::from_toml_str(&text, &format!("{name}.toml")).unwrap()
+}
+
+fn solve(
+    loaded: &LoadedTask,
+    seed: u64,
+    propagation: Propagation,
+) -> fixtureless::planner::PlannerOutcome {
+    let mut s = loaded.settings.clone();
+    s.seed = seed;
+    s.propagation = propagation;
+    s.time_limit = 600.0; // the iteration budget decides: the same on any machine
+    TrrtStar::new(loaded.task.clone(), s).unwrap().solve()
+}
+
+#[test]
+fn the_l_bracket_has_a_box_plan_where_no_robust_plan_exists() {
+    let t = hard("l-bracket", BOX);
+    assert_eq!(
+        solve(&t, 1, Propagation::RobustCones).status,
+        PlannerStatus::GoalUnreachable
+    );
+    let out = solve(&t, 1, Propagation::BoxCones);
+    assert!(out.status.is_solved(), "{}", out.status);
+    let plan = &out.plan;
+    assert_eq!(plan.propagation, Propagation::BoxCones);
+    assert!(
+        verify(&t.task, plan).ok(),
+        "{:?}",
+        verify(&t.task, plan).faults
+    );
+    // It pushes with faces that cannot balance gravity alone.
+    assert!(plan
+        .steps
+        .iter()
+        .any(|s| !t.task.balance(s.pusher).balanced));
+    execute(&t.task, plan, t.task.feature(), &ExecuteSettings::default()).unwrap();
+}
+
+#[test]
+fn the_u_channels_box_plan_has_at_most_half_the_robust_switches() {
+    let t = hard("u-channel", BOX);
+    let robust = solve(&t, 3, Propagation::RobustCones);
+    let boxed = solve(&t, 3, Propagation::BoxCones);
+    assert!(robust.status.is_solved() && boxed.status.is_solved());
+    let (r, b) = (robust.plan.pusher_switches(), boxed.plan.pusher_switches());
+    assert!(2 * b <= r, "box {b} switches against robust {r}");
+    assert!(verify(&t.task, &boxed.plan).ok());
+}
+
+#[test]
+fn every_step_holds_inside_the_box_where_the_corners_say_so() {
+    let t = hard("l-bracket", BOX);
+    let out = solve(&t, 1, Propagation::BoxCones);
+    let b = t.task.uncertainty.parameter_box().unwrap();
+    let v = MotionValidator::new(&t.task);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut checked = 0;
+    for st in &out.plan.steps {
+        let p = &t.task.pushers[st.pusher];
+        for f in [0.0, 0.5, 1.0] {
+            for corner in b.corners() {
+                let m = v.push_margin_at(
+                    st.from,
+                    st.twist,
+                    f,
+                    p,
+                    corner,
+                    GravityOrientation::Balancing,
+                );
+                assert!(m >= -1e-9, "a corner slips: {m}");
+            }
+            for _ in 0..20 {
+                let params = PhysicalParameters {
+                    mass: rng.gen_range(b.mass[0]..=b.mass[1]),
+                    grasp_force: rng.gen_range(b.grasp_force[0]..=b.grasp_force[1]),
+                    finger_friction: rng.gen_range(b.finger_friction[0]..=b.finger_friction[1]),
+                };
+                let m = v.push_margin_at(
+                    st.from,
+                    st.twist,
+                    f,
+                    p,
+                    params,
+                    GravityOrientation::Balancing,
+                );
+                assert!(m >= -1e-9, "inside the box it slips: {m} at {params:?}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 60);
+}
+
+#[test]
+fn box_cones_need_the_whole_box_and_plans_record_it() {
+    let partial = "\n[uncertainty]\nmass = [0.05, 0.2]\nfinger_friction = [0.4, 0.8]\n";
+    let t = hard("l-bracket", partial);
+    let mut s = t.settings.clone();
+    s.propagation = Propagation::BoxCones;
+    let e = TrrtStar::new(t.task.clone(), s).unwrap_err();
+    assert_eq!(e.field(), "uncertainty.grasp_force", "{e}");
+    let e = LoadedTask::from_toml_str(
+        &(std::fs::read_to_string(format!(
+            "{}/tasks/hard/l-bracket.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+            + "\n[uncertainty]\nmass = [0.2, 0.05]\n"),
+        "x.toml",
+    )
+    .unwrap_err();
+    assert_eq!(e.field(), "uncertainty.mass");
+
+    // The plan file records the propagation and the box; verify holds the
+    // plan to the task's box.
+    let t = hard("l-bracket", BOX);
+    let out = solve(&t, 1, Propagation::BoxCones);
+    let file = PlanFile::from_outcome(&t.task, 1, &out);
+    let json = file.to_json();
+    assert!(json.contains("\"propagation\": \"box-cones\"") && json.contains("\"uncertainty\""));
+    let back = PlanFile::from_json(&json, "p.json").unwrap();
+    assert_eq!(back, file);
+    assert!(back.verify(&t.task).ok());
+    let mut narrow = back.clone();
+    narrow.uncertainty.as_mut().unwrap().mass = [0.05, 0.1];
+    assert!(narrow
+        .verify(&t.task)
+        .faults
+        .iter()
+        .any(|f| f.contains("does not cover")));
+    let mut none = back.clone();
+    none.uncertainty = None;
+    assert!(none
+        .verify(&t.task)
+        .faults
+        .iter()
+        .any(|f| f.contains("records no uncertainty")));
+    // A task without a box cannot certify it.
+    let plain = hard("l-bracket", "");
+    assert!(back
+        .verify(&plain.task)
+        .faults
+        .iter()
+        .any(|f| f.contains("gives no uncertainty.mass")));
+}

@@ -229,3 +229,19 @@ def test_the_readme_example_runs_and_prints_a_solved_plan(capsys, monkeypatch):
     exec(compile(block, "README.md", "exec"), {})
     out = capsys.readouterr().out
     assert out.startswith("solved 1 ")
+
+
+def test_box_cones_plans_through_the_bindings(tasks):
+    text = (tasks / "hard" / "l-bracket.toml").read_text() + (
+        "\n[uncertainty]\nmass = [0.05, 0.2]\ngrasp_force = [10, 20]\nfinger_friction = [0.4, 0.8]\n"
+    )
+    task = fx.Task.from_toml(text, name="l-bracket.toml")
+    assert fx.plan(task, seed=1).status == "goal_unreachable"
+    plan = fx.plan(task, seed=1, propagation="box-cones")
+    assert plan.solved and plan.propagation == "box-cones"
+    assert json.loads(plan.to_json())["uncertainty"]["mass"] == [0.05, 0.2]
+    assert fx.verify(task, plan) == []
+    assert pickle.loads(pickle.dumps(plan)) == plan
+    with pytest.raises(fx.TaskError) as e:
+        fx.plan(fx.Task.load(tasks / "t-shape.toml"), propagation="box-cones")
+    assert e.value.field == "uncertainty.mass"

@@ -51,6 +51,25 @@ impl SweepGrid {
         })
     }
 
+    /// The default grid of a box-cones plan: on each axis the box's ends
+    /// and points just outside them (`0.8 × low`, `low`, `high`,
+    /// `1.25 × high`), so the box's eight corners are swept with their
+    /// neighbours outside the box.
+    pub fn around_box(b: &crate::dynamics::ParameterBox) -> SweepGrid {
+        let axis = |[lo, hi]: [f64; 2]| {
+            // Rounded to 1e-9 so 0.8 × 0.05 prints as 0.04.
+            let r = |x: f64| (x * 1e9).round() / 1e9;
+            let mut v = vec![r(0.8 * lo), lo, hi, r(1.25 * hi)];
+            v.dedup();
+            v
+        };
+        SweepGrid {
+            mass: axis(b.mass),
+            grasp_force: axis(b.grasp_force),
+            finger_friction: axis(b.finger_friction),
+        }
+    }
+
     /// Checks that every value is positive and finite (friction may be 0).
     pub fn validate(&self) -> Result<(), Error> {
         for (field, name, vals, (lo, hi), unit) in [

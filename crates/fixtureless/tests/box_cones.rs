@@ -165,3 +165,22 @@ fn box_cones_need_the_whole_box_and_plans_record_it() {
         .iter()
         .any(|f| f.contains("gives no uncertainty.mass")));
 }
+
+#[test]
+fn a_box_plan_sweeps_clean_at_its_corners() {
+    use fixtureless::sweep::{sweep, SweepGrid};
+    let t = hard("l-bracket", BOX);
+    let out = solve(&t, 1, Propagation::BoxCones);
+    let b = t.task.uncertainty.parameter_box().unwrap();
+    let corners = SweepGrid {
+        mass: b.mass.to_vec(),
+        grasp_force: b.grasp_force.to_vec(),
+        finger_friction: b.finger_friction.to_vec(),
+    };
+    let report = sweep(&t.task, &out.plan, &corners).unwrap();
+    assert_eq!(report.slipping_pairs, 0, "{report:?}");
+    // The default grid of a box plan: the corners and just outside.
+    let g = SweepGrid::around_box(&b);
+    assert_eq!(g.mass, vec![0.04, 0.05, 0.2, 0.25]);
+    assert_eq!(g.grasp_force, vec![8.0, 10.0, 20.0, 25.0]);
+}

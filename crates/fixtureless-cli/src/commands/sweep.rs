@@ -18,7 +18,12 @@ pub fn run(
 ) -> Result<ExitCode> {
     let task = super::load_task(task_path)?;
     let file = super::load_plan(plan_path)?;
-    let defaults = || SweepGrid::around_task(&task).map_err(anyhow::Error::from);
+    // A box plan is swept at its box's corners and just outside them; any
+    // other plan around the task's own values.
+    let defaults = || match file.uncertainty {
+        Some(b) => Ok(SweepGrid::around_box(&b.into())),
+        None => SweepGrid::around_task(&task).map_err(anyhow::Error::from),
+    };
     let grid = SweepGrid {
         mass: match mass {
             Some(v) => v,

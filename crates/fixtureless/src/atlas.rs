@@ -315,18 +315,7 @@ pub fn atlas(
             })
             .collect()
     };
-    let (cells, threads) = match options.threads {
-        Some(n) if n != 0 && n != rayon::current_num_threads() => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| {
-                    Error::argument("threads", format!("cannot start {n} worker threads: {e}"))
-                })?;
-            (pool.install(run), n)
-        }
-        _ => (run(), rayon::current_num_threads()),
-    };
+    let (cells, threads) = crate::planner::batch::on_pool(options.threads, run)?;
     Ok(Atlas {
         grid: *grid,
         seeds,

@@ -69,23 +69,31 @@ pub fn plan_many(
         planner.solve_with(&termination)
     };
     match options.threads {
-        // rayon's global pool: all cores, no start-up cost per batch (nor
-        // cold allocator arenas in fresh threads); also when it has the
-        // number of threads asked for.
-        None => Ok(queries.par_iter().map(run).collect()),
-        Some(n) if n == 0 || n == rayon::current_num_threads() => {
-            Ok(queries.par_iter().map(run).collect())
-        }
         // One thread: the calling one.
         Some(1) => Ok(queries.iter().map(run).collect()),
-        Some(n) => {
+        // rayon's global pool when it has the threads asked for, else a
+        // pool of its own.
+        threads => on_pool(threads, || queries.par_iter().map(run).collect()).map(|(v, _)| v),
+    }
+}
+
+/// Runs `f` on rayon's global pool when `threads` is `None`, 0 or the
+/// global pool's size (no start-up cost, warm allocator arenas), else on a
+/// pool of `threads` threads; returns its result and the thread count.
+pub(crate) fn on_pool<T: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> T + Send,
+) -> Result<(T, usize), Error> {
+    match threads {
+        Some(n) if n != 0 && n != rayon::current_num_threads() => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
                 .map_err(|e| {
                     Error::argument("threads", format!("cannot start {n} worker threads: {e}"))
                 })?;
-            Ok(pool.install(|| queries.par_iter().map(run).collect()))
+            Ok((pool.install(f), n))
         }
+        _ => Ok((f(), rayon::current_num_threads())),
     }
 }

@@ -3,7 +3,7 @@
 //! friction for box cones).
 
 use super::schema::UncertaintySection;
-use super::values::bounded;
+use super::values::{bounded, friction_spec, ordered};
 use crate::error::Error;
 use crate::model::Uncertainty;
 
@@ -46,38 +46,21 @@ fn ranges(file: &str, u: Option<&UncertaintySection>) -> Result<Uncertainty, Err
                 let [lo, hi] = r.0;
                 let lo = bounded(file, field, lo, domain, unit)?;
                 let hi = bounded(file, field, hi, domain, unit)?;
-                if lo > hi {
-                    return Err(Error::task(
-                        file,
-                        field,
-                        format!(
-                            "the interval [{}, {}] runs backwards: give [low, high]",
-                            crate::limits::show(lo),
-                            crate::limits::show(hi)
-                        ),
-                    ));
-                }
-                Ok([lo, hi])
+                ordered(file, field, lo, hi)
             })
             .transpose()
         };
+    // The same rules as a pusher's friction interval.
     let friction = u
         .finger_friction
         .map(|r| {
-            let f = "uncertainty.finger_friction";
             let [lo, hi] = r.0;
-            let (lo, hi) = (
-                super::values::friction(file, f, lo)?,
-                super::values::friction(file, f, hi)?,
-            );
-            if lo > hi {
-                return Err(Error::task(
-                    file,
-                    f,
-                    "the interval runs backwards: give [low, high]",
-                ));
-            }
-            Ok([lo, hi])
+            let spec = super::schema::FrictionSpec::Range(lo, hi);
+            Ok::<_, Error>(
+                friction_spec(file, "uncertainty.finger_friction", spec)?
+                    .1
+                    .expect("a range"),
+            )
         })
         .transpose()?;
     Ok(crate::model::Uncertainty {

@@ -147,20 +147,25 @@ pub(super) fn friction_spec(
         FrictionSpec::One(mu) => Ok((friction(file, field, mu)?, None)),
         FrictionSpec::Range(lo, hi) => {
             let (lo, hi) = (friction(file, field, lo)?, friction(file, field, hi)?);
-            if lo > hi {
-                return Err(Error::task(
-                    file,
-                    field,
-                    format!(
-                        "the interval [{}, {}] runs backwards: give [low, high]",
-                        limits::show(lo),
-                        limits::show(hi)
-                    ),
-                ));
-            }
-            Ok((lo, Some([lo, hi])))
+            Ok((lo, Some(ordered(file, field, lo, hi)?)))
         }
     }
+}
+
+/// `[lo, hi]`, or an error when the interval runs backwards.
+pub(super) fn ordered(file: &str, field: &str, lo: f64, hi: f64) -> Result<[f64; 2], Error> {
+    if lo > hi {
+        return Err(Error::task(
+            file,
+            field,
+            format!(
+                "the interval [{}, {}] runs backwards: give [low, high]",
+                limits::show(lo),
+                limits::show(hi)
+            ),
+        ));
+    }
+    Ok([lo, hi])
 }
 
 /// A friction coefficient in `[0, limits::MAX_FRICTION]`.

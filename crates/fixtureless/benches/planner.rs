@@ -3,7 +3,8 @@
 //! fixed cycle, so the figure is a mean over seeds 1–20; `batch` plans
 //! seeds 1–20 of the T-shape at once with `plan_many` on 1 and 2 threads;
 //! `hard` plans four tasks of `tasks/hard/` (seeds 1–10 in turn; a run may
-//! end unsolved on its budget, which is part of the figure).
+//! end unsolved on its budget, which is part of the figure); `pushers`
+//! plans one regrasp of a rounded square with 8 to 132 faces, all pushers.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fixtureless::examples::EXAMPLES;
@@ -57,6 +58,7 @@ fn hard(c: &mut Criterion) {
         "polygon-24",
         "square-turn-180",
         "rectangle-low-friction",
+        "trapezoid",
     ] {
         let path = format!("{}/tasks/hard/{name}.toml", env!("CARGO_MANIFEST_DIR"));
         let loaded = LoadedTask::load(std::path::Path::new(&path)).unwrap();
@@ -74,5 +76,58 @@ fn hard(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planner, batch, hard);
+/// An 80 mm square whose corners are rounded (radius 10 mm) by `k` facets
+/// each, every face a pusher (`4 + 4k` pushers), turned 180° in the grasp:
+/// the long faces stay as they are, so the plan (3 switches) does not
+/// change with `k`, and the time shows the cost of the pusher count alone.
+fn rounded_square(k: usize) -> String {
+    let (h, r) = (40.0f64, 10.0f64);
+    let mut vertices = Vec::new();
+    for (corner, (cx, cz)) in [
+        (h - r, r - h),
+        (h - r, h - r),
+        (r - h, h - r),
+        (r - h, r - h),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for i in 0..=k {
+            let a = std::f64::consts::FRAC_PI_2 * (corner as f64 - 1.0 + i as f64 / k as f64);
+            vertices.push(format!(
+                "[{:.6}, {:.6}]",
+                cx + r * a.cos(),
+                cz + r * a.sin()
+            ));
+        }
+    }
+    format!(
+        "name = \"rounded-square\"\n[object]\npolygon = [{}]\nmass = 0.2\nthickness = 20\n\
+         [fingers]\nradius = 6.0\nfriction = 0.8\ngrasp_force = 15.0\n\
+         [auto_pushers]\nedges = true\nfriction = 0.5\n\
+         [task]\nstart = [0, 0, 0]\ngoal = [0, 0, 180]\n",
+        vertices.join(", ")
+    )
+}
+
+fn pushers(c: &mut Criterion) {
+    let mut g = c.benchmark_group("pushers");
+    g.sample_size(10);
+    for k in [1, 4, 16, 32] {
+        let loaded = LoadedTask::from_toml_str(&rounded_square(k), "rounded-square").unwrap();
+        let task = Arc::new(loaded.task);
+        let mut seed = 0u64;
+        g.bench_function(format!("{}_pushers", 4 + 4 * k), |b| {
+            b.iter(|| {
+                seed = seed % 10 + 1;
+                let mut s = loaded.settings.clone();
+                s.seed = seed;
+                TrrtStar::new(Arc::clone(&task), s).unwrap().solve()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, planner, batch, hard, pushers);
 criterion_main!(benches);

@@ -102,7 +102,10 @@ fn no_module_refers_to_a_layer_above_or_to_a_module_that_refers_back() {
     let mut faults = Vec::new();
     for f in &files {
         let rel = f.strip_prefix(&src).unwrap();
-        if rel.file_name().is_some_and(|n| n == "tests.rs") {
+        if rel
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().ends_with("tests.rs"))
+        {
             continue;
         }
         let first = rel

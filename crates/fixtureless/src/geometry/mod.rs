@@ -2,6 +2,7 @@
 
 mod hull;
 mod polygon;
+pub(crate) mod raster;
 mod simple;
 
 pub(crate) use polygon::point_segment_distance as segment_distance;

@@ -33,6 +33,10 @@ pub struct Polygon {
     centroid: [f64; 2],
     /// Polar second moment of area about the frame origin, mm⁴.
     polar_moment_origin: f64,
+    /// For a convex polygon, its edges' inward half-planes `(n, d)` with
+    /// `n` a unit normal: `n · p − d` is the distance inside edge `i`'s
+    /// line. `None` for a non-convex polygon.
+    half_planes: Option<Vec<([f64; 2], f64)>>,
 }
 
 #[inline]
@@ -161,11 +165,13 @@ impl Polygon {
             return Err(PolygonError::Clockwise);
         }
         let k = 1.0 / (6.0 * area);
+        let half_planes = convex_half_planes(&vertices);
         Ok(Polygon {
             vertices,
             area,
             centroid: [cx * k, cz * k],
             polar_moment_origin: polar / 12.0,
+            half_planes,
         })
     }
 
@@ -267,8 +273,27 @@ impl Polygon {
     /// Signed clearance of a disk of radius `r` at `center`: the distance from
     /// the disk to the boundary when the centre is inside (positive when the
     /// whole disk lies in the polygon), negative otherwise.
+    ///
+    /// On a convex polygon an inside centre's distance is the least distance
+    /// inside the edges' lines, `min_i (n_i · p − d_i)` (the polygon is the
+    /// intersection of their half-planes), one dot product per edge; the
+    /// full [`Self::signed_distance`] is taken only outside.
+    #[inline]
     pub fn disk_clearance(&self, center: [f64; 2], r: f64) -> f64 {
+        if let Some(planes) = &self.half_planes {
+            let depth = planes
+                .iter()
+                .fold(f64::INFINITY, |m, &(n, d)| m.min(dot(n, center) - d));
+            if depth >= 0.0 {
+                return depth - r;
+            }
+        }
         self.signed_distance(center) - r
+    }
+
+    /// Whether every interior angle is at most 180°.
+    pub fn is_convex(&self) -> bool {
+        self.half_planes.is_some()
     }
 
     /// Signed distance from `p` to the boundary: positive inside, negative
@@ -324,6 +349,27 @@ impl Polygon {
             cross(e, sub(p, a)) >= -tol * len
         })
     }
+}
+
+/// The inward half-planes of a counter-clockwise polygon whose every turn
+/// is to the left (collinear vertices allowed), or `None`.
+fn convex_half_planes(vertices: &[[f64; 2]]) -> Option<Vec<([f64; 2], f64)>> {
+    let n = vertices.len();
+    let convex = (0..n).all(|i| {
+        let (a, b, c) = (vertices[i], vertices[(i + 1) % n], vertices[(i + 2) % n]);
+        cross(sub(b, a), sub(c, b)) >= 0.0
+    });
+    convex.then(|| {
+        (0..n)
+            .map(|i| {
+                let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+                let e = sub(b, a);
+                let len = e[0].hypot(e[1]);
+                let normal = [-e[1] / len, e[0] / len];
+                (normal, dot(normal, a))
+            })
+            .collect()
+    })
 }
 
 #[cfg(test)]

@@ -69,3 +69,42 @@ fn disk_inside_non_convex_polygon() {
     assert!(!l.contains_disk([22.0, 22.0], 8.0, 1e-9)); // centre outside, near corner
     assert!(!l.contains_disk([15.0, 15.0], 8.0, 1e-9)); // crosses the inner corner
 }
+
+#[test]
+fn convexity_is_known_and_a_notch_breaks_it() {
+    assert!(Polygon::new(rect(10.0, 4.0)).unwrap().is_convex());
+    let notched = vec![
+        [0.0, 0.0],
+        [10.0, 0.0],
+        [10.0, 10.0],
+        [5.0, 4.0],
+        [0.0, 10.0],
+    ];
+    assert!(!Polygon::new(notched).unwrap().is_convex());
+}
+
+proptest::proptest! {
+    #![proptest_config(crate::testing::proptest_config())]
+
+    /// The convex half-plane shortcut of `disk_clearance` is the signed
+    /// distance minus the radius, inside and out.
+    #[test]
+    fn convex_disk_clearance_is_the_signed_distance(
+        n in 3usize..40,
+        radius in 5.0..50.0f64,
+        p in (-60.0..60.0f64, -60.0..60.0f64),
+        r in 0.0..8.0f64,
+    ) {
+        let v: Vec<[f64; 2]> = (0..n)
+            .map(|k| {
+                let a = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+                [radius * a.cos(), 0.6 * radius * a.sin()]
+            })
+            .collect();
+        let polygon = Polygon::new(v).unwrap();
+        proptest::prop_assert!(polygon.is_convex());
+        let p = [p.0, p.1];
+        let expected = polygon.signed_distance(p) - r;
+        proptest::prop_assert!((polygon.disk_clearance(p, r) - expected).abs() < 1e-9);
+    }
+}

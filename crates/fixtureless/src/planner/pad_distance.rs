@@ -10,6 +10,7 @@
 //! geodesic distance to the goal's pad position. A straight-line distance would lead the search
 //! into the notch of a U-channel; the geodesic leads it around.
 
+use crate::geometry::raster::{cells_at_depth, CellGrid};
 use crate::geometry::Polygon;
 
 /// Cells along the longer side of the object's bounding box.
@@ -39,16 +40,13 @@ impl PadDistance {
         let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
         let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
         let slack = 0.5 * std::f64::consts::SQRT_2 * cell;
-        let mut free = vec![false; nx * ny];
-        for iy in 0..ny {
-            for ix in 0..nx {
-                let c = [
-                    lo[0] + (ix as f64 + 0.5) * cell,
-                    lo[1] + (iy as f64 + 0.5) * cell,
-                ];
-                free[iy * nx + ix] = polygon.signed_distance(c) >= radius - slack;
-            }
-        }
+        let grid = CellGrid {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+        };
+        let mut free = cells_at_depth(polygon, &grid, radius - slack);
         let mut field = PadDistance {
             origin: lo,
             cell,

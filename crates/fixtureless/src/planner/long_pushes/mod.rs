@@ -33,7 +33,9 @@
 //! the links are constrained to the motion cones and the layers are sampled.
 
 mod fan;
+mod finish;
 mod to_go;
+mod two_pushes;
 
 use super::search::Search;
 use super::space::Space;
@@ -171,6 +173,10 @@ impl Search<'_, '_> {
                         self.record_goal(g);
                         return true;
                     }
+                }
+                // Two pushes meeting in the middle.
+                if self.one_switch(rng) {
+                    return true;
                 }
             }
             if heuristic.is_none() {
@@ -316,7 +322,13 @@ impl Search<'_, '_> {
 
     /// The pushers to fan out from `q` (not the one that led there): all of
     /// them, or the [`FAN_PUSHERS`] whose cones come nearest `aim`.
-    fn fan_pushers(&self, q: Pose, parent: Option<usize>, aim: Twist, out: &mut Vec<(f64, usize)>) {
+    pub(super) fn fan_pushers(
+        &self,
+        q: Pose,
+        parent: Option<usize>,
+        aim: Twist,
+        out: &mut Vec<(f64, usize)>,
+    ) {
         let space = &self.planner.space;
         out.clear();
         let many = space.usable.len() > FAN_PUSHERS + 1;
@@ -335,65 +347,6 @@ impl Search<'_, '_> {
         if many {
             out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             out.truncate(FAN_PUSHERS);
-        }
-    }
-
-    /// Straight pushes from `k` to the goal and to its nearest backward
-    /// poses; keeps the plan with the fewest pushes in `found`.
-    fn try_goal(&mut self, k: Kept, backward: &[Backward], found: &mut Option<(usize, usize)>) {
-        let space = &self.planner.space;
-        let goal = space.goal.pose;
-        let node = self.tree.node(k.node);
-        let (q, p) = (node.q, node.pusher);
-        let better =
-            |pushes: usize, found: &Option<(usize, usize)>| found.is_none_or(|(f, _)| pushes < f);
-        if space.goal.reached(q) {
-            if better(k.pushes, found) {
-                *found = Some((k.pushes, k.node));
-            }
-            return;
-        }
-        if let Some((j, w, c)) = space.connect(q, p, goal) {
-            let pushes = k.pushes + usize::from(Some(j) != p);
-            if better(pushes, found) {
-                let gd = 0.0;
-                let g = self.tree.add(k.node, j, goal, w, node.cost + c, gd);
-                *found = Some((pushes, g));
-                if Some(j) == p {
-                    return;
-                }
-            }
-        }
-        let mut order: Vec<(f64, usize)> = backward
-            .iter()
-            .enumerate()
-            .map(|(i, b)| (space.metric.distance(q, b.q), i))
-            .collect();
-        if order.len() > BACKWARD_TRIES {
-            order.select_nth_unstable_by(BACKWARD_TRIES, |a, b| {
-                a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
-            });
-            order.truncate(BACKWARD_TRIES);
-        }
-        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        for &(_, i) in &order {
-            let b = backward[i];
-            // The best this backward pose can do: a push of its own pusher.
-            let least = k.pushes + usize::from(p != Some(b.pusher));
-            if !better(least, found) {
-                continue;
-            }
-            if let Some((j, w, c)) = space.connect(q, p, b.q) {
-                let pushes = k.pushes + usize::from(Some(j) != p) + usize::from(j != b.pusher);
-                if better(pushes, found) {
-                    let cost = self.tree.node(k.node).cost + c;
-                    let gd = space.metric.distance(b.q, goal);
-                    let m = self.tree.add(k.node, j, b.q, w, cost, gd);
-                    let cost = cost + edge_cost(Some(j), b.pusher);
-                    let g = self.tree.add(m, b.pusher, goal, b.twist, cost, 0.0);
-                    *found = Some((pushes, g));
-                }
-            }
         }
     }
 }

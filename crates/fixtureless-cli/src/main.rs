@@ -109,6 +109,10 @@ enum Command {
         /// Seed of the random tasks.
         #[arg(long, default_value_t = 1)]
         random_seed: u64,
+        /// Also write each random task to DIR/random-SEED-K.toml (to rerun
+        /// or keep one).
+        #[arg(long, value_name = "DIR", requires = "random")]
+        save_random: Option<PathBuf>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -252,14 +256,19 @@ fn main() -> ExitCode {
             threads,
             random,
             random_seed,
+            save_random,
             planner,
         }) => {
             let threads = Some(commands::bench::threads_used(threads.map(|t| t as usize)));
-            let random = random.map(|n| (random_seed, n));
+            let random = random.map(|count| commands::bench::RandomTasks {
+                seed: random_seed,
+                count,
+                save: save_random,
+            });
             if compare {
                 commands::bench::compare(&tasks, seeds, &planner, threads)
             } else {
-                commands::bench::run(&tasks, random, seeds, &planner, threads)
+                commands::bench::run(&tasks, random.as_ref(), seeds, &planner, threads)
             }
         }
         Some(Command::Execute {

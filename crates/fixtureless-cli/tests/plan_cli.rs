@@ -354,6 +354,54 @@ fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
 }
 
 #[test]
+fn save_random_writes_each_random_task_and_the_file_plans_alike() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("tasks");
+    let o = run(&[
+        "bench",
+        "--random",
+        "3",
+        "--seeds",
+        "1",
+        "--threads",
+        "1",
+        "--save-random",
+        saved.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let row = |out: &str, name: &str| -> String {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(name))
+            .unwrap()
+            .to_string();
+        // Name and goal; the times differ between runs.
+        line.split(']').next().unwrap().to_string()
+    };
+    for k in 0..3 {
+        let file = saved.join(format!("random-1-{k}.toml"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(text.contains(&format!("name = \"random-1-{k}\"")), "{text}");
+        // The saved file benches as the generated task did.
+        let again = run(&[
+            "bench",
+            file.to_str().unwrap(),
+            "--seeds",
+            "1",
+            "--threads",
+            "1",
+        ]);
+        assert!(again.status.success());
+        let name = format!("random-1-{k} ");
+        assert_eq!(row(&stdout(&again), &name), row(&stdout(&o), &name));
+    }
+    // Without --random there is nothing to save: a usage error naming it.
+    let bad = run(&["bench", "--save-random", saved.to_str().unwrap()]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--random <N>"));
+}
+
+#[test]
 fn an_unreachable_goal_is_explained_with_the_pushers_that_would_reach_it() {
     let o = run(&[
         "plan",

@@ -1,7 +1,7 @@
 //! `fixtureless bench`: the paper's Table II on this machine.
 
 use super::plan::PlannerArgs;
-use anyhow::Result;
+use anyhow::{Context, Result};
 use fixtureless::examples::EXAMPLES;
 use fixtureless::io::{LoadedTask, PlanFile};
 use fixtureless::planner::{plan_many, BatchOptions, Query, TrrtStar};
@@ -173,11 +173,22 @@ pub fn table(rows: &[BenchRow]) -> String {
     s
 }
 
+/// The random tasks of `bench --random`.
+#[derive(Debug, Clone)]
+pub struct RandomTasks {
+    /// Seed of the generator.
+    pub seed: u64,
+    /// How many.
+    pub count: u64,
+    /// A folder to write each one to, as `random-SEED-K.toml`.
+    pub save: Option<PathBuf>,
+}
+
 /// Runs the benchmark on `tasks` (default: the built-in examples) on
 /// `threads` threads (all cores when `None`).
 pub fn run(
     tasks: &[PathBuf],
-    random: Option<(u64, u64)>,
+    random: Option<&RandomTasks>,
     seeds: u64,
     args: &PlannerArgs,
     threads: Option<usize>,
@@ -188,7 +199,7 @@ pub fn run(
     let wall = Instant::now();
     let mut rows = Vec::new();
     // A bar over the tasks on a terminal's stderr; nothing otherwise.
-    let count = random.map_or(0, |(_, n)| n as usize)
+    let count = random.map_or(0, |r| r.count as usize)
         + if tasks.is_empty() && random.is_none() {
             EXAMPLES.len()
         } else {
@@ -200,13 +211,23 @@ pub fn run(
         bar.inc(1);
         rows.push(row);
     };
-    if let Some((seed, n)) = random {
-        for i in 0..n {
-            let Some(text) = fixtureless::examples::random_task(seed, i) else {
+    if let Some(r) = random {
+        if let Some(dir) = &r.save {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("--save-random: cannot create {}", dir.display()))?;
+        }
+        for i in 0..r.count {
+            let Some(text) = fixtureless::examples::random_task(r.seed, i) else {
                 bar.inc(1);
                 continue;
             };
-            let loaded = LoadedTask::from_toml_str(&text, &format!("random-{seed}-{i}"))?;
+            let name = format!("random-{}-{i}", r.seed);
+            if let Some(dir) = &r.save {
+                let path = dir.join(format!("{name}.toml"));
+                std::fs::write(&path, &text)
+                    .with_context(|| format!("--save-random: cannot write {}", path.display()))?;
+            }
+            let loaded = LoadedTask::from_toml_str(&text, &name)?;
             push(bench_task(&loaded, seeds, args, threads, None)?);
         }
     }

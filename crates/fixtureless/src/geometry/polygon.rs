@@ -37,6 +37,9 @@ pub struct Polygon {
     /// `n` a unit normal: `n · p − d` is the distance inside edge `i`'s
     /// line. `None` for a non-convex polygon.
     half_planes: Option<Vec<([f64; 2], f64)>>,
+    /// Per vertex `i`: `1 / |v_i − v_{i−1}|²`, for the distance to the
+    /// edge that ends there without a division.
+    inverse_edge_length2: Vec<f64>,
 }
 
 #[inline]
@@ -166,12 +169,19 @@ impl Polygon {
         }
         let k = 1.0 / (6.0 * area);
         let half_planes = convex_half_planes(&vertices);
+        let inverse_edge_length2 = (0..n)
+            .map(|i| {
+                let e = sub(vertices[i], vertices[(i + n - 1) % n]);
+                1.0 / dot(e, e)
+            })
+            .collect();
         Ok(Polygon {
             vertices,
             area,
             centroid: [cx * k, cz * k],
             polar_moment_origin: polar / 12.0,
             half_planes,
+            inverse_edge_length2,
         })
     }
 
@@ -303,7 +313,7 @@ impl Polygon {
         let mut inside = false;
         let mut d2 = f64::INFINITY;
         let mut b = self.vertices[n - 1];
-        for &a in &self.vertices {
+        for (&a, &inv_len2) in self.vertices.iter().zip(&self.inverse_edge_length2) {
             // Crossing number (edge b → a).
             if (a[1] > p[1]) != (b[1] > p[1]) {
                 let x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
@@ -314,8 +324,7 @@ impl Polygon {
             // Squared distance to the edge.
             let e = [a[0] - b[0], a[1] - b[1]];
             let w = [p[0] - b[0], p[1] - b[1]];
-            let len2 = e[0] * e[0] + e[1] * e[1];
-            let t = ((w[0] * e[0] + w[1] * e[1]) / len2).clamp(0.0, 1.0);
+            let t = ((w[0] * e[0] + w[1] * e[1]) * inv_len2).clamp(0.0, 1.0);
             let dx = w[0] - t * e[0];
             let dz = w[1] - t * e[1];
             d2 = d2.min(dx * dx + dz * dz);

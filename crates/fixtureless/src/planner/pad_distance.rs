@@ -13,6 +13,12 @@
 use crate::geometry::raster::{cells_at_depth, CellGrid};
 use crate::geometry::Polygon;
 
+/// `|(x, z)|` without `hypot`'s care for overflow (mm-sized values).
+#[inline]
+fn norm(x: f64, z: f64) -> f64 {
+    (x * x + z * z).sqrt()
+}
+
 /// Cells along the longer side of the object's bounding box.
 pub(crate) const MAX_CELLS_PER_SIDE: usize = 64;
 
@@ -119,7 +125,7 @@ impl PadDistance {
     /// boundary), plus the distance to that cell's centre; `INFINITY` when
     /// no free cell is near.
     pub fn at(&self, p: [f64; 2]) -> f64 {
-        let straight = (p[0] - self.goal[0]).hypot(p[1] - self.goal[1]);
+        let straight = norm(p[0] - self.goal[0], p[1] - self.goal[1]);
         if straight <= 1.5 * self.cell {
             return straight;
         }
@@ -141,7 +147,7 @@ impl PadDistance {
                     self.origin[0] + (jx as f64 + 0.5) * self.cell,
                     self.origin[1] + (jy as f64 + 0.5) * self.cell,
                 ];
-                best = best.min(d + (p[0] - c[0]).hypot(p[1] - c[1]));
+                best = best.min(d + norm(p[0] - c[0], p[1] - c[1]));
             }
         }
         best.max(straight)

@@ -18,6 +18,7 @@
 //!   constant speed `|u|`; intervals are bisected until the Lipschitz bound
 //!   proves the clearance non-negative or a sample shows it negative.
 
+mod cone_reach;
 mod fault;
 mod pad_path;
 

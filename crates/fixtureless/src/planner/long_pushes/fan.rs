@@ -4,12 +4,16 @@
 
 use super::super::space::Space;
 use super::{Backward, LongPushSettings};
-use crate::model::MotionFault;
+use crate::model::{MotionFault, PushModel};
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
 
 /// Bisection steps for the longest valid push along a direction.
 const BISECTIONS: u32 = 9;
+/// The closed-form cone limit is shortened by this fraction, so that the
+/// exact check (which allows a relative tolerance, and computes along the
+/// push differently) sees the push inside.
+const CONE_REACH_SHORTFALL: f64 = 1e-9;
 /// Generators are pulled this far towards the cone's axis.
 const INWARD: f64 = 0.12;
 
@@ -52,8 +56,24 @@ pub(super) fn longest(
         }
     };
     let (mut lo, mut hi) = (0.0, reach);
-    match check(reach) {
-        Ok(()) => return reach,
+    // Under robust cones the cone's own limit is known in closed form
+    // (`MotionValidator::cone_reach`); only the pad, if it leaves first,
+    // is left to bisection.
+    let cone_limit = match space.model {
+        PushModel::RobustCone => space
+            .validator
+            .cone_reach(from, d, space.pusher(j), backward)
+            .map(|t| t * (1.0 - CONE_REACH_SHORTFALL)),
+        _ => None,
+    };
+    if let Some(t) = cone_limit {
+        if t <= 0.0 {
+            return 0.0;
+        }
+        hi = hi.min(t);
+    }
+    match check(hi) {
+        Ok(()) => return hi,
         Err(bad) => hi = hi.min(bad),
     }
     for _ in 0..BISECTIONS {

@@ -62,6 +62,25 @@ pub fn report(task: &Task) -> String {
             .map(|n| format!(", grasp force {n} N"))
             .unwrap_or_default()
     );
+    // Printed when the task gives the ledge's depth (older files print as
+    // they did).
+    let ledge = task.feature();
+    if let Some(d) = ledge.depth {
+        let fingers = match task.object.thickness {
+            Some(t) if d >= t => format!(
+                "at least the object's {t} mm thickness: the pads and the fingers reaching up from them must stay out of it"
+            ),
+            Some(t) => format!("thinner than the object ({t} mm): the fingers pass beside it"),
+            None => "the object's thickness is not given".to_string(),
+        };
+        let _ = writeln!(
+            s,
+            "feature: a ledge {} mm wide and {d} mm deep, top centre {}; {fingers}",
+            fixtureless::limits::show(ledge.width),
+            format::point(ledge.position)
+        );
+    }
+    let finger_validator = fixtureless::model::MotionValidator::new(task);
     let _ = writeln!(s, "pushers:");
     for (j, p) in task.pushers.iter().enumerate() {
         let kind = match p.geometry() {
@@ -113,6 +132,14 @@ pub fn report(task: &Task) -> String {
             Some(why) => format!("NOT provided by the ledge (left out of planning): {why}"),
         };
         let _ = writeln!(s, "  {:<12} {feature}", "");
+        if let Some(c) = finger_validator.finger_clearance(task.start, p) {
+            let verdict = if c >= 0.0 {
+                format!("clear of the ledge by {c:.3} mm")
+            } else {
+                "run into the ledge: this pusher cannot be used from the start".to_string()
+            };
+            let _ = writeln!(s, "  {:<12} fingers at the start: {verdict}", "");
+        }
     }
     for (label, q) in [("start", task.start), ("goal", task.goal)] {
         let fit = task.pad_fit(q);

@@ -257,6 +257,7 @@ pub fn execute(
 ) -> Result<Motion, Error> {
     check_inputs(plan, &feature, settings)?;
     placement::check_pushers(task, plan, &feature)?;
+    placement::check_fingers(task, plan, &feature)?;
     let report = crate::verify::verify(task, plan);
     if !report.ok() {
         return Err(Error::plan(

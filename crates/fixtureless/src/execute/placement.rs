@@ -3,7 +3,7 @@
 
 use super::Feature;
 use crate::error::Error;
-use crate::model::{not_provided_on, Plan, Task};
+use crate::model::{not_provided_on, MotionValidator, Plan, Task};
 use crate::se2::Pose;
 use std::f64::consts::PI;
 
@@ -34,6 +34,33 @@ pub(crate) fn check_pushers(task: &Task, plan: &Plan, feature: &Feature) -> Resu
                 format!(
                     "pusher \"{}\" cannot rest on the ledge: {why}",
                     task.pushers[st.pusher].name()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// When the ledge is at least as deep as the object is thick, the fingers
+/// cannot pass beside it: every push must keep the pads, and the fingers
+/// reaching up from them, out of it (docs/design.md §7, "Fingers and the
+/// feature"). Checked against the ledge given, which may differ from the
+/// task's.
+pub(crate) fn check_fingers(task: &Task, plan: &Plan, feature: &Feature) -> Result<(), Error> {
+    if !feature.blocks_fingers(task.object.thickness) {
+        return Ok(());
+    }
+    let validator = MotionValidator::new(task).with_finger_feature(Some(*feature));
+    for (i, st) in plan.steps.iter().enumerate() {
+        let pusher = &task.pushers[st.pusher];
+        if let Err(fault) = validator.check_fingers(st.from, st.twist, pusher) {
+            return Err(Error::plan(
+                format!("steps[{i}]"),
+                format!(
+                    "pusher \"{}\": {fault} (the ledge is {} mm deep, the object {} mm thick)",
+                    pusher.name(),
+                    crate::limits::show(feature.depth.unwrap_or(0.0)),
+                    crate::limits::show(task.object.thickness.unwrap_or(0.0)),
                 ),
             ));
         }

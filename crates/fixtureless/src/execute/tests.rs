@@ -23,6 +23,7 @@ fn placement_turns_the_normal_up_and_puts_the_midpoint_on_the_ledge() {
     let f = Feature {
         position: [10.0, 5.0],
         width: 100.0,
+        depth: None,
     };
     for j in 0..task.pushers.len() {
         let g = object_pose_on_feature(&task, j, &f);
@@ -128,6 +129,7 @@ fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
     let narrow = Feature {
         position: [0.0, 0.0],
         width: 10.0,
+        depth: None,
     };
     let e = execute(&task, &plan, narrow, &ExecuteSettings::default()).unwrap_err();
     assert!(

@@ -66,6 +66,21 @@ pub struct Feature {
     pub position: [f64; 2],
     /// Its width, mm.
     pub width: f64,
+    /// Its depth along `Y` (the grasp axis), mm, when the task gives it
+    /// (`[feature] depth`); `None`: thinner than the object, as in the
+    /// paper's experiments, so the fingers pass beside it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
+}
+
+impl Feature {
+    /// Whether the fingers cannot pass beside the feature: it is at least
+    /// as deep as the object (of `thickness` along `Y`) is thick, so the
+    /// pads, and the fingers reaching up from them, must stay out of it
+    /// (docs/design.md §7, "Fingers and the feature").
+    pub fn blocks_fingers(&self, thickness: Option<f64>) -> bool {
+        matches!((self.depth, thickness), (Some(d), Some(t)) if d >= t)
+    }
 }
 
 /// A validated task.
@@ -93,6 +108,8 @@ pub struct Task {
     pub feature_position: Option<[f64; 2]>,
     /// Ledge width, mm, as written.
     pub feature_width: Option<f64>,
+    /// Ledge depth along `Y`, mm, as written.
+    pub feature_depth: Option<f64>,
     /// How far (rad) gravity may be off its planned direction in the
     /// gripper frame (`[uncertainty] orientation_error`; 0 when not given):
     /// a pusher is usable robustly only if it tolerates this much
@@ -177,7 +194,15 @@ impl Task {
         Feature {
             position: self.feature_position.unwrap_or([0.0, 0.0]),
             width: self.feature_width.unwrap_or(longest.max(1.0)),
+            depth: self.feature_depth,
         }
+    }
+
+    /// The task's feature when the fingers must stay out of it
+    /// ([`Feature::blocks_fingers`]), else `None`.
+    pub fn finger_blocking_feature(&self) -> Option<Feature> {
+        let f = self.feature();
+        f.blocks_fingers(self.object.thickness).then_some(f)
     }
 
     /// The planner's metric, with this task's `L`.

@@ -133,6 +133,10 @@ pub struct FeatureSection {
     pub position: Option<Exact<2>>,
     /// Ledge width, mm; default: wide enough for every line pusher.
     pub width: Option<f64>,
+    /// Ledge depth along `Y`, mm; default: thinner than the object (the
+    /// fingers pass beside it). At least the object's `thickness`: the
+    /// fingers must stay out of it.
+    pub depth: Option<f64>,
 }
 
 /// `[object]`.

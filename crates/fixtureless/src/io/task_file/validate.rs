@@ -39,7 +39,14 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     let pushers = pushers(file, &raw, &object)?;
     let (start, goal, position_tolerance, angle_tolerance) = start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
-    let (feature_position, feature_width) = feature(file, raw.feature.as_ref())?;
+    let (feature_position, feature_width, feature_depth) = feature(file, raw.feature.as_ref())?;
+    if feature_depth.is_some() && object.thickness.is_none() {
+        return Err(Error::task(
+            file,
+            "feature.depth",
+            "needs the object's thickness (`[object] thickness`, mm along Y): the fingers pass beside a feature thinner than the object and must stay out of one at least as deep",
+        ));
+    }
     let (orientation_error, uncertainty) =
         super::uncertainty::uncertainty(file, raw.uncertainty.as_ref())?;
     let pushers = match feature_width {
@@ -58,6 +65,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         angle_tolerance,
         feature_position,
         feature_width,
+        feature_depth,
         orientation_error,
         uncertainty,
     };
@@ -362,9 +370,9 @@ fn rest_on_ledge(
 fn feature(
     file: &str,
     f: Option<&FeatureSection>,
-) -> Result<(Option<[f64; 2]>, Option<f64>), Error> {
+) -> Result<(Option<[f64; 2]>, Option<f64>, Option<f64>), Error> {
     let Some(f) = f else {
-        return Ok((None, None));
+        return Ok((None, None, None));
     };
     let position = f.position.map(|p| p.0);
     if let Some(p) = position {
@@ -375,5 +383,9 @@ fn feature(
         .width
         .map(|w| length(file, "feature.width", w))
         .transpose()?;
-    Ok((position, w))
+    let depth = f
+        .depth
+        .map(|d| length(file, "feature.depth", d))
+        .transpose()?;
+    Ok((position, w, depth))
 }

@@ -36,6 +36,30 @@ pub enum MotionFault {
         /// Pad clearance there, mm (negative).
         clearance: f64,
     },
+    /// A pad, or the finger reaching up from it, runs into the feature at
+    /// fraction `s` (the feature is at least as deep as the object is
+    /// thick, so the fingers cannot pass beside it); `clearance` is its
+    /// distance from the feature's solid less the pad radius (negative, or
+    /// about zero when the pad grazes it over a stretch).
+    FingersInFeature {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Clearance there, mm.
+        clearance: f64,
+    },
+}
+
+impl MotionFault {
+    /// The fraction of the motion at which the fault was found.
+    pub fn at(&self) -> f64 {
+        match *self {
+            MotionFault::OutsideCone { s, .. }
+            | MotionFault::Slips { s, .. }
+            | MotionFault::PadUnproven { s }
+            | MotionFault::PadOff { s, .. }
+            | MotionFault::FingersInFeature { s, .. } => s,
+        }
+    }
 }
 
 impl fmt::Display for MotionFault {
@@ -61,6 +85,12 @@ impl fmt::Display for MotionFault {
                 "the finger pad leaves the object at {:.1}% of the step (by {:.4} mm)",
                 100.0 * s,
                 -clearance
+            ),
+            MotionFault::FingersInFeature { s, clearance } => write!(
+                f,
+                "a finger runs into the feature at {:.1}% of the step (clearance {:.4} mm): the feature is at least as deep as the object is thick, so the fingers cannot pass beside it",
+                100.0 * s,
+                clearance
             ),
         }
     }

@@ -20,11 +20,12 @@
 
 mod cone_reach;
 mod fault;
+mod fingers;
 mod pad_path;
 
 pub use fault::MotionFault;
 
-use super::task::{Task, GEOMETRY_TOLERANCE};
+use super::task::{Feature, Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
 use crate::dynamics::{
@@ -32,7 +33,7 @@ use crate::dynamics::{
 };
 use crate::geometry::Polygon;
 use crate::se2::{Metric, Pose, Twist};
-use pad_path::{fraction_in_interval, PadPath};
+use pad_path::{fraction_in_interval, prove_clearance, PadPath, Unproved};
 use std::f64::consts::PI;
 
 mod push_model;
@@ -59,16 +60,16 @@ pub struct MotionValidator {
     /// The task's orientation error (rad): eq. (7) must hold for every
     /// gravity direction within it.
     orientation_error: f64,
+    /// The feature the fingers must stay out of (see `fingers.rs`), or
+    /// `None` when they pass beside it.
+    finger_feature: Option<Feature>,
+    /// How far the fingers reach from the pads (mm): the object's
+    /// diameter, so that they reach past it to the palm.
+    finger_length: f64,
 }
 
 /// Relative tolerance of cone checks along motions.
 const CONE_TOLERANCE: f64 = crate::cone::MEMBERSHIP_TOLERANCE;
-/// Bisection depth limit of the pad check.
-const MAX_DEPTH: u32 = 48;
-/// Clearance evaluations of one pad check before it gives up: a motion
-/// whose pad runs along the boundary within the tolerance over a stretch
-/// cannot be proved by bisection, and is not certified.
-const MAX_PAD_EVALUATIONS: u32 = 65_536;
 
 impl MotionValidator {
     /// A validator for `task`.
@@ -81,6 +82,8 @@ impl MotionValidator {
             fingers: task.limit_surface(),
             cone_margin: 0.0,
             orientation_error: task.orientation_error,
+            finger_feature: task.finger_blocking_feature(),
+            finger_length: task.object.polygon.diameter(),
         }
     }
 
@@ -291,7 +294,8 @@ impl MotionValidator {
             PushModel::BoxCones(b) => b.corners().into_iter().try_for_each(|params| {
                 self.check_stable_push(from, v, pusher, params, GravityOrientation::Balancing)
             }),
-        }
+        }?;
+        self.check_fingers(from, v, pusher)
     }
 
     /// The push under `model` and the pad on the object, all along it.
@@ -309,40 +313,12 @@ impl MotionValidator {
     /// Pad fit all along the motion (Lipschitz bisection).
     pub fn check_pad(&self, from: Pose, v: Twist) -> Result<(), MotionFault> {
         let path = PadPath::new(from, v);
-        let polygon = &self.polygon;
-        let r = self.pad_radius;
+        let (polygon, r) = (&self.polygon, self.pad_radius);
         let clearance = |s: f64| polygon.disk_clearance(path.at(s), r);
-        let u = FingerLimitSurface::pad_velocity(path.start, v);
-        let speed = (u[0] * u[0] + u[1] * u[1]).sqrt();
-        let c_start = clearance(0.0);
-        let c_end = clearance(1.0);
-        for (s, c) in [(0.0, c_start), (1.0, c_end)] {
-            if c < -GEOMETRY_TOLERANCE {
-                return Err(MotionFault::PadOff { s, clearance: c });
-            }
-        }
-        let mut stack: Vec<(f64, f64, f64, f64, u32)> = vec![(0.0, c_start, 1.0, c_end, 0)];
-        let mut evaluations = 0;
-        while let Some((s0, c0, s1, c1, depth)) = stack.pop() {
-            if 0.5 * (c0 + c1 - speed * (s1 - s0)) >= -GEOMETRY_TOLERANCE || depth >= MAX_DEPTH {
-                continue;
-            }
-            let sm = 0.5 * (s0 + s1);
-            evaluations += 1;
-            if evaluations > MAX_PAD_EVALUATIONS {
-                return Err(MotionFault::PadUnproven { s: sm });
-            }
-            let cm = clearance(sm);
-            if cm < -GEOMETRY_TOLERANCE {
-                return Err(MotionFault::PadOff {
-                    s: sm,
-                    clearance: cm,
-                });
-            }
-            stack.push((sm, cm, s1, c1, depth + 1));
-            stack.push((s0, c0, sm, cm, depth + 1));
-        }
-        Ok(())
+        prove_clearance(path.speed(v), clearance).map_err(|e| match e {
+            Unproved::Below { s, clearance } => MotionFault::PadOff { s, clearance },
+            Unproved::Stalled { s } => MotionFault::PadUnproven { s },
+        })
     }
 }
 

@@ -55,3 +55,65 @@ pub(crate) fn fraction_in_interval(phi: f64, omega: f64) -> Option<f64> {
     let s = t / omega;
     (s > 0.0 && s < 1.0).then_some(s)
 }
+
+/// Bisection depth limit of a clearance proof.
+const MAX_DEPTH: u32 = 48;
+/// Clearance evaluations of one proof before it gives up: a motion whose
+/// pad runs along the boundary within the tolerance over a stretch cannot
+/// be proved by bisection, and is not certified.
+const MAX_PAD_EVALUATIONS: u32 = 65_536;
+
+/// Why a clearance could not be proved non-negative along a motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Unproved {
+    /// Below `−GEOMETRY_TOLERANCE` at fraction `s`.
+    Below { s: f64, clearance: f64 },
+    /// The evaluation budget ran out near `s`.
+    Stalled { s: f64 },
+}
+
+/// Proves `clearance(s) ≥ −GEOMETRY_TOLERANCE` for every `s ∈ [0, 1]`,
+/// for a `clearance` that changes at most `speed` per unit of `s` (the pad
+/// moves at constant speed `|u|` along a constant twist, so a clearance
+/// 1-Lipschitz in the pad position has `speed = |u|`): between two
+/// evaluated points it cannot dip below `½(c₀ + c₁ − speed · Δs)`; bisect
+/// where that bound is not enough.
+pub(crate) fn prove_clearance(speed: f64, at: impl Fn(f64) -> f64) -> Result<(), Unproved> {
+    use crate::model::task::GEOMETRY_TOLERANCE;
+    let (c_start, c_end) = (at(0.0), at(1.0));
+    for (s, c) in [(0.0, c_start), (1.0, c_end)] {
+        if c < -GEOMETRY_TOLERANCE {
+            return Err(Unproved::Below { s, clearance: c });
+        }
+    }
+    let mut stack: Vec<(f64, f64, f64, f64, u32)> = vec![(0.0, c_start, 1.0, c_end, 0)];
+    let mut evaluations = 0;
+    while let Some((s0, c0, s1, c1, depth)) = stack.pop() {
+        if 0.5 * (c0 + c1 - speed * (s1 - s0)) >= -GEOMETRY_TOLERANCE || depth >= MAX_DEPTH {
+            continue;
+        }
+        let sm = 0.5 * (s0 + s1);
+        evaluations += 1;
+        if evaluations > MAX_PAD_EVALUATIONS {
+            return Err(Unproved::Stalled { s: sm });
+        }
+        let cm = at(sm);
+        if cm < -GEOMETRY_TOLERANCE {
+            return Err(Unproved::Below {
+                s: sm,
+                clearance: cm,
+            });
+        }
+        stack.push((sm, cm, s1, c1, depth + 1));
+        stack.push((s0, c0, sm, cm, depth + 1));
+    }
+    Ok(())
+}
+
+impl PadPath {
+    /// The pads' speed over the object, `|u|` (constant along the path).
+    pub fn speed(&self, v: Twist) -> f64 {
+        let u = crate::contact::FingerLimitSurface::pad_velocity(self.start, v);
+        (u[0] * u[0] + u[1] * u[1]).sqrt()
+    }
+}

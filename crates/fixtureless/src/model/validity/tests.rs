@@ -94,3 +94,40 @@ fn a_pad_sliding_exactly_along_an_edge_is_refused_quickly_not_bisected_forever()
         .check_pad(Pose::new(0.0, 3.5, 0.0), Twist::new(20.0, 0.0, 0.0))
         .is_ok());
 }
+
+proptest! {
+    #![proptest_config(crate::testing::proptest_config())]
+
+    /// The fingers' check agrees with dense sampling of their clearance: it
+    /// never accepts a push along which a sample runs into the ledge, and
+    /// a fault it names is a real one. The square of `hard/` on a ledge
+    /// deeper than it is thick, every face, pushes of any twist.
+    #[test]
+    fn finger_check_agrees_with_sampling(
+        which in 0usize..4, x in -12.0..12.0f64, z in -12.0..12.0f64, th in -3.2..3.2f64,
+        v in (-20.0..20.0f64, -20.0..20.0f64, -2.0..2.0f64))
+    {
+        let text = include_str!("../../../tasks/hard/square-turn-180.toml")
+            .replace("[task]", "[feature]\ndepth = 30\n\n[task]");
+        let task = crate::io::task_from_toml(&text, "square").unwrap();
+        let val = MotionValidator::new(&task);
+        prop_assert!(val.finger_feature().is_some());
+        let p = &task.pushers[which];
+        let from = Pose::new(x, z, th);
+        let v = Twist::new(v.0, v.1, v.2);
+        let sampled = |s: f64| val.finger_clearance(from.step(v.scale(s)), p).unwrap();
+        match val.check_fingers(from, v, p) {
+            Ok(()) => {
+                for i in 0..=2000 {
+                    let s = i as f64 / 2000.0;
+                    prop_assert!(sampled(s) >= -1e-9, "{s}: {}", sampled(s));
+                }
+            }
+            Err(MotionFault::FingersInFeature { s, clearance }) => {
+                prop_assert!((sampled(s) - clearance).abs() < 1e-9);
+                prop_assert!(clearance < 1e-6);
+            }
+            Err(e) => prop_assert!(false, "unexpected {e}"),
+        }
+    }
+}

@@ -4,7 +4,7 @@
 
 use super::super::space::Space;
 use super::{Backward, LongPushSettings};
-use crate::model::{MotionFault, PushModel};
+use crate::model::PushModel;
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
 
@@ -47,12 +47,7 @@ pub(super) fn longest(
             .check_push_and_pad(q0, w, space.pusher(j), space.model)
         {
             Ok(()) => Ok(()),
-            Err(
-                MotionFault::OutsideCone { s, .. }
-                | MotionFault::Slips { s, .. }
-                | MotionFault::PadOff { s, .. }
-                | MotionFault::PadUnproven { s },
-            ) => Err(at(s)),
+            Err(fault) => Err(at(fault.at())),
         }
     };
     let (mut lo, mut hi) = (0.0, reach);

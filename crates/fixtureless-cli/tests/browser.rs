@@ -267,3 +267,62 @@ fn atlas_page_hovers_and_plays_in_a_real_browser() {
     );
     assert!(first.contains("class=\"cell selected\""));
 }
+
+/// The world view of a square turned on a ledge deeper than the square is
+/// thick: the whole finger stays in the view at every frame shown, the
+/// page says the fingers must stay out of the ledge, and the search tree
+/// is drawn over the object's fill (after it in the document).
+#[test]
+fn world_view_frames_the_fingers_and_says_how_they_meet_the_ledge() {
+    let Some(chrome) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required under CI (.ci/run installs Debian's chromium)"
+        );
+        eprintln!("skipped: no chromium on this machine");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let task = dir.path().join("deep.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/tasks/hard/square-turn-180.toml"
+    ))
+    .unwrap()
+    .replace("[task]", "[feature]\ndepth = 30\n\n[task]");
+    std::fs::write(&task, text).unwrap();
+    let (plan, page) = (dir.path().join("p.json"), dir.path().join("p.html"));
+    let task = task.to_str().unwrap();
+    fixtureless(&["plan", task, "-o", plan.to_str().unwrap()]);
+    fixtureless(&[
+        "render",
+        task,
+        plan.to_str().unwrap(),
+        "-o",
+        page.to_str().unwrap(),
+    ]);
+    let url = format!("file://{}", page.display());
+    for frame in ["0", "40", "90", "end"] {
+        let o = browse(
+            &chrome,
+            &format!("{url}#frame={frame}&tree"),
+            &["--dump-dom"],
+        );
+        let dom = String::from_utf8_lossy(&o.stdout).into_owned();
+        assert!(dom.contains("data-ready=\"1\"") && !dom.contains("data-errors="));
+        for p in attr(&dom, "world-finger", "points").split(' ') {
+            let (x, y) = p.split_once(',').unwrap();
+            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+            assert!(
+                (0.0..=460.0).contains(&x) && (0.0..=420.0).contains(&y),
+                "frame {frame}: {p}"
+            );
+        }
+        assert!(
+            dom.contains("fingers stay out of it"),
+            "no end-view caption"
+        );
+        assert!(dom.find("id=\"grasp-object\"").unwrap() < dom.find("id=\"tree\"").unwrap());
+        assert!(dom.contains("marker-end=\"url(#g-head-grasp)\""));
+    }
+}

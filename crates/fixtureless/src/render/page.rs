@@ -24,7 +24,12 @@ pub enum TreeView<'a> {
 struct PageTask<'a> {
     name: &'a str,
     polygon: &'a [[f64; 2]],
+    center_of_mass: [f64; 2],
+    /// Along `Y`, mm, when the task gives it.
+    thickness: Option<f64>,
     pad_radius: f64,
+    /// How far a finger reaches from its pad (the validator's model).
+    finger_length: f64,
     pushers: Vec<PagePusher>,
 }
 
@@ -60,6 +65,8 @@ struct PageData<'a> {
     subtitle: String,
     task: PageTask<'a>,
     feature: crate::execute::Feature,
+    /// The fingers cannot pass beside the feature ([`crate::model::Feature::blocks_fingers`]).
+    fingers_blocked: bool,
     steps: usize,
     frames: Vec<Frame>,
     tree: PageTree,
@@ -135,7 +142,10 @@ pub fn plan_html(task: &Task, plan: &Plan, motion: &Motion, tree: TreeView<'_>) 
         task: PageTask {
             name: &task.name,
             polygon: task.object.polygon.vertices(),
+            center_of_mass: task.object.center_of_mass,
+            thickness: task.object.thickness,
             pad_radius: task.fingers.radius,
+            finger_length: task.object.polygon.diameter(),
             pushers: task
                 .pushers
                 .iter()
@@ -146,6 +156,7 @@ pub fn plan_html(task: &Task, plan: &Plan, motion: &Motion, tree: TreeView<'_>) 
                 .collect(),
         },
         feature: motion.feature,
+        fingers_blocked: motion.feature.blocks_fingers(task.object.thickness),
         steps: plan.steps.len(),
         frames,
         tree,

@@ -172,6 +172,7 @@ def run(argv=None):
     ok = [
         not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
         and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)
+        and r.finger_hit_ledge_s is None
         for r in results
     ]
     if args.json:
@@ -181,7 +182,11 @@ def run(argv=None):
         print(f"{task.name}: {len(results)} replay{'s' if len(results) != 1 else ''} in MuJoCo"
               f"{' (gravity follows the upright gripper)' if args.upright_gripper else ''}")
         print(table(results))
-        print(f"successes (no grasp lost, final pose within 1 mm and 1°, push drift under 0.2 mm X and 0.1 mm Z): "
+        for r in results:
+            if r.finger_hit_ledge_s is not None:
+                print(f"a finger hit the ledge at t = {r.finger_hit_ledge_s:.3f} s (mass {r.mass:g} kg, "
+                      f"grasp force {r.grasp_force:g} N): the ledge is at least as deep as the object is thick")
+        print(f"successes (no grasp lost, no finger on the ledge, final pose within 1 mm and 1°, push drift under 0.2 mm X and 0.1 mm Z): "
               f"{sum(ok)} of {len(ok)}")
     if args.plot:
         nominal = [r for r in results if abs(r.mass - task.mass) < 1e-12

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 
 def _cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
@@ -90,3 +92,11 @@ def convex_pieces(poly):
             if merged:
                 break
     return [[poly[i] for i in piece] for piece in pieces]
+
+
+def diameter(poly):
+    """The length of the bounding box's diagonal (mm), as the planner's
+    `Polygon::diameter`: how far the fingers reach from the pads."""
+    xs = [p[0] for p in poly]
+    zs = [p[1] for p in poly]
+    return math.hypot(max(xs) - min(xs), max(zs) - min(zs))

@@ -58,6 +58,9 @@ class Result:
     final_error_deg: float = 0.0
     max_tracking_error_mm: float = 0.0
     grasp_lost: bool = False
+    # Only in a scene whose ledge the fingers cannot pass beside: the first
+    # time (s) a finger touched the ledge, or None.
+    finger_hit_ledge_s: object = None
     trace: dict = field(default_factory=dict)
 
     def summary(self):
@@ -116,6 +119,9 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     data.ctrl[model.actuator("squeeze_r").id] = grasp_force
     ledge_pairs = [k for k in range(model.npair) if model.pair(k).name.startswith("ledge")]
     pad_geoms = {model.geom("pad_l").id, model.geom("pad_r").id}
+    ledge_geom = model.geom("ledge").id
+    finger_geoms = {model.geom(n).id for n in ("finger_l", "finger_r")
+                    if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) >= 0}
     obj_geoms = {g for g in range(model.ngeom) if model.geom_bodyid[g] == body_obj}
     steps = max(1, round(CONTROL_PERIOD / model.opt.timestep))
     mujoco.mj_forward(model, data)
@@ -193,6 +199,8 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
             for pg in pad_geoms:
                 if pg in pair and pair & obj_geoms:
                     last_contact[pg] = t
+            if ledge_geom in pair and pair & finger_geoms and result.finger_hit_ledge_s is None:
+                result.finger_hit_ledge_s = t
         if any(t - last_contact[pg] > LOST_CONTACT_S for pg in pad_geoms):
             result.grasp_lost = True
         if keep_trace:

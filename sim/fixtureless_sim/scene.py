@@ -18,11 +18,12 @@ from __future__ import annotations
 
 import math
 
-from .geometry import area, convex_pieces
+from .geometry import area, convex_pieces, diameter
 from .task import Task, polar_moment_per_area
 
 MM = 1e-3
 PAD_SPHERE = 0.2  # m: a large sphere tangent to the pad face
+FINGER_THICKNESS = 0.005  # m along y: the finger plates behind the pads
 LEDGE_DEPTH = 0.02  # m below the ledge top
 TIMESTEP = 2e-4
 
@@ -38,7 +39,14 @@ def _fmt(v):
 def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force=None,
           finger_friction=None, ledge_friction=0.5):
     """MJCF text for the task with the object at `object_pose` and the
-    gripper at `gripper_pose` (world, mm and radians)."""
+    gripper at `gripper_pose` (world, mm and radians).
+
+    When the feature is at least as deep (`feature["depth"]`, mm along y)
+    as the object is thick, the fingers cannot pass beside it: the ledge is
+    that deep, and each finger is a plate of the pad's width reaching up the
+    gripper's +z for the object's diameter (as the planner models it) that
+    collides with the ledge (pairs `finger_l`, `finger_r`). Otherwise the
+    fingers have no collision geometry: they pass beside the ledge."""
     mass = task.mass if mass is None else mass
     mu_c = task.finger_friction if finger_friction is None else finger_friction
     t = task.thickness * MM
@@ -57,6 +65,9 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     torsion = task.pressure_constant * task.pad_radius * MM * mu_c
     fx, fz = feature["position"]
     w = feature["width"] * MM
+    depth = feature.get("depth")
+    blocked = depth is not None and depth >= task.thickness
+    ledge_half_y = depth * MM / 2 if blocked else 0.05
     ox, oz, oth = object_pose
     gx, gz, gth = gripper_pose
     geoms = "\n".join(
@@ -76,6 +87,20 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
                 f'friction="{mu_c} {mu_c} {torsion:.9g} 0.0001 0.0001" '
                 'solref="0.002 1" solimp="0.9 0.95 0.0001"/>'
             )
+    if blocked:
+        for side in ("l", "r"):
+            pairs.append(
+                f'    <pair name="finger_{side}" geom1="finger_{side}" geom2="ledge" condim="3" '
+                'friction="0.5 0.5 0.001 0.0001 0.0001"/>'
+            )
+    reach = diameter(task.polygon) * MM
+    pr = task.pad_radius * MM
+    plate = {
+        side: (f'\n        <geom name="finger_{side}" type="box" size="{pr:.9g} {FINGER_THICKNESS / 2:.9g} {reach / 2:.9g}" '
+               f'pos="0 {sign * (t / 2 + FINGER_THICKNESS / 2):.9g} {reach / 2:.9g}" contype="0" conaffinity="0" '
+               'rgba="0.45 0.45 0.45 0.4"/>' if blocked else "")
+        for side, sign in (("l", 1), ("r", -1))
+    }
     r = PAD_SPHERE
     return f"""<mujoco model="fixtureless {task.name}">
   <compiler angle="radian" autolimits="true"/>
@@ -88,7 +113,7 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
   </asset>
   <worldbody>
     <geom name="ledge" type="box" pos="{fx * MM} 0 {fz * MM - LEDGE_DEPTH / 2}"
-          size="{w / 2} 0.05 {LEDGE_DEPTH / 2}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+          size="{w / 2} {ledge_half_y:.9g} {LEDGE_DEPTH / 2}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
     <body name="target" mocap="true" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}"/>
     <body name="palm" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}" gravcomp="1">
       <freejoint name="palm"/>
@@ -96,12 +121,12 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
       <body name="finger_l" pos="0 0 0" gravcomp="1">
         <joint name="slide_l" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
         <inertial pos="0 {t / 2 + 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
-        <geom name="pad_l" type="sphere" size="{r}" pos="0 {t / 2 + r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>
+        <geom name="pad_l" type="sphere" size="{r}" pos="0 {t / 2 + r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>{plate["l"]}
       </body>
       <body name="finger_r" pos="0 0 0" gravcomp="1">
         <joint name="slide_r" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
         <inertial pos="0 {-t / 2 - 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
-        <geom name="pad_r" type="sphere" size="{r}" pos="0 {-t / 2 - r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>
+        <geom name="pad_r" type="sphere" size="{r}" pos="0 {-t / 2 - r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>{plate["r"]}
       </body>
     </body>
     <body name="object" pos="{ox * MM} 0 {oz * MM}" quat="{_fmt(quat_y(oth))}">

@@ -233,13 +233,13 @@ def test_the_readme_example_runs_and_prints_a_solved_plan(capsys, monkeypatch):
 
 def test_box_cones_plans_through_the_bindings(tasks):
     text = (tasks / "hard" / "l-bracket.toml").read_text() + (
-        "\n[uncertainty]\nmass = [0.05, 0.2]\ngrasp_force = [10, 20]\nfinger_friction = [0.4, 0.8]\n"
+        "\n[uncertainty]\nmass = [0.05, 0.15]\ngrasp_force = [15, 25]\nfinger_friction = [0.7, 0.9]\n"
     )
     task = fx.Task.from_toml(text, name="l-bracket.toml")
     assert fx.plan(task, seed=1).status == "goal_unreachable"
     plan = fx.plan(task, seed=1, propagation="box-cones")
     assert plan.solved and plan.propagation == "box-cones"
-    assert json.loads(plan.to_json())["uncertainty"]["mass"] == [0.05, 0.2]
+    assert json.loads(plan.to_json())["uncertainty"]["mass"] == [0.05, 0.15]
     assert fx.verify(task, plan) == []
     assert pickle.loads(pickle.dumps(plan)) == plan
     with pytest.raises(fx.TaskError) as e:

@@ -58,6 +58,39 @@ impl<'t> StepChecker<'t> {
         }
     }
 
+    /// A box plan's transfer into step `n`, whose pusher follows
+    /// `previous` (`None` for the first: the approach): the grasp alone must
+    /// carry the object where it starts, at the box's worst
+    /// ([`crate::model::box_carry_margin`]). Other plans know no box.
+    pub fn check_transfer(
+        &self,
+        n: usize,
+        st: &PlanStep,
+        previous: Option<usize>,
+        faults: &mut Vec<String>,
+    ) {
+        let Some(PushModel::BoxCones(b)) = self.model else {
+            return;
+        };
+        if previous == Some(st.pusher) {
+            return;
+        }
+        let m = crate::model::box_carry_margin(self.task, &b, st.from);
+        if m < 0.0 {
+            let what = match previous {
+                None => "the approach".to_string(),
+                Some(p) => format!(
+                    "the transfer from \"{}\" to \"{}\"",
+                    self.task.pushers[p].name(),
+                    self.task.pushers[st.pusher].name()
+                ),
+            };
+            faults.push(format!(
+                "step {n}: {what} starts where the grasp alone cannot carry the object at the box's heaviest, weakest corner (carrying margin {m:.3})"
+            ));
+        }
+    }
+
     /// The mechanics of step `n` (from 1): its pusher usable, its twist
     /// `log(from⁻¹ · to)`, the push valid and the pad on the object all
     /// along it.
@@ -216,6 +249,12 @@ pub fn verify(task: &Task, plan: &Plan) -> VerifyReport {
     for (i, st) in plan.steps.iter().enumerate() {
         let n = i + 1;
         checker.check(n, st, &mut faults);
+        checker.check_transfer(
+            n,
+            st,
+            i.checked_sub(1).map(|k| plan.steps[k].pusher),
+            &mut faults,
+        );
         let (prev, what) = match i {
             0 => (task.start, "the task's start".to_string()),
             _ => (plan.steps[i - 1].to, format!("step {i}'s end")),

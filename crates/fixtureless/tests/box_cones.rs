@@ -8,12 +8,19 @@
 use fixtureless::dynamics::PhysicalParameters;
 use fixtureless::execute::{execute, ExecuteSettings};
 use fixtureless::io::{LoadedTask, PlanFile};
-use fixtureless::model::{GravityOrientation, MotionValidator, Propagation};
+use fixtureless::model::{box_carry_margin, GravityOrientation, MotionValidator, Propagation};
 use fixtureless::planner::{PlannerStatus, TrrtStar};
 use fixtureless::verify::verify;
 use rand::{Rng, SeedableRng};
 
+/// A box the grasp can carry the hard tasks' starts through: at its
+/// heaviest, weakest corner the pads hold the weight and its torque
+/// (docs/design.md §7); a weaker one is refused (see below).
 const BOX: &str =
+    "\n[uncertainty]\nmass = [0.05, 0.15]\ngrasp_force = [15, 25]\nfinger_friction = [0.7, 0.9]\n";
+/// The example box: at 0.2 kg, 10 N and μ_c 0.4 the grasp alone
+/// cannot carry either task's start to the ledge.
+const WEAK_BOX: &str =
     "\n[uncertainty]\nmass = [0.05, 0.2]\ngrasp_force = [10, 20]\nfinger_friction = [0.4, 0.8]\n";
 
 fn hard(name: &str, extra: &str) -> LoadedTask {
@@ -181,6 +188,64 @@ fn a_box_plan_sweeps_clean_at_its_corners() {
     assert_eq!(report.slipping_pairs, 0, "{report:?}");
     // The default grid of a box plan: the corners and just outside.
     let g = SweepGrid::around_box(&b);
-    assert_eq!(g.mass, vec![0.04, 0.05, 0.2, 0.25]);
-    assert_eq!(g.grasp_force, vec![8.0, 10.0, 20.0, 25.0]);
+    assert_eq!(g.grasp_force, vec![12.0, 15.0, 25.0, 31.25]);
+    assert_eq!(g.mass.len(), 4);
+    assert!((g.mass[0] - 0.04).abs() < 1e-12 && (g.mass[3] - 0.1875).abs() < 1e-12);
+}
+
+#[test]
+fn a_box_the_grasp_cannot_carry_through_the_approach_is_refused_with_the_reach_needed() {
+    for name in ["l-bracket", "u-channel"] {
+        let t = hard(name, WEAK_BOX);
+        let mut s = t.settings.clone();
+        s.propagation = Propagation::BoxCones;
+        let e = TrrtStar::new(t.task.clone(), s).unwrap_err();
+        assert_eq!(e.field(), "uncertainty", "{e}");
+        let msg = e.to_string();
+        assert!(
+            msg.contains("cannot carry the object at its start")
+                && msg.contains("would have to be within"),
+            "{msg}"
+        );
+    }
+}
+
+#[test]
+fn every_transfer_of_a_box_plan_is_carried_at_the_boxs_worst() {
+    for (name, seed) in [("l-bracket", 1), ("u-channel", 3)] {
+        let t = hard(name, BOX);
+        let out = solve(&t, seed, Propagation::BoxCones);
+        assert!(out.status.is_solved());
+        let b = t.task.uncertainty.parameter_box().unwrap();
+        let steps = &out.plan.steps;
+        assert!(box_carry_margin(&t.task, &b, t.task.start) >= 0.0);
+        let mut switches = 0;
+        for w in steps.windows(2) {
+            if w[0].pusher != w[1].pusher {
+                switches += 1;
+                let m = box_carry_margin(&t.task, &b, w[1].from);
+                assert!(
+                    m >= 0.0,
+                    "{name}: a transfer at {:?} is not carried ({m})",
+                    w[1].from
+                );
+            }
+        }
+        assert!(switches >= 1);
+    }
+    // `verify` checks the same: the plan re-labelled as holding over the
+    // weak box, against a task with that box, fails at its approach.
+    let t = hard("l-bracket", BOX);
+    let out = solve(&t, 1, Propagation::BoxCones);
+    let mut file = PlanFile::from_outcome(&t.task, 1, &out);
+    let u = file.uncertainty.as_mut().unwrap();
+    (u.mass, u.grasp_force, u.finger_friction) = ([0.05, 0.2], [10.0, 20.0], [0.4, 0.8]);
+    let weak = hard("l-bracket", WEAK_BOX);
+    let faults = file.verify(&weak.task).faults;
+    assert!(
+        faults.iter().any(
+            |f| f.starts_with("step 1: the approach starts where the grasp alone cannot carry")
+        ),
+        "{faults:?}"
+    );
 }

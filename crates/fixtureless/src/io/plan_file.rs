@@ -300,8 +300,11 @@ impl PlanFile {
                 ));
                 continue;
             };
+            let previous = indices.last().copied();
             indices.push(j);
-            checker.check(n, &st.to_step(j), &mut faults);
+            let step = st.to_step(j);
+            checker.check(n, &step, &mut faults);
+            checker.check_transfer(n, &step, previous, &mut faults);
             if i == 0 {
                 if !joined(st.from, task.start.to_mm_deg()) {
                     faults.push(format!(

@@ -3,12 +3,14 @@
 //! test, the in-memory [`Plan`] with its cost and switch rules, and state
 //! and motion validity (OMPL's `StateValidityChecker` and `MotionValidator`).
 
+pub mod carry;
 pub mod feature;
 pub mod goal;
 pub mod plan;
 pub mod task;
 pub mod validity;
 
+pub use carry::box_carry_margin;
 pub use feature::{not_provided, not_provided_on, object_pose_on_feature};
 pub use goal::GoalRegion;
 pub use plan::{

@@ -226,6 +226,11 @@ impl<'p, 'w> Search<'p, 'w> {
         } else {
             steps
         };
+        // A box plan's transfers must be carried at the box's worst
+        // (rewiring can move a switch to where they cannot).
+        if !pl.space.transfers_carried(&steps) {
+            return;
+        }
         let cost = plan_cost(steps.iter().map(|s| s.pusher));
         if self.best.as_ref().is_none_or(|(_, c)| cost < *c) {
             self.best = Some((steps, cost));

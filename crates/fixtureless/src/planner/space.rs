@@ -29,6 +29,33 @@ impl Space {
         &self.task.pushers[j]
     }
 
+    /// Whether the grasp alone can carry the object at `q` through a
+    /// transfer: for box-cones plans, at the box's worst
+    /// ([`crate::model::box_carry_margin`]); the other modes know no box
+    /// (`execute` reports their transfers' margins).
+    #[inline]
+    pub fn carry_ok(&self, q: Pose) -> bool {
+        match self.model {
+            PushModel::BoxCones(b) => crate::model::box_carry_margin(&self.task, &b, q) >= 0.0,
+            _ => true,
+        }
+    }
+
+    /// Whether a push of pusher `j` may follow one of `parent` at `q`: the
+    /// same pusher, or a transfer the grasp can carry ([`Space::carry_ok`]).
+    #[inline]
+    pub fn may_switch(&self, q: Pose, parent: Option<usize>, j: usize) -> bool {
+        parent.is_none() || parent == Some(j) || self.carry_ok(q)
+    }
+
+    /// Whether every transfer of `steps` (each change of pusher) can be
+    /// carried by the grasp alone ([`Space::carry_ok`] where it starts).
+    pub fn transfers_carried(&self, steps: &[crate::model::PlanStep]) -> bool {
+        steps
+            .windows(2)
+            .all(|w| w[0].pusher == w[1].pusher || self.carry_ok(w[1].from))
+    }
+
     /// Whether pusher `j` holds the motion `from · exp(s w)`, `s ∈ [0, 1]`,
     /// under the push model (the pad is checked separately).
     #[inline]
@@ -48,11 +75,12 @@ impl Space {
         to: Pose,
     ) -> Option<(usize, Twist, f64)> {
         let w = from.twist_to(to);
+        let switch_ok = parent_pusher.is_none() || self.carry_ok(from);
         let mut order = parent_pusher.into_iter().chain(
             self.usable
                 .iter()
                 .copied()
-                .filter(|&j| Some(j) != parent_pusher),
+                .filter(|&j| Some(j) != parent_pusher && switch_ok),
         );
         // The pad's path does not depend on the pusher: check it once, for
         // the first pusher whose cone holds the motion.

@@ -29,7 +29,12 @@ impl Propagator for SampledPush {
         rng: &mut dyn RngCore,
         watch: &mut Watch<'_>,
     ) -> Option<(usize, Twist)> {
-        let UnitStep { q, v, q_sample, .. } = step;
+        let UnitStep {
+            q,
+            v,
+            q_sample,
+            parent_pusher,
+        } = step;
         if !matches!(
             space.model,
             PushModel::StablePush(_) | PushModel::BoxCones(_)
@@ -42,6 +47,9 @@ impl Propagator for SampledPush {
         let spread_w = spread / metric.length;
         let mut passing: Vec<(f64, usize, Twist)> = Vec::new();
         for &j in &space.usable {
+            if !space.may_switch(q, parent_pusher, j) {
+                continue;
+            }
             let pusher = space.pusher(j);
             for k in 0..self.samples_per_pusher {
                 if watch.stop() {

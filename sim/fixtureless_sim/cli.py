@@ -3,6 +3,10 @@
     fixtureless-sim TASK.toml MOTION.json [--point | --mass F,.. --grasp-force F,.. --finger-friction F,..]
                     [--json] [--plot FILE.png]
     fixtureless-sim TASK.toml MOTION.json --repeat 20 [--seed 1]
+    fixtureless-sim TASK.toml MOTION.json --box [--at M,N,MU ...]   # the [uncertainty] box's 8 corners
+    fixtureless-sim TASK.toml MOTION.json --at 0.2,10,0.4 [--at ...]  # given points (kg, N, mu_c)
+
+Each replay prints its progress (point k of n, elapsed) on stderr.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ import argparse
 import json
 import random
 import sys
+import time
 
 from . import replay as rp
 from . import task as tk
@@ -74,44 +79,73 @@ def table(results):
     return "\n".join(lines)
 
 
-def plot(results, path, title):
+def push_stretches(trace):
+    """The pushes of a trace: (first, last) sample indices of each run of
+    push phases."""
+    out, start = [], None
+    phases = trace["phase"]
+    for i, ph in enumerate(phases):
+        if ph == "push" and start is None:
+            start = i
+        if ph != "push" and start is not None:
+            out.append((start, i - 1))
+            start = None
+    if start is not None:
+        out.append((start, len(phases) - 1))
+    return out
+
+
+def plot(results, path, title, pushers=None):
+    """ΔX, ΔZ and Δθ of the object relative to the ledge during each push
+    (from the push's start), against time spent pushing: the transfers
+    between pushes are cut out of the time axis, each push is labelled with
+    its pusher, and the paper's bounds (0.2 mm in X, 0.1 mm in Z) are drawn."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    labelled = False
     for r in results:
         tr = r.trace
         if not len(tr.get("t", [])):
             continue
-        # Displacement relative to the ledge from the start of each push.
-        dx, dz = [], []
-        base = None
-        for i, ph in enumerate(tr["phase"]):
-            if ph == "push":
-                if base is None:
-                    base = (tr["x"][i], tr["z"][i])
-                dx.append(tr["x"][i] - base[0])
-                dz.append(tr["z"][i] - base[1])
-            else:
-                base = None
-                dx.append(float("nan"))
-                dz.append(float("nan"))
-        label = f"grasp force {r.grasp_force:g} N"
-        axes[0].plot(tr["t"], dx, label=label)
-        axes[1].plot(tr["t"], dz, label=label)
+        offset, first = 0.0, True
+        for k, (a, b) in enumerate(push_stretches(tr)):
+            t0 = tr["t"][a]
+            ts = [offset + t - t0 for t in tr["t"][a:b + 1]]
+            series = [
+                [x - tr["x"][a] for x in tr["x"][a:b + 1]],
+                [z - tr["z"][a] for z in tr["z"][a:b + 1]],
+                [th - tr["theta"][a] for th in tr["theta"][a:b + 1]],
+            ]
+            for ax, ys in zip(axes, series):
+                ax.plot(ts, ys, color=f"C{results.index(r)}",
+                        label=f"grasp force {r.grasp_force:g} N" if first and ax is axes[0] else None)
+            if not labelled:
+                for ax in axes:
+                    ax.axvline(offset, color="0.75", lw=0.8)
+                name = pushers[k] if pushers and k < len(pushers) else (r.segments[k].pusher if k < len(r.segments) else "")
+                axes[0].annotate(name, (offset, 1.0), xycoords=("data", "axes fraction"),
+                                 xytext=(3, -12), textcoords="offset points", fontsize=8, color="0.3")
+            first = False
+            offset = ts[-1]
+        labelled = True
     axes[0].set_ylabel("ΔX (mm)")
     axes[1].set_ylabel("ΔZ (mm)")
-    axes[1].set_xlabel("time (s)")
+    axes[2].set_ylabel("Δθ (°)")
+    axes[2].set_xlabel("time pushing (s; transfers between pushes cut out)")
     for a, lim in zip(axes, (0.2, 0.1)):  # the paper's bounds: 0.2 mm in X, 0.1 mm in Z
         a.axhline(lim, color="0.6", lw=0.8, ls="--")
         a.axhline(-lim, color="0.6", lw=0.8, ls="--")
+    for a in axes:
         a.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
+    axes[0].legend(fontsize=8, loc="lower right")
     axes[0].set_title(title)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def main(argv=None):
@@ -142,6 +176,10 @@ def run(argv=None):
     ap.add_argument("--repeat", type=int, default=0,
                     help="replay N times in a row with grasp force and finger friction drawn per run")
     ap.add_argument("--seed", type=int, default=1, help="seed of --repeat's draws")
+    ap.add_argument("--box", action="store_true",
+                    help="the 8 corners of the task's [uncertainty] box (mass, grasp force, finger friction)")
+    ap.add_argument("--at", action="append", default=[], metavar="M,N,MU",
+                    help="a point: mass kg, grasp force N, finger friction (repeatable; adds to --box)")
     ap.add_argument("--json", action="store_true", help="print JSON")
     ap.add_argument("--plot", help="PNG of displacement against time per grasp force")
     args = ap.parse_args(argv)
@@ -153,7 +191,20 @@ def run(argv=None):
     if motion.get("task") != task.name:
         raise UsageError(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")
     points = []
-    if args.repeat:
+    if args.box:
+        missing = [k for k in ("mass", "grasp_force", "finger_friction") if k not in (task.uncertainty or {})]
+        if missing:
+            raise UsageError(f"--box: the task gives no [uncertainty] {missing[0]} range")
+        u = task.uncertainty
+        points += [(m, n, mu) for m in u["mass"] for n in u["grasp_force"] for mu in u["finger_friction"]]
+    for text in args.at:
+        vals = _factors(text, "at")
+        if len(vals) != 3:
+            raise UsageError(f"--at: expected mass,grasp_force,finger_friction (3 numbers), got '{text}'")
+        points.append(vals)
+    if args.box or args.at:
+        pass  # the points above
+    elif args.repeat:
         rng = random.Random(args.seed)
         for _ in range(args.repeat):
             points.append((task.mass, task.grasp_force * rng.uniform(0.5, 2.0),
@@ -166,9 +217,14 @@ def run(argv=None):
                 for fmu in _factors(args.finger_friction, "finger-friction"):
                     points.append((task.mass * fm, task.grasp_force * fn, task.finger_friction * fmu))
     results = []
-    for m, n, mu in points:
+    started = time.monotonic()
+    for k, (m, n, mu) in enumerate(points, 1):
+        print(f"point {k} of {len(points)}: mass {m:g} kg, grasp force {n:g} N, finger friction {mu:g} "
+              f"(elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
         results.append(rp.replay(task, motion, mass=m, grasp_force=n, finger_friction=mu,
                                  keep_trace=bool(args.plot), upright_gripper=args.upright_gripper))
+    print(f"{len(points)} replay{'s' if len(points) != 1 else ''} in {time.monotonic() - started:.0f} s",
+          file=sys.stderr, flush=True)
     ok = [
         not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
         and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)

@@ -44,6 +44,9 @@ class Task:
     grasp_force: float  # N
     pushers: dict
     goal: tuple  # (x mm, z mm, theta deg)
+    # The [uncertainty] ranges given ("mass", "grasp_force",
+    # "finger_friction": [low, high]), as `check --json` resolves them.
+    uncertainty: dict = None
 
 
 def resolve(path):
@@ -87,6 +90,8 @@ def from_resolved(d, source):
             grasp_force=float(need("fingers", "grasp_force")),
             pushers=pushers,
             goal=tuple(map(float, d["goal"])),
+            uncertainty={k: tuple(map(float, v)) for k, v in d.get("uncertainty", {}).items()
+                         if k in ("mass", "grasp_force", "finger_friction")},
         )
     except (KeyError, TypeError) as e:
         raise TaskError(source, "", f"not a resolved task (`fixtureless check --json`): missing {e}") from None

@@ -116,6 +116,12 @@ enum Command {
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
+    /// Print a shell completion script, e.g. `fixtureless completions bash >
+    /// ~/.local/share/bash-completion/completions/fixtureless`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
     /// The regrasp atlas: plan from the start to every goal of a grid, in
     /// parallel, keeping per cell the best plan over seeds 1..=K.
     Map {
@@ -207,6 +213,12 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
+        Some(Command::Completions { shell }) => {
+            use clap::CommandFactory;
+            let mut cmd = Cli::command();
+            clap_complete::generate(shell, &mut cmd, "fixtureless", &mut std::io::stdout());
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Check { task, json }) => commands::check::run(&task, json),
         Some(Command::Cone {
             task,

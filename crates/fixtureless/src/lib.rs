@@ -26,6 +26,22 @@
 //!    animated page), [`io`] (task, plan and motion files, the resolved
 //!    task) and the built-in [`examples`].
 //!
+//! ## The flow
+//!
+//! | step | call | gives |
+//! | --- | --- | --- |
+//! | read and validate a task file | [`io::LoadedTask::load`] (or [`io::task_from_toml`]) | [`model::Task`] and [`planner::PlannerSettings`] |
+//! | plan | [`planner::TrrtStar::new`] then [`planner::TrrtStar::solve`] ([`planner::plan_many`] for many at once) | [`planner::PlannerOutcome`]: a [`planner::PlannerStatus`] and a [`model::Plan`] |
+//! | verify | [`verify::verify`] | the faults, none for a plan that holds |
+//! | save, reload | [`io::PlanFile::from_outcome`], [`io::PlanFile::to_json`], [`io::PlanFile::load`] | the plan file other tools read |
+//! | check over parameters | [`sweep::sweep`] | where eq. (7) holds and where it slips |
+//! | execute against the ledge | [`execute::execute`] | [`execute::Motion`]: the gripper's waypoints, pushes and transfers |
+//! | render | [`render::plan_svg`], [`render::cone_svg`], [`render::plan_html`] | the paper's figures and the animated page |
+//! | map many goals | [`atlas::Atlas`] ([`atlas`]) | the regrasp atlas |
+//!
+//! `examples/plan_task.rs` runs it end to end (`cargo run --release -p
+//! fixtureless --example plan_task -- TASK.toml OUT_DIR`). In short:
+//!
 //! ```
 //! use fixtureless::examples::EXAMPLES;
 //! use fixtureless::io::PlanFile;
@@ -39,6 +55,16 @@
 //! assert!(fixtureless::verify::verify(&task, &outcome.plan).ok());
 //! let file = PlanFile::from_outcome(&task, 1, &outcome);
 //! assert!(file.verify(&task).ok());
+//! let motion = fixtureless::execute::execute(
+//!     &task,
+//!     &outcome.plan,
+//!     task.feature(),
+//!     &fixtureless::execute::ExecuteSettings::default(),
+//! )
+//! .unwrap();
+//! assert!(motion.waypoints.len() > 2);
+//! let svg = fixtureless::render::plan_svg(&task, &outcome.plan).unwrap();
+//! assert!(svg.contains("<svg"));
 //! ```
 //!
 //! Conventions are the paper's (docs/design.md §2): lengths in mm, angles

@@ -50,6 +50,15 @@ pub struct ResolvedUncertainty {
     /// How far gravity may be off its planned direction, degrees (0 when
     /// the file gives none).
     pub orientation_error: f64,
+    /// The `[uncertainty]` mass range, kg, when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass: Option<[f64; 2]>,
+    /// The grasp force range, N, when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grasp_force: Option<[f64; 2]>,
+    /// The finger friction range, when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub finger_friction: Option<[f64; 2]>,
 }
 
 /// The object.
@@ -200,6 +209,9 @@ impl ResolvedTask {
             feature: task.feature(),
             uncertainty: ResolvedUncertainty {
                 orientation_error: task.orientation_error.to_degrees(),
+                mass: task.uncertainty.mass,
+                grasp_force: task.uncertainty.grasp_force,
+                finger_friction: task.uncertainty.finger_friction,
             },
             planner: settings.clone(),
             warnings: task.warnings(),

@@ -2,8 +2,9 @@
 //! `.ci/run` installs): no console errors, the slider moves the object
 //! (two screenshots differ), and a screenshot is not blank.
 //!
-//! Without chromium the test is skipped on a developer machine and fails
-//! under CI (`CI` set), where it must run.
+//! Without chromium the tests are ignored, with the reason, on a developer
+//! machine (`build.rs` looks for it) and run under CI (`CI` set), where a
+//! missing chromium fails them.
 
 mod common;
 
@@ -78,6 +79,10 @@ fn pixels(png_path: &Path) -> (u32, u32, Vec<u8>) {
 }
 
 #[test]
+#[cfg_attr(
+    not(have_chromium),
+    ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
+)]
 fn page_runs_in_a_real_browser() {
     let Some(chrome) = chromium() else {
         assert!(
@@ -198,6 +203,10 @@ fn page_runs_in_a_real_browser() {
 }
 
 #[test]
+#[cfg_attr(
+    not(have_chromium),
+    ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
+)]
 fn atlas_page_hovers_and_plays_in_a_real_browser() {
     let Some(chrome) = chromium() else {
         assert!(
@@ -273,6 +282,10 @@ fn atlas_page_hovers_and_plays_in_a_real_browser() {
 /// page says the fingers must stay out of the ledge, and the search tree
 /// is drawn over the object's fill (after it in the document).
 #[test]
+#[cfg_attr(
+    not(have_chromium),
+    ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
+)]
 fn world_view_frames_the_fingers_and_says_how_they_meet_the_ledge() {
     let Some(chrome) = chromium() else {
         assert!(

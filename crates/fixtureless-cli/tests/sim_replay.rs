@@ -1,7 +1,8 @@
 //! A short MuJoCo replay (one task, one parameter point) through the Python
 //! package in `sim/`: plan, execute, replay open loop, and the paper's
 //! acceptance figures. `.ci/run` installs the package in `sim/.venv`; on a
-//! machine without it the test is skipped, under CI (`CI` set) it fails.
+//! machine without it the test is ignored with the reason (`build.rs` looks
+//! for it), and under CI (`CI` set) it runs and a missing package fails it.
 
 mod common;
 
@@ -19,6 +20,10 @@ fn python() -> Option<PathBuf> {
 }
 
 #[test]
+#[cfg_attr(
+    not(have_sim),
+    ignore = "needs the MuJoCo package in sim/.venv (see sim/README.md) or FIXTURELESS_SIM_PYTHON; .ci/run installs it"
+)]
 fn robust_square_prism_offset_stays_fixtured_in_mujoco() {
     let Some(py) = python() else {
         assert!(

@@ -12,6 +12,8 @@ Each replay prints its progress (point k of n, elapsed) on stderr.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
 import json
 import random
 import sys
@@ -23,6 +25,22 @@ from . import task as tk
 GRASP_FORCE_FACTORS = (0.5, 1.0, 2.0)
 FINGER_FRICTION_FACTORS = (0.75, 1.25)
 MASS_FACTORS = (1.0, 2.0)
+
+
+@contextlib.contextmanager
+def _stdout_to_stderr():
+    """MuJoCo's C library prints its warnings ("Linesearch objective is not
+    convex") on file descriptor 1; while replaying for --json they go to
+    stderr, so that stdout is JSON alone."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 class UsageError(ValueError):
@@ -148,6 +166,26 @@ def plot(results, path, title, pushers=None):
     plt.close(fig)
 
 
+def _replay_all(task, motion, points, args, results, started):
+    for k, (m, n, mu) in enumerate(points, 1):
+        print(f"point {k} of {len(points)}: mass {m:g} kg, grasp force {n:g} N, finger friction {mu:g} "
+              f"(elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
+        results.append(rp.replay(task, motion, mass=m, grasp_force=n, finger_friction=mu,
+                                 keep_trace=bool(args.plot), upright_gripper=args.upright_gripper,
+                                 tilt_deg=args.tilt, push_grasp_force=args.push_grasp_force))
+
+
+def _successes(results):
+    """Per run: no grasp lost, final pose within 1 mm and 1°, push drift
+    under 0.2 mm X and 0.1 mm Z (the paper's), no finger on the ledge."""
+    return [
+        not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
+        and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)
+        and r.finger_hit_ledge_s is None
+        for r in results
+    ]
+
+
 def main(argv=None):
     try:
         return run(argv)
@@ -180,9 +218,17 @@ def run(argv=None):
                     help="the 8 corners of the task's [uncertainty] box (mass, grasp force, finger friction)")
     ap.add_argument("--at", action="append", default=[], metavar="M,N,MU",
                     help="a point: mass kg, grasp force N, finger friction (repeatable; adds to --box)")
+    ap.add_argument("--tilt", type=float, default=0.0, metavar="DEG",
+                    help="tilt the world: gravity turned by DEG about +y (clockwise as drawn)")
+    ap.add_argument("--push-grasp-force", type=float, metavar="N",
+                    help="squeeze with N newtons during pushes only (transfers keep the point's grasp force)")
     ap.add_argument("--json", action="store_true", help="print JSON")
     ap.add_argument("--plot", help="PNG of displacement against time per grasp force")
     args = ap.parse_args(argv)
+    if not (abs(args.tilt) <= 90.0):
+        raise UsageError(f"--tilt: must be within ±90°, got {args.tilt}")
+    if args.push_grasp_force is not None and not (args.push_grasp_force >= 0.0):
+        raise UsageError(f"--push-grasp-force: must be ≥ 0, got {args.push_grasp_force}")
 
     task = tk.load(args.task)
     motion = rp.load_motion(args.motion)
@@ -218,19 +264,12 @@ def run(argv=None):
                     points.append((task.mass * fm, task.grasp_force * fn, task.finger_friction * fmu))
     results = []
     started = time.monotonic()
-    for k, (m, n, mu) in enumerate(points, 1):
-        print(f"point {k} of {len(points)}: mass {m:g} kg, grasp force {n:g} N, finger friction {mu:g} "
-              f"(elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
-        results.append(rp.replay(task, motion, mass=m, grasp_force=n, finger_friction=mu,
-                                 keep_trace=bool(args.plot), upright_gripper=args.upright_gripper))
+    quiet = _stdout_to_stderr() if args.json else contextlib.nullcontext()
+    with quiet:
+        _replay_all(task, motion, points, args, results, started)
     print(f"{len(points)} replay{'s' if len(points) != 1 else ''} in {time.monotonic() - started:.0f} s",
           file=sys.stderr, flush=True)
-    ok = [
-        not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
-        and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)
-        and r.finger_hit_ledge_s is None
-        for r in results
-    ]
+    ok = _successes(results)
     if args.json:
         print(json.dumps({"task": task.name, "runs": [r.summary() for r in results],
                           "successes": sum(ok), "of": len(ok)}, indent=1))

@@ -61,6 +61,8 @@ class Result:
     # Only in a scene whose ledge the fingers cannot pass beside: the first
     # time (s) a finger touched the ledge, or None.
     finger_hit_ledge_s: object = None
+    tilt_deg: float = 0.0
+    push_grasp_force: object = None
     trace: dict = field(default_factory=dict)
 
     def summary(self):
@@ -91,7 +93,7 @@ def _pose_of(data, body):
 
 
 def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None,
-           keep_trace=False, upright_gripper=False):
+           keep_trace=False, upright_gripper=False, tilt_deg=0.0, push_grasp_force=None):
     """Replays `motion` (a loaded motion.json) and measures it.
 
     With `upright_gripper`, gravity follows the gripper (it stays along the
@@ -115,8 +117,16 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     body_palm = model.body("palm").id
     mocap = model.body("target").mocapid[0]
     model.actuator("squeeze_l").ctrlrange[:] = (-1e9, 1e9)
-    data.ctrl[model.actuator("squeeze_l").id] = -grasp_force
-    data.ctrl[model.actuator("squeeze_r").id] = grasp_force
+    squeeze = (model.actuator("squeeze_l").id, model.actuator("squeeze_r").id)
+
+    def set_grasp(n):
+        data.ctrl[squeeze[0]] = -n
+        data.ctrl[squeeze[1]] = n
+
+    set_grasp(grasp_force)
+    tilt = math.radians(tilt_deg)
+    world_gravity = (-9.81 * math.sin(tilt), 0.0, -9.81 * math.cos(tilt))
+    model.opt.gravity[:] = world_gravity
     ledge_pairs = [k for k in range(model.npair) if model.pair(k).name.startswith("ledge")]
     pad_geoms = {model.geom("pad_l").id, model.geom("pad_r").id}
     ledge_geom = model.geom("ledge").id
@@ -144,7 +154,8 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     for _ in range(round(SETTLE / CONTROL_PERIOD)):
         mujoco.mj_step(model, data, nstep=steps)
 
-    result = Result(task.name, mass, grasp_force, finger_friction, goal=task.goal)
+    result = Result(task.name, mass, grasp_force, finger_friction, goal=task.goal,
+                    tilt_deg=tilt_deg, push_grasp_force=push_grasp_force)
     trace = {"t": [], "x": [], "z": [], "theta": [], "phase": []}
     segment = None
     seg_start_pose = None
@@ -169,6 +180,8 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
             segment.end = t
             segment = None
         set_target(g)
+        if push_grasp_force is not None:
+            set_grasp(push_grasp_force if phase == "push" else grasp_force)
         if upright_gripper:
             model.opt.gravity[:] = (-9.81 * math.sin(g[2]), 0.0, -9.81 * math.cos(g[2]))
         mujoco.mj_step(model, data, nstep=steps)
@@ -201,6 +214,12 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
                     last_contact[pg] = t
             if ledge_geom in pair and pair & finger_geoms and result.finger_hit_ledge_s is None:
                 result.finger_hit_ledge_s = t
+        # Squeezing almost nothing during pushes (`push_grasp_force`), the
+        # pads may lift off the faces for a moment; the object's pose in the
+        # grasp (tracked above) is what tells a lost grasp then.
+        if push_grasp_force is not None and phase == "push":
+            for pg in pad_geoms:
+                last_contact[pg] = t
         if any(t - last_contact[pg] > LOST_CONTACT_S for pg in pad_geoms):
             result.grasp_lost = True
         if keep_trace:

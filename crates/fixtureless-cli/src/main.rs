@@ -183,6 +183,15 @@ enum Command {
         /// Finger friction coefficients to try (default: the task's × 0.5, 1, 2).
         #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
         finger_friction: Option<Vec<f64>>,
+        /// Tilt the world by DEG (gravity turned about +Y, clockwise as
+        /// drawn): where does the plan slip if the wrist is off by that much?
+        #[arg(
+            long,
+            value_name = "DEG",
+            default_value_t = 0.0,
+            allow_negative_numbers = true
+        )]
+        tilt: f64,
         /// Print JSON for scripts.
         #[arg(long)]
         json: bool,
@@ -295,8 +304,19 @@ fn main() -> ExitCode {
             mass,
             grasp_force,
             finger_friction,
+            tilt,
             json,
-        }) => commands::sweep::run(&task, &plan, mass, grasp_force, finger_friction, json),
+        }) => commands::sweep::run(
+            &task,
+            &plan,
+            commands::sweep::Grid {
+                mass,
+                grasp_force,
+                finger_friction,
+            },
+            tilt,
+            json,
+        ),
         None => commands::bench::default_job(),
     };
     match result {

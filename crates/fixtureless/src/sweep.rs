@@ -161,6 +161,10 @@ pub struct SweepReport {
     pub orientation: String,
     /// The grid.
     pub grid: SweepGrid,
+    /// The world's tilt, degrees (gravity turned about `+Y`); absent when
+    /// zero.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub tilt_deg: f64,
     /// (step, grid point) pairs evaluated.
     pub pairs: usize,
     /// Pairs at which the pusher slips.
@@ -175,10 +179,33 @@ pub struct SweepReport {
     pub steps: Vec<SweepStep>,
 }
 
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
 /// Evaluates `plan` over `grid`; an invalid grid is an error naming the
 /// parameter.
 pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, Error> {
+    sweep_tilted(task, plan, grid, 0.0)
+}
+
+/// [`sweep`] with the world tilted by `tilt_deg` (gravity turned about
+/// `+Y` in the paper's sense: what a wrist off by that much does), to
+/// predict where a plan slips beyond the orientation error it tolerates.
+pub fn sweep_tilted(
+    task: &Task,
+    plan: &Plan,
+    grid: &SweepGrid,
+    tilt_deg: f64,
+) -> Result<SweepReport, Error> {
     grid.validate()?;
+    if !(tilt_deg.is_finite() && tilt_deg.abs() <= 90.0) {
+        return Err(Error::plan(
+            "tilt",
+            format!("the tilt must be within ±90°, got {tilt_deg}"),
+        ));
+    }
+    let tilt = tilt_deg.to_radians();
     if plan.steps.is_empty() {
         return Err(Error::plan("steps", "the plan has no pushes to sweep"));
     }
@@ -202,7 +229,7 @@ pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, 
         for prm in grid.points() {
             let margin = points
                 .iter()
-                .map(|&s| validator.push_margin_at(from, v, s, pusher, prm, orientation))
+                .map(|&s| validator.push_margin_tilted(from, v, s, pusher, prm, orientation, tilt))
                 .fold(f64::INFINITY, f64::min);
             if !margin.is_finite() {
                 return Err(Error::plan(
@@ -239,6 +266,7 @@ pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, 
         propagation: plan.propagation.as_str().to_string(),
         orientation: orientation.as_str().to_string(),
         grid: grid.clone(),
+        tilt_deg,
         pairs,
         slipping_pairs,
         slip_fraction: if pairs == 0 {

@@ -231,3 +231,43 @@ fn sweep_needs_the_task_values_or_a_grid() {
     let p = plan(&task, 1, Propagation::RobustCones);
     assert!(sweep(&task, &p, &bad).unwrap_err().contains("mass"));
 }
+
+/// A tilted world: the paper's T plan (bar-left, then stem-bottom) with
+/// almost no grasp (0.02 N) holds while the tilt is within the pushers'
+/// orientation tolerance (bar-left's 9.6°) and slips at bar-left beyond it
+/// on the side its centre of mass tips over; with the task's 15 N grasp it
+/// holds at every tilt tried. A zero tilt is the plain sweep.
+#[test]
+fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
+    let task = EXAMPLES[2].task().unwrap();
+    let file = plan(&task, 1, Propagation::RobustCones);
+    let p = file.resolve(&task, "plan.json").unwrap();
+    assert!((task.orientation_tolerance(1).unwrap().to_degrees() - 9.602).abs() < 1e-3);
+    let weak = SweepGrid {
+        mass: vec![0.062],
+        grasp_force: vec![0.02],
+        finger_friction: vec![0.8],
+    };
+    let tilted = |deg: f64, grid: &SweepGrid| {
+        fixtureless::sweep::sweep_tilted(&task, &p, grid, deg).unwrap()
+    };
+    for deg in [-9.0, 9.0, 9.6, 15.0] {
+        assert_eq!(tilted(deg, &weak).slipping_pairs, 0, "{deg}°");
+    }
+    for deg in [-11.0, -15.0] {
+        let r = tilted(deg, &weak);
+        assert!(r.slipping_pairs > 0, "{deg}°");
+        assert_eq!(r.worst.unwrap().step, 1, "bar-left is the step that slips");
+        assert_eq!(r.tilt_deg, deg);
+    }
+    let firm = SweepGrid {
+        grasp_force: vec![15.0],
+        ..weak.clone()
+    };
+    for deg in [-30.0, -15.0, 15.0, 30.0] {
+        assert_eq!(tilted(deg, &firm).slipping_pairs, 0, "{deg}° at 15 N");
+    }
+    let plain = fixtureless::sweep::sweep(&task, &p, &firm).unwrap();
+    assert_eq!(plain, tilted(0.0, &firm));
+    assert!(fixtureless::sweep::sweep_tilted(&task, &p, &firm, 120.0).is_err());
+}

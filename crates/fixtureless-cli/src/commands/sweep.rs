@@ -1,21 +1,38 @@
 //! `fixtureless sweep TASK PLAN.json`.
 
 use anyhow::Result;
-use fixtureless::sweep::{sweep, SweepGrid, SweepReport};
+use fixtureless::sweep::{sweep_tilted, SweepGrid, SweepReport};
 use std::fmt::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-/// Sweeps the plan over the grid; exit 0 whatever it finds (a slip is a
-/// finding, not an error).
+/// The grid's values as given on the command line (`None`: the default).
+pub struct Grid {
+    /// `--mass`.
+    pub mass: Option<Vec<f64>>,
+    /// `--grasp-force`.
+    pub grasp_force: Option<Vec<f64>>,
+    /// `--finger-friction`.
+    pub finger_friction: Option<Vec<f64>>,
+}
+
+/// Sweeps the plan over the grid, the world tilted by `tilt` degrees; exit
+/// 0 whatever it finds (a slip is a finding, not an error).
 pub fn run(
     task_path: &Path,
     plan_path: &Path,
-    mass: Option<Vec<f64>>,
-    grasp_force: Option<Vec<f64>>,
-    finger_friction: Option<Vec<f64>>,
+    given: Grid,
+    tilt: f64,
     json: bool,
 ) -> Result<ExitCode> {
+    let Grid {
+        mass,
+        grasp_force,
+        finger_friction,
+    } = given;
+    if !(tilt.is_finite() && tilt.abs() <= 90.0) {
+        anyhow::bail!("--tilt: must be within ±90°, got {tilt}");
+    }
     let task = super::load_task(task_path)?;
     let file = super::load_plan(plan_path)?;
     // A box plan is swept at its box's corners and just outside them; any
@@ -44,7 +61,8 @@ pub fn run(
         anyhow::anyhow!("--{flag}: {}", e.problem())
     })?;
     let plan = super::verified(&file, &task, &shown)?;
-    let report = sweep(&task, &plan, &grid).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
+    let report =
+        sweep_tilted(&task, &plan, &grid, tilt).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
@@ -77,6 +95,13 @@ fn human(r: &SweepReport) -> String {
         list(&r.grid.grasp_force),
         list(&r.grid.finger_friction)
     );
+    if r.tilt_deg != 0.0 {
+        let _ = writeln!(
+            s,
+            "the world tilted by {}° (gravity turned about +Y)",
+            r.tilt_deg
+        );
+    }
     let _ = writeln!(
         s,
         "slipping (step, parameter) pairs: {} of {} ({:.1}%), worst margin {:.4}",

@@ -181,7 +181,25 @@ impl MotionValidator {
         gravity: GravityOrientation,
     ) -> f64 {
         let path = PadPath::new(from, v);
-        self.push_margin_on(&path, from, v, s, pusher, params, gravity)
+        self.push_margin_on(&path, from, v, s, pusher, params, gravity, 0.0)
+    }
+
+    /// [`MotionValidator::push_margin_at`] with the world tilted: gravity
+    /// turned by `tilt` (rad, about `+Y`, the paper's sense) from its
+    /// direction under `gravity`, as when the wrist is off by that much.
+    #[allow(clippy::too_many_arguments)]
+    pub fn push_margin_tilted(
+        &self,
+        from: Pose,
+        v: Twist,
+        s: f64,
+        pusher: &Pusher,
+        params: PhysicalParameters,
+        gravity: GravityOrientation,
+        tilt: f64,
+    ) -> f64 {
+        let path = PadPath::new(from, v);
+        self.push_margin_on(&path, from, v, s, pusher, params, gravity, tilt)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -194,10 +212,18 @@ impl MotionValidator {
         pusher: &Pusher,
         params: PhysicalParameters,
         gravity: GravityOrientation,
+        tilt: f64,
     ) -> f64 {
         let g = match gravity {
             GravityOrientation::Balancing => gravity_balancing_direction(pusher),
             GravityOrientation::Upright => upright_gravity_direction(from.theta + s * v.omega),
+        };
+        // R(tilt) = [[cos, sin], [−sin, cos]]; exactly `g` at zero tilt.
+        let g = if tilt == 0.0 {
+            g
+        } else {
+            let (sn, cs) = tilt.sin_cos();
+            [cs * g[0] + sn * g[1], -sn * g[0] + cs * g[1]]
         };
         let margin = |g: [f64; 2]| {
             stable_push_check(
@@ -269,7 +295,7 @@ impl MotionValidator {
         let path = PadPath::new(from, v);
         // Ends first: most candidates fail there.
         for s in [0.0, 1.0].into_iter().chain(self.dynamics_points(v)) {
-            let margin = self.push_margin_on(&path, from, v, s, pusher, params, gravity);
+            let margin = self.push_margin_on(&path, from, v, s, pusher, params, gravity, 0.0);
             if margin < -CONE_TOLERANCE {
                 return Err(MotionFault::Slips { s, margin });
             }

@@ -130,3 +130,70 @@ fn page_is_self_contained_and_carries_the_motion() {
         assert!(html.contains(&format!("id=\"{k}\"")), "{k}");
     }
 }
+
+/// The cone figure and the plan figure explain themselves: at the T's start
+/// the desired twist is outside every cone, and the figure names the
+/// closest pusher and the angle (each panel its own); axis labels sit apart
+/// in one shared view; the plan figure draws a ledge, the goal's outline
+/// and the pad's start and goal in every panel, on one axis range.
+#[test]
+fn figures_name_the_closest_cone_and_draw_ledge_goal_and_pad_positions() {
+    let task = EXAMPLES[2].task().unwrap();
+    let svg = cone_svg(&task, [0.0, 0.0, 0.0]);
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let closest = doc
+        .descendants()
+        .find(|n| n.attribute("class") == Some("closest"))
+        .and_then(|n| n.text())
+        .expect("a closest-pusher line");
+    assert!(
+        closest.contains("\"bar-left\"") && closest.contains("22.7° away"),
+        "{closest}"
+    );
+    // Labels of one panel are at least a label's width apart.
+    let labels: Vec<(f64, f64)> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("axis-label"))
+        .take(3)
+        .map(|n| {
+            (
+                n.attribute("x").unwrap().parse().unwrap(),
+                n.attribute("y").unwrap().parse().unwrap(),
+            )
+        })
+        .collect();
+    for i in 0..3 {
+        for k in (i + 1)..3 {
+            let (a, b) = (labels[i], labels[k]);
+            assert!(
+                (a.0 - b.0).abs() > 24.0 || (a.1 - b.1).abs() > 12.0,
+                "{labels:?}"
+            );
+        }
+    }
+
+    let (task, file, _) = plan(2);
+    let svg = plan_svg(&task, &file).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let panels = count(&doc, "g", "panel");
+    for class in ["ledge", "goal-outline"] {
+        assert_eq!(count(&doc, "polygon", class), panels, "{class}");
+    }
+    for class in ["pad-start", "pad-goal"] {
+        assert_eq!(count(&doc, "circle", class), panels, "{class}");
+    }
+    // One axis range: every panel's tick labels read the same.
+    let ticks: Vec<Vec<String>> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("panel"))
+        .map(|g| {
+            g.descendants()
+                .filter(|t| t.is_element() && t.tag_name().name() == "text")
+                .filter_map(|t| t.text())
+                .filter(|t| t.parse::<f64>().is_ok())
+                .map(str::to_string)
+                .collect()
+        })
+        .collect();
+    assert!(ticks.windows(2).all(|w| w[0] == w[1]), "{ticks:?}");
+}

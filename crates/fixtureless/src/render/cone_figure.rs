@@ -2,9 +2,11 @@
 //! `(v_x, v_z, ω)` space, with the desired twist to the goal.
 //!
 //! The rotation rate is drawn as `L ω` (mm) so that the three axes share a
-//! unit; generators are normalised in that metric. The view is an
-//! orthographic projection from 60° off the cone's axis, so the cone's
-//! opening and its faces both show.
+//! unit; generators are normalised in that metric. Every panel uses the
+//! same orthographic view (from `(v_x, v_z, L·ω) ∝ (0.35, −0.45, 0.82)`,
+//! `v_z` up), so the cones compare directly; axis labels carry a white
+//! halo over the cone fill. When the desired twist is outside every cone,
+//! the figure names the pusher whose cone comes closest and the angle.
 
 use super::svg::{num, Svg};
 use crate::cone::MotionCone;
@@ -36,39 +38,14 @@ struct Camera {
 }
 
 impl Camera {
-    /// Looks at the cone of unit generators `gens` so that its shape shows:
-    /// from the normal of its widest fan (the plane of its two most distant
-    /// generators), tilted 35° towards its axis, so a thin wedge is seen
-    /// face-on and a solid cone still shows its depth.
-    fn for_cone(gens: &[V3]) -> Camera {
-        let axis = unit(
-            gens.iter()
-                .fold([0.0; 3], |a, g| [a[0] + g[0], a[1] + g[1], a[2] + g[2]]),
-        );
-        let mut widest = (f64::NEG_INFINITY, [0.0, 0.0, 1.0]);
-        for i in 0..gens.len() {
-            for k in (i + 1)..gens.len() {
-                let c = cross(gens[i], gens[k]);
-                let angle = dot(c, c).sqrt().atan2(dot(gens[i], gens[k]));
-                if angle > widest.0 && dot(c, c) > 1e-12 {
-                    widest = (angle, unit(c));
-                }
-            }
-        }
-        let normal = widest.1;
-        let (s, c) = 35f64.to_radians().sin_cos();
-        let eye = unit([
-            c * normal[0] + s * axis[0],
-            c * normal[1] + s * axis[1],
-            c * normal[2] + s * axis[2],
-        ]);
+    /// The one view every panel shares: the `(v_x, v_z)` plane seen from
+    /// above its `L·ω` side and a little in front, `v_x` to the right, `v_z`
+    /// up, `L·ω` towards the viewer and up-left, so the three axis tips fall
+    /// apart and cones pointing different ways in the plane show it.
+    fn shared() -> Camera {
+        let eye = unit([0.35, -0.45, 0.82]);
         let forward = [-eye[0], -eye[1], -eye[2]];
-        // Keep "up" close to the ω axis where possible.
-        let mut world_up = [0.0, 0.0, 1.0];
-        if dot(world_up, forward).abs() > 0.95 {
-            world_up = [0.0, 1.0, 0.0];
-        }
-        let right = unit(cross(forward, world_up));
+        let right = unit(cross(forward, [0.0, 1.0, 0.0]));
         let up = cross(right, forward);
         Camera { right, up, forward }
     }
@@ -80,6 +57,39 @@ impl Camera {
     fn depth(&self, p: V3) -> f64 {
         dot(p, self.forward)
     }
+}
+
+/// The angle (rad) from unit vector `d` to the cone of unit generators
+/// `gens` (`d` outside it): the largest cosine with a unit vector of the
+/// cone lies on its boundary, a generator or the arc between two of them;
+/// along an arc the cosine is unimodal, so a golden-section search finds
+/// its maximum.
+fn angle_to_cone(d: V3, gens: &[V3]) -> f64 {
+    let mix = |a: V3, b: V3, t: f64| {
+        unit([
+            (1.0 - t) * a[0] + t * b[0],
+            (1.0 - t) * a[1] + t * b[1],
+            (1.0 - t) * a[2] + t * b[2],
+        ])
+    };
+    let mut best = gens.iter().map(|g| dot(d, *g)).fold(-1.0, f64::max);
+    for i in 0..gens.len() {
+        for k in (i + 1)..gens.len() {
+            let f = |t: f64| dot(d, mix(gens[i], gens[k], t));
+            let (mut lo, mut hi) = (0.0, 1.0);
+            let r = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..40 {
+                let (a, b) = (hi - r * (hi - lo), lo + r * (hi - lo));
+                if f(a) < f(b) {
+                    lo = a;
+                } else {
+                    hi = b;
+                }
+            }
+            best = best.max(f(0.5 * (lo + hi)));
+        }
+    }
+    best.clamp(-1.0, 1.0).acos()
 }
 
 /// The SVG of the robust motion cones at configuration `at` (`[x mm, z mm,
@@ -96,9 +106,28 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
     let usable = task.usable_pushers();
     let desired = q.twist_to(task.goal);
     let scaled = |v: Twist| -> V3 { unit([v.vx, v.vz, l * v.omega]) };
+    let metric = task.metric();
+    // How far (degrees, in the metric) the desired twist is from each
+    // usable pusher's cone: 0 inside.
+    let off_by: Vec<f64> = usable
+        .iter()
+        .map(|&j| {
+            let cone = MotionCone::new(&task.pushers[j], fingers, p);
+            if cone.contains(desired) {
+                return 0.0;
+            }
+            let gens: Vec<V3> = cone
+                .generators()
+                .iter()
+                .map(|g| scaled(Twist::from_array(*g)))
+                .collect();
+            angle_to_cone(scaled(desired), &gens).to_degrees()
+        })
+        .collect();
+    let moving = metric.twist_norm(desired) > 1e-12;
     let panel = 300.0;
     let margin = 40.0;
-    let top = 56.0;
+    let top = 64.0;
     let n = usable.len().max(1);
     let width = margin + n as f64 * (panel + margin);
     let height = top + panel + 70.0;
@@ -119,9 +148,25 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
     );
     svg.text(
         [margin, 40.0],
-        &format!("axes v_x, v_z (mm) and L·ω (mm, L = {} mm); generators normalised; red: the desired twist to the goal", num(l)),
+        &format!("axes v_x, v_z (mm) and L·ω (mm, L = {} mm), one view for every panel; generators normalised; red: the desired twist to the goal", num(l)),
         &[("font-size", "11"), ("fill", "#555")],
     );
+    if moving && !usable.is_empty() && off_by.iter().all(|&a| a > 0.0) {
+        let (k, a) = off_by
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.total_cmp(y.1))
+            .expect("a usable pusher");
+        svg.text(
+            [margin, 54.0],
+            &format!(
+                "the desired twist is outside every cone; closest: pusher \"{}\", {}° away (a single push cannot go straight to the goal)",
+                task.pushers[usable[k]].name(),
+                num((a * 10.0).round() / 10.0)
+            ),
+            &[("font-size", "11"), ("fill", "#a33"), ("class", "closest")],
+        );
+    }
     if usable.is_empty() {
         svg.text(
             [margin, top + 40.0],
@@ -140,7 +185,7 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
         let axis = gens
             .iter()
             .fold([0.0; 3], |a, g| [a[0] + g[0], a[1] + g[1], a[2] + g[2]]);
-        let cam = Camera::for_cone(&gens);
+        let cam = Camera::shared();
         let ox = margin + k as f64 * (panel + margin) + panel / 2.0;
         let oy = top + panel / 2.0;
         let s = panel * 0.36;
@@ -158,30 +203,6 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
             ],
             &[("fill", "#fafafa"), ("stroke", "#ccc")],
         );
-        // Axes.
-        for (e, label) in [
-            ([1.25, 0.0, 0.0], "v_x"),
-            ([0.0, 1.25, 0.0], "v_z"),
-            ([0.0, 0.0, 1.25], "L·ω"),
-        ] {
-            let a = to_page([0.0; 3]);
-            let b = to_page(e);
-            svg.arrow(
-                a,
-                b,
-                7.0,
-                &[
-                    ("class", "axis"),
-                    ("stroke", "#555"),
-                    ("stroke-width", "1.2"),
-                ],
-            );
-            svg.text(
-                [b[0] + 4.0, b[1] - 4.0],
-                label,
-                &[("font-size", "12"), ("fill", "#333")],
-            );
-        }
         // Order the generators around the axis for the cross-section.
         let a = unit(axis);
         let u = unit(cross(
@@ -243,6 +264,43 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
                 ],
             );
         }
+        // Axes.
+        for (e, label) in [
+            ([1.25, 0.0, 0.0], "v_x"),
+            ([0.0, 1.25, 0.0], "v_z"),
+            ([0.0, 0.0, 1.25], "L·ω"),
+        ] {
+            let a = to_page([0.0; 3]);
+            let b = to_page(e);
+            svg.arrow(
+                a,
+                b,
+                7.0,
+                &[
+                    ("class", "axis"),
+                    ("stroke", "#555"),
+                    ("stroke-width", "1.2"),
+                ],
+            );
+            // The label beyond the tip, along the axis' direction on the
+            // page, with a white halo over the cone's fill.
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let len = d[0].hypot(d[1]).max(1e-9);
+            let at = [b[0] + 12.0 * d[0] / len, b[1] + 12.0 * d[1] / len + 4.0];
+            svg.text(
+                at,
+                label,
+                &[
+                    ("class", "axis-label"),
+                    ("font-size", "12"),
+                    ("fill", "#333"),
+                    ("text-anchor", "middle"),
+                    ("stroke", "white"),
+                    ("stroke-width", "3"),
+                    ("paint-order", "stroke"),
+                ],
+            );
+        }
         // The desired twist.
         let inside = cone.contains(desired);
         if dot(
@@ -273,10 +331,14 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
         );
         svg.text(
             [ox - panel / 2.0 + 8.0, oy + panel / 2.0 + 36.0],
-            &format!(
-                "desired twist to the goal: {} the cone",
-                if inside { "inside" } else { "outside" }
-            ),
+            &if inside {
+                "desired twist to the goal: inside the cone".to_string()
+            } else {
+                format!(
+                    "desired twist to the goal: outside the cone, {}° away",
+                    num((off_by[k] * 10.0).round() / 10.0)
+                )
+            },
             &[
                 ("font-size", "11"),
                 ("fill", if inside { "#2a7" } else { "#a33" }),
@@ -285,4 +347,33 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
         svg.close_group();
     }
     svg.finish(&title)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_angle_to_a_cone_is_the_gap_to_its_nearest_boundary() {
+        // A square cone of half-angle 30° about +z (generators in the xz and
+        // yz planes).
+        let (s, c) = 30f64.to_radians().sin_cos();
+        let gens = [[s, 0.0, c], [0.0, s, c], [-s, 0.0, c], [0.0, -s, c]];
+        // 50° from +z in the xz plane: 20° past the generator there.
+        let (s5, c5) = 50f64.to_radians().sin_cos();
+        let a = angle_to_cone([s5, 0.0, c5], &gens).to_degrees();
+        assert!((a - 20.0).abs() < 1e-6, "{a}");
+        // Straight down: 150° from the nearest generator.
+        let down = angle_to_cone([0.0, 0.0, -1.0], &gens).to_degrees();
+        assert!((down - 150.0).abs() < 1e-6, "{down}");
+        // Between two generators' planes, the nearest point is on the face
+        // between them, nearer than either generator.
+        let d = unit([1.0, 1.0, 0.3]);
+        let face = angle_to_cone(d, &gens);
+        let corner = gens
+            .iter()
+            .map(|g| dot(d, *g).acos())
+            .fold(f64::INFINITY, f64::min);
+        assert!(face < corner - 1e-3);
+    }
 }

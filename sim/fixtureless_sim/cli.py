@@ -166,13 +166,34 @@ def plot(results, path, title, pushers=None):
     plt.close(fig)
 
 
+def _video_options(args):
+    if not args.video:
+        return None
+    try:
+        w, h = (int(v) for v in args.video_size.lower().split("x"))
+    except ValueError:
+        raise UsageError(f"--video-size: expected WxH (e.g. 640x480), got '{args.video_size}'") from None
+    if not (16 <= w <= 4096 and 16 <= h <= 4096):
+        raise UsageError(f"--video-size: each side must be 16 to 4096 pixels, got '{args.video_size}'")
+    if not (args.video.endswith(".mp4") or args.video.endswith(".gif")):
+        raise UsageError(f"--video: {args.video}: the file must end in .mp4 or .gif")
+    if not (args.video_speed > 0 and args.video_fps > 0):
+        raise UsageError("--video-speed and --video-fps must be > 0")
+    return {"path": args.video, "width": w, "height": h, "fps": args.video_fps, "speed": args.video_speed}
+
+
 def _replay_all(task, motion, points, args, results, started):
+    video = _video_options(args)
     for k, (m, n, mu) in enumerate(points, 1):
         print(f"point {k} of {len(points)}: mass {m:g} kg, grasp force {n:g} N, finger friction {mu:g} "
               f"(elapsed {time.monotonic() - started:.0f} s)", file=sys.stderr, flush=True)
         results.append(rp.replay(task, motion, mass=m, grasp_force=n, finger_friction=mu,
                                  keep_trace=bool(args.plot), upright_gripper=args.upright_gripper,
-                                 tilt_deg=args.tilt, push_grasp_force=args.push_grasp_force))
+                                 tilt_deg=args.tilt, push_grasp_force=args.push_grasp_force,
+                                 video=video if k == 1 else None))
+        if video is not None and k == 1:
+            print(f"video of point 1 written to {video['path']} ({results[-1].video_frames} frames)",
+                  file=sys.stderr, flush=True)
 
 
 def _successes(results):
@@ -222,6 +243,12 @@ def run(argv=None):
                     help="tilt the world: gravity turned by DEG about +y (clockwise as drawn)")
     ap.add_argument("--push-grasp-force", type=float, metavar="N",
                     help="squeeze with N newtons during pushes only (transfers keep the point's grasp force)")
+    ap.add_argument("--video", metavar="FILE", help="render the (first point's) replay offscreen to FILE "
+                    "(.mp4 or .gif): a side view with the ledge, object, pads and a caption of the current push")
+    ap.add_argument("--video-speed", type=float, default=5.0, metavar="X",
+                    help="the video plays the motion X times faster than real time (default 5)")
+    ap.add_argument("--video-fps", type=int, default=25, metavar="N", help="video frames per second (default 25)")
+    ap.add_argument("--video-size", default="640x480", metavar="WxH", help="video frame size (default 640x480)")
     ap.add_argument("--json", action="store_true", help="print JSON")
     ap.add_argument("--plot", help="PNG of displacement against time per grasp force")
     args = ap.parse_args(argv)

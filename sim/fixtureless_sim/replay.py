@@ -63,6 +63,7 @@ class Result:
     finger_hit_ledge_s: object = None
     tilt_deg: float = 0.0
     push_grasp_force: object = None
+    video_frames: int = 0
     trace: dict = field(default_factory=dict)
 
     def summary(self):
@@ -93,7 +94,8 @@ def _pose_of(data, body):
 
 
 def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None,
-           keep_trace=False, upright_gripper=False, tilt_deg=0.0, push_grasp_force=None):
+           keep_trace=False, upright_gripper=False, tilt_deg=0.0, push_grasp_force=None,
+           video=None):
     """Replays `motion` (a loaded motion.json) and measures it.
 
     With `upright_gripper`, gravity follows the gripper (it stays along the
@@ -110,7 +112,7 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     obj = [(w["object"][0], w["object"][1], math.radians(w["object"][2])) for w in wps]
     xml = scene.build(task, motion["feature"], obj[0], grip[0], mass=mass,
                       grasp_force=grasp_force, finger_friction=finger_friction,
-                      ledge_friction=mu_p[wps[0]["pusher"]])
+                      ledge_friction=mu_p[wps[0]["pusher"]], visual=video is not None)
     model = mujoco.MjModel.from_xml_string(xml)
     data = mujoco.MjData(model)
     body_obj = model.body("object").id
@@ -135,6 +137,15 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     obj_geoms = {g for g in range(model.ngeom) if model.geom_bodyid[g] == body_obj}
     steps = max(1, round(CONTROL_PERIOD / model.opt.timestep))
     mujoco.mj_forward(model, data)
+    recorder = None
+    if video is not None:
+        from . import video as vid
+
+        f = motion["feature"]
+        reach = max(abs(o[1] - f["position"][1]) for o in obj) + 40.0
+        center = (f["position"][0] * 1e-3, (f["position"][1] + 0.4 * reach) * 1e-3)
+        span = max(f["width"] + 80.0, 1.2 * reach) * 1e-3
+        recorder = vid.Recorder(model, center=center, span=span, **video)
 
     def target(t):
         k = min(max(bisect.bisect_right(ts, t) - 1, 0), len(ts) - 2)
@@ -222,6 +233,11 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
                 last_contact[pg] = t
         if any(t - last_contact[pg] > LOST_CONTACT_S for pg in pad_geoms):
             result.grasp_lost = True
+        if recorder is not None:
+            push_no = len(result.segments)
+            what = (f"push {push_no}: pusher {pusher}" if phase == "push" and segment is not None
+                    else f"{phase} (to pusher {pusher})")
+            recorder.maybe(t, data, [f"{task.name}   t = {t:5.1f} s", what])
         if keep_trace:
             trace["t"].append(t)
             trace["x"].append(o[0])
@@ -236,4 +252,6 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     result.final_error_deg = abs(wrap_deg(math.degrees(q[2]) - task.goal[2]))
     if keep_trace:
         result.trace = {k: np.asarray(v) if k != "phase" else v for k, v in trace.items()}
+    if recorder is not None:
+        result.video_frames = recorder.close()
     return result

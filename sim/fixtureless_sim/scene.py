@@ -37,7 +37,7 @@ def _fmt(v):
 
 
 def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force=None,
-          finger_friction=None, ledge_friction=0.5):
+          finger_friction=None, ledge_friction=0.5, visual=False):
     """MJCF text for the task with the object at `object_pose` and the
     gripper at `gripper_pose` (world, mm and radians).
 
@@ -46,7 +46,12 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     that deep, and each finger is a plate of the pad's width reaching up the
     gripper's +z for the object's diameter (as the planner models it) that
     collides with the ledge (pairs `finger_l`, `finger_r`). Otherwise the
-    fingers have no collision geometry: they pass beside the ledge."""
+    fingers have no collision geometry: they pass beside the ledge.
+
+    The pads' contact spheres are in geom group 3 (a renderer hides it);
+    with `visual`, the pads are also drawn as disks and the fingers as
+    plates, visual only (no contacts, no mass: the bodies' inertials are
+    explicit), for a video."""
     mass = task.mass if mass is None else mass
     mu_c = task.finger_friction if finger_friction is None else finger_friction
     t = task.thickness * MM
@@ -101,8 +106,27 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
                'rgba="0.45 0.45 0.45 0.4"/>' if blocked else "")
         for side, sign in (("l", 1), ("r", -1))
     }
+    if visual:
+        for side, sign in (("l", 1), ("r", -1)):
+            y = sign * (t / 2 + 0.0015)
+            plate[side] += (
+                f'\n        <geom name="pad_disk_{side}" type="cylinder" size="{pr:.9g} 0.0015" pos="0 {y:.9g} 0" '
+                'euler="1.5707963 0 0" contype="0" conaffinity="0" rgba="0.17 0.63 0.17 1"/>'
+            )
+            if not blocked:
+                plate[side] += (
+                    f'\n        <geom name="finger_plate_{side}" type="box" size="{pr:.9g} {FINGER_THICKNESS / 2:.9g} '
+                    f'{reach / 2:.9g}" pos="0 {sign * (t / 2 + 0.003 + FINGER_THICKNESS / 2):.9g} {reach / 2:.9g}" '
+                    'contype="0" conaffinity="0" rgba="0.45 0.45 0.45 0.35"/>'
+                )
     r = PAD_SPHERE
-    return f"""<mujoco model="fixtureless {task.name}">
+    looks = ""
+    if visual:
+        looks = (
+            '\n  <visual><headlight ambient="0.55 0.55 0.55" diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/></visual>'
+        )
+        meshes.append('<texture type="skybox" builtin="gradient" rgb1="1 1 1" rgb2="0.86 0.89 0.93" width="32" height="32"/>')
+    return f"""<mujoco model="fixtureless {task.name}">{looks}
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{TIMESTEP}" gravity="0 0 -9.81" cone="elliptic" impratio="100"
           noslip_iterations="20" integrator="implicitfast">
@@ -121,12 +145,12 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
       <body name="finger_l" pos="0 0 0" gravcomp="1">
         <joint name="slide_l" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
         <inertial pos="0 {t / 2 + 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
-        <geom name="pad_l" type="sphere" size="{r}" pos="0 {t / 2 + r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>{plate["l"]}
+        <geom name="pad_l" type="sphere" size="{r}" pos="0 {t / 2 + r} 0" contype="0" conaffinity="0" group="3" rgba="0.2 0.7 0.2 0.5"/>{plate["l"]}
       </body>
       <body name="finger_r" pos="0 0 0" gravcomp="1">
         <joint name="slide_r" type="slide" axis="0 1 0" range="-0.02 0.02" damping="5"/>
         <inertial pos="0 {-t / 2 - 0.01} 0" mass="0.02" diaginertia="1e-5 1e-5 1e-5"/>
-        <geom name="pad_r" type="sphere" size="{r}" pos="0 {-t / 2 - r} 0" contype="0" conaffinity="0" rgba="0.2 0.7 0.2 0.5"/>{plate["r"]}
+        <geom name="pad_r" type="sphere" size="{r}" pos="0 {-t / 2 - r} 0" contype="0" conaffinity="0" group="3" rgba="0.2 0.7 0.2 0.5"/>{plate["r"]}
       </body>
     </body>
     <body name="object" pos="{ox * MM} 0 {oz * MM}" quat="{_fmt(quat_y(oth))}">

@@ -45,8 +45,18 @@ def interrupt_after(seconds: float) -> list:
     return sent
 
 
+@pytest.fixture
+def python_handles_sigint():
+    """Python's own SIGINT handler, whatever this process inherited: a
+    shell starting a job in the background (`cmd &`) sets SIGINT to
+    ignored, and Python then leaves it so."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 @pytest.mark.parametrize("call", ["plan", "plan_many"])
-def test_sigint_raises_keyboard_interrupt_promptly(call):
+def test_sigint_raises_keyboard_interrupt_promptly(call, python_handles_sigint):
     task = fx.Task.from_toml(ENDLESS)
     sent = interrupt_after(0.3)
     started = time.monotonic()

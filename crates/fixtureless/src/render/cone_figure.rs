@@ -346,7 +346,7 @@ pub(crate) fn cone_svg_at(task: &Task, q: Pose, at: [f64; 3]) -> String {
         );
         svg.close_group();
     }
-    svg.finish(&title)
+    svg.finish_scalable(&title)
 }
 
 #[cfg(test)]

@@ -171,7 +171,7 @@ pub fn plan_svg(task: &Task, plan: &Plan) -> Result<String, Error> {
             &[("font-size", "10"), ("fill", "#555")],
         );
     }
-    Ok(svg.finish(&title))
+    Ok(svg.finish_scalable(&title))
 }
 
 /// One segment's panel.

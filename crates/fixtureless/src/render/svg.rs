@@ -152,6 +152,21 @@ impl Svg {
     }
 
     /// The finished document.
+    /// The document, scaled to its container (a browser window, a page):
+    /// `width` and `height` 100 %, the drawing's own size only in its
+    /// `viewBox` (aspect kept, top-centred), so a figure opened on its own
+    /// fills the window instead of sitting in a corner of it.
+    pub fn finish_scalable(self, title: &str) -> String {
+        format!(
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100%\" height=\"100%\" viewBox=\"0 0 {w} {h}\" preserveAspectRatio=\"xMidYMin meet\" data-width=\"{w}\" data-height=\"{h}\" font-family=\"sans-serif\">\n<title>{t}</title>\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{b}</svg>\n",
+            w = num(self.width),
+            h = num(self.height),
+            t = escape(title),
+            b = self.body
+        )
+    }
+
+    /// The document at its own size (`width` and `height` in pixels).
     pub fn finish(self, title: &str) -> String {
         format!(
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\">\n<title>{t}</title>\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{b}</svg>\n",

@@ -29,6 +29,23 @@ fn chromium() -> Option<PathBuf> {
     None
 }
 
+/// The browser, or `None` on a machine without one (the tests are then
+/// ignored by `build.rs`, and only run by hand with `--include-ignored`);
+/// under CI a missing browser is a failure.
+fn chromium_or_skip() -> Option<PathBuf> {
+    let found = chromium();
+    if found.is_none() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "chromium is required under CI (.ci/run installs Debian's chromium)"
+        );
+        eprintln!(
+            "skipped: no chromium on this machine (set FIXTURELESS_CHROMIUM or install chromium)"
+        );
+    }
+    found
+}
+
 /// Runs headless chromium on `url` with a fresh profile.
 fn browse(chrome: &Path, url: &str, extra: &[&str]) -> Output {
     let profile = tempfile::tempdir().unwrap();
@@ -84,14 +101,7 @@ fn pixels(png_path: &Path) -> (u32, u32, Vec<u8>) {
     ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
 )]
 fn page_runs_in_a_real_browser() {
-    let Some(chrome) = chromium() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "chromium is required under CI (.ci/run installs Debian's chromium)"
-        );
-        eprintln!(
-            "skipped: no chromium on this machine (set FIXTURELESS_CHROMIUM or install chromium)"
-        );
+    let Some(chrome) = chromium_or_skip() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -208,12 +218,7 @@ fn page_runs_in_a_real_browser() {
     ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
 )]
 fn atlas_page_hovers_and_plays_in_a_real_browser() {
-    let Some(chrome) = chromium() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "chromium is required under CI (.ci/run installs Debian's chromium)"
-        );
-        eprintln!("skipped: no chromium on this machine");
+    let Some(chrome) = chromium_or_skip() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -287,12 +292,7 @@ fn atlas_page_hovers_and_plays_in_a_real_browser() {
     ignore = "needs a headless chromium (Debian's chromium, or FIXTURELESS_CHROMIUM); .ci/run installs it"
 )]
 fn world_view_frames_the_fingers_and_says_how_they_meet_the_ledge() {
-    let Some(chrome) = chromium() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "chromium is required under CI (.ci/run installs Debian's chromium)"
-        );
-        eprintln!("skipped: no chromium on this machine");
+    let Some(chrome) = chromium_or_skip() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();

@@ -157,19 +157,23 @@ impl Svg {
     /// `viewBox` (aspect kept, top-centred), so a figure opened on its own
     /// fills the window instead of sitting in a corner of it.
     pub fn finish_scalable(self, title: &str) -> String {
-        format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100%\" height=\"100%\" viewBox=\"0 0 {w} {h}\" preserveAspectRatio=\"xMidYMin meet\" data-width=\"{w}\" data-height=\"{h}\" font-family=\"sans-serif\">\n<title>{t}</title>\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{b}</svg>\n",
-            w = num(self.width),
-            h = num(self.height),
-            t = escape(title),
-            b = self.body
-        )
+        let (w, h) = (num(self.width), num(self.height));
+        let size = format!(
+            "width=\"100%\" height=\"100%\" viewBox=\"0 0 {w} {h}\" preserveAspectRatio=\"xMidYMin meet\" data-width=\"{w}\" data-height=\"{h}\""
+        );
+        self.document(&size, title)
     }
 
     /// The document at its own size (`width` and `height` in pixels).
     pub fn finish(self, title: &str) -> String {
+        let (w, h) = (num(self.width), num(self.height));
+        let size = format!("width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\"");
+        self.document(&size, title)
+    }
+
+    fn document(self, size: &str, title: &str) -> String {
         format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\">\n<title>{t}</title>\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{b}</svg>\n",
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" {size} font-family=\"sans-serif\">\n<title>{t}</title>\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{b}</svg>\n",
             w = num(self.width),
             h = num(self.height),
             t = escape(title),

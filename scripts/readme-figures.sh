@@ -17,8 +17,8 @@ shot() { # URL OUT WIDTH HEIGHT
     --window-size="$3,$4" --screenshot="$2" "$1" 2>/dev/null
 }
 fig="$PWD/out/figures"
-shot "file://$fig/t-shape.svg" docs/figures/t-shape-plan.png 860 500
-shot "file://$fig/rectangular-prism-general.svg" docs/figures/rectangular-prism-plan.png 820 500
+shot "file://$fig/t-shape.svg" docs/figures/t-shape-plan.png 780 560
+shot "file://$fig/rectangular-prism-general.svg" docs/figures/rectangular-prism-plan.png 780 560
 shot "file://$fig/t-shape-cones.svg" docs/figures/t-shape-cones.png 1400 430
 shot "file://$fig/t-shape.html#frame=60&tree" docs/figures/t-shape-page.png 1000 720
 shot "file://$PWD/out/atlas/t-shape.svg" docs/figures/t-shape-atlas.png 1300 500

@@ -126,7 +126,8 @@ pub fn plan_svg(task: &Task, plan: &Plan) -> Result<String, Error> {
     let rows = panels.len().div_ceil(COLUMNS);
     let top = 36.0;
     let row_height = BAND + PANEL + CAPTIONS;
-    let width = MARGIN + cols as f64 * (PANEL + MARGIN);
+    // Wide enough for the title and the three lines of the key.
+    let width = (MARGIN + cols as f64 * (PANEL + MARGIN)).max(780.0);
     let height = top + rows as f64 * row_height + 44.0;
     let mut svg = Svg::new(width, height);
     let goal = task.goal.to_mm_deg();

@@ -16,7 +16,7 @@
 //!   and shift at that height to above the next contact; descend along `−z`
 //!   ending exactly at contact. The push that follows starts along its own
 //!   twist (the in-cone preload), never with a straight-down overshoot.
-//! - **Timing** ([`timing`]). Every segment starts and ends at rest with a
+//! - **Timing** (`timing.rs`). Every segment starts and ends at rest with a
 //!   smoothstep profile `s(τ) = 3τ² − 2τ³` (peak speed 1.5× the mean); its
 //!   duration is set by the slower of the translation and rotation limits.
 

@@ -3,12 +3,12 @@
 //!
 //! - the transition test of T-RRT (L. Jaillet, J. Cortés, T. Siméon,
 //!   "Sampling-Based Path Planning on Configuration-Space Costmaps", IEEE
-//!   T-RO 26(4), 2010, Alg. 2; [`super::transition`]);
+//!   T-RO 26(4), 2010, Alg. 2; `planner/transition.rs`);
 //! - RRT*'s choice of the cheapest parent and rewiring (S. Karaman and
 //!   E. Frazzoli, "Sampling-based algorithms for optimal motion planning",
 //!   IJRR 30(7), 2011), with the paper's edge cost (0.1 for the parent's
 //!   pusher, 1 for a change; the first edge counts as a change);
-//! - `robust_push` ([`super::propagation`]): the twist towards the sample
+//! - `robust_push` (`planner/propagation/`): the twist towards the sample
 //!   if some usable pusher's robust motion cone contains it, else its
 //!   weighted projection on the nearest cone;
 //! - once a plan exists, samples near its intermediate poses with
@@ -17,7 +17,7 @@
 //! - beyond the paper (docs/design.md §6): straight single-pusher pushes
 //!   ("direct connections") from every new node to the goal and from the
 //!   start to every new node, and shortcutting of each solution
-//!   ([`super::simplify`]).
+//!   (`planner/simplify.rs`).
 //!
 //! Every edge is checked by the exact [`MotionValidator`]: the twist stays in
 //! the pusher's cone and the pad on the object all along the edge.

@@ -180,8 +180,7 @@ impl MotionValidator {
         params: PhysicalParameters,
         gravity: GravityOrientation,
     ) -> f64 {
-        let path = PadPath::new(from, v);
-        self.push_margin_on(&path, from, v, s, pusher, params, gravity, 0.0)
+        self.push_margin_tilted(from, v, s, pusher, params, gravity, 0.0)
     }
 
     /// [`MotionValidator::push_margin_at`] with the world tilted: gravity

@@ -102,17 +102,31 @@ enum Command {
         /// Worker threads (default: all cores).
         #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
         threads: Option<u64>,
-        /// Also bench N random tasks (star-shaped polygons, every face a
-        /// pusher, random feasible goals), seeded by --random-seed.
+        /// Also bench N random parts of the families users bring (nuts,
+        /// gears, plates, keys, L/Z/U/I/T sections, notched and slotted
+        /// blocks, regular polygons; every face a pusher; drawn goals),
+        /// seeded by --random-seed.
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10000))]
         random: Option<u64>,
         /// Seed of the random tasks.
         #[arg(long, default_value_t = 1)]
         random_seed: u64,
-        /// Also write each random task to DIR/random-SEED-K.toml (to rerun
+        /// Also write each random task to DIR/FAMILY-SEED-K.toml (to rerun
         /// or keep one).
         #[arg(long, value_name = "DIR", requires = "random")]
         save_random: Option<PathBuf>,
+        /// Draw only this family of random parts.
+        #[arg(long, value_name = "NAME", requires = "random", value_parser = ["nut", "gear", "plate", "key", "l-section", "z-section", "u-section", "i-section", "t-section", "notched", "slotted", "polygon"])]
+        family: Option<String>,
+        /// Print each task's gap to the best-known plans in FILE (made by
+        /// --record-reference).
+        #[arg(long, value_name = "FILE", conflicts_with = "record_reference")]
+        reference: Option<PathBuf>,
+        /// Plan every task with every mode (defaults, the full 10x budget,
+        /// long pushes off, a 4x beam) and merge the fewest switches of any
+        /// verified plan into FILE (created if missing).
+        #[arg(long, value_name = "FILE")]
+        record_reference: Option<PathBuf>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -278,6 +292,9 @@ fn main() -> ExitCode {
             random,
             random_seed,
             save_random,
+            family,
+            reference,
+            record_reference,
             planner,
         }) => {
             let threads = Some(commands::bench::threads_used(threads.map(|t| t as usize)));
@@ -285,11 +302,25 @@ fn main() -> ExitCode {
                 seed: random_seed,
                 count,
                 save: save_random,
+                family: family
+                    .as_deref()
+                    .and_then(fixtureless::examples::Family::from_name),
             });
+            let references = commands::bench::ReferenceArgs {
+                compare: reference,
+                record: record_reference,
+            };
             if compare {
                 commands::bench::compare(&tasks, seeds, &planner, threads)
             } else {
-                commands::bench::run(&tasks, random.as_ref(), seeds, &planner, threads)
+                commands::bench::run(
+                    &tasks,
+                    random.as_ref(),
+                    seeds,
+                    &planner,
+                    threads,
+                    &references,
+                )
             }
         }
         Some(Command::Execute {

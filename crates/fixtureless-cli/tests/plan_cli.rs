@@ -31,10 +31,13 @@ fn plan_json_has_exactly_the_contract_keys() {
             "stats",
             "cost",
             "pusher_switches",
+            "switch_lower_bound",
             "steps"
         ]
     );
     assert_eq!(v["task"], "t-shape");
+    // The T's bar and stem cannot each carry the pad alone.
+    assert_eq!(v["switch_lower_bound"], 1);
     assert_eq!(v["solved"], true);
     assert_eq!(v["seed"], 4);
     let stats: Vec<&str> = v["stats"]
@@ -330,8 +333,12 @@ fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
     let out = stdout(&a);
     assert!(out.starts_with("Planner benchmark"), "{out}");
     assert!(!out.contains("paper"), "{out}");
-    let rows: Vec<&str> = out.lines().filter(|l| l.starts_with("random-1-")).collect();
+    // The families in turn: a nut, a gear, a plate, a key.
+    let rows: Vec<&str> = out.lines().filter(|l| l.contains("-1-")).collect();
     assert_eq!(rows.len(), 4, "{out}");
+    for (row, family) in rows.iter().zip(["nut-1-0", "gear-1-1", "plate-1-2", "key-1-3"]) {
+        assert!(row.starts_with(family), "{out}");
+    }
     // Another seed, other tasks; the same seed, the same tasks.
     let b = run(&[
         "bench",
@@ -342,11 +349,11 @@ fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
         "--random-seed",
         "2",
     ]);
-    assert!(stdout(&b).contains("random-2-0"));
+    assert!(stdout(&b).contains("nut-2-0"));
     let c = run(&["bench", "--random", "4", "--seeds", "2", "--threads", "2"]);
     let goals = |o: &str| -> Vec<String> {
         o.lines()
-            .filter(|l| l.starts_with("random-"))
+            .filter(|l| l.contains("-1-"))
             .map(|l| l.split(']').next().unwrap().to_string())
             .collect()
     };
@@ -378,10 +385,13 @@ fn save_random_writes_each_random_task_and_the_file_plans_alike() {
         // Name and goal; the times differ between runs.
         line.split(']').next().unwrap().to_string()
     };
-    for k in 0..3 {
-        let file = saved.join(format!("random-1-{k}.toml"));
+    for (k, family) in ["nut", "gear", "plate"].into_iter().enumerate() {
+        let file = saved.join(format!("{family}-1-{k}.toml"));
         let text = std::fs::read_to_string(&file).unwrap();
-        assert!(text.contains(&format!("name = \"random-1-{k}\"")), "{text}");
+        assert!(
+            text.contains(&format!("name = \"{family}-1-{k}\"")),
+            "{text}"
+        );
         // The saved file benches as the generated task did.
         let again = run(&[
             "bench",
@@ -392,7 +402,7 @@ fn save_random_writes_each_random_task_and_the_file_plans_alike() {
             "1",
         ]);
         assert!(again.status.success());
-        let name = format!("random-1-{k} ");
+        let name = format!("{family}-1-{k} ");
         assert_eq!(row(&stdout(&again), &name), row(&stdout(&o), &name));
     }
     // Without --random there is nothing to save: a usage error naming it.

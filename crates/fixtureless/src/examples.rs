@@ -8,6 +8,9 @@ use crate::io::LoadedTask;
 use crate::model::Task;
 use crate::planner::PlannerSettings;
 
+pub mod families;
+pub use families::{family_task, Family, FAMILIES};
+
 /// A built-in example task.
 #[derive(Debug, Clone, Copy)]
 pub struct Example {

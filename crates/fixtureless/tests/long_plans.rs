@@ -20,6 +20,7 @@ fn plan(steps: usize, cost: f64) -> PlanFile {
         },
         cost,
         pusher_switches: 0,
+        switch_lower_bound: None,
         steps: vec![
             StepRecord {
                 pusher: "left".into(),

@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use fixtureless::io::PlanFile;
 use fixtureless::model::Task;
-use fixtureless::planner::{PlannerOutcome, PlannerSettings, Propagation, TrrtStar};
+use fixtureless::planner::{PlannerOutcome, PlannerSettings, Propagation, Stop, TrrtStar};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -50,6 +50,11 @@ pub struct PlannerArgs {
     /// RRT* neighbourhood radius, mm.
     #[arg(long, allow_negative_numbers = true)]
     pub neighbour_radius: Option<f64>,
+    /// When to stop once a plan exists: the first plan, once improving
+    /// gains nothing (default), or when the budget is spent (the switch
+    /// count never rises with the budget).
+    #[arg(long, value_parser = ["first", "converged", "budget"])]
+    pub stop: Option<String>,
 }
 
 impl PlannerArgs {
@@ -88,6 +93,13 @@ impl PlannerArgs {
         }
         if let Some(k) = self.samples {
             s.samples_per_pusher = k;
+        }
+        if let Some(stop) = &self.stop {
+            s.stop = match stop.as_str() {
+                "first" => Stop::First,
+                "budget" => Stop::Budget,
+                _ => Stop::Converged,
+            };
         }
         s.validate().map_err(|e| {
             let field = e.field();
@@ -243,10 +255,31 @@ pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
     let switches = o.plan.pusher_switches();
     if o.status.is_solved() && switches > MANY_SWITCHES {
         notes.push(format!(
-            "this plan changes pusher {switches} times, and each change costs the robot a lift, a turn and a descent. What may help: a larger budget (--max-iterations){more_pushers}{feature}"
+            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: `--stop budget`, which keeps widening the search until the budget (--max-iterations, --time-limit) is spent{more_pushers}{feature}",
+            o.switch_lower_bound
         ));
     }
     notes
+}
+
+/// A plan's switch count and its proven lower bound: `1 pusher switch
+/// (proven minimum)`, `3 pusher switches; at least 1 needed`.
+pub fn switches_and_bound(switches: usize, bound: usize, solved: bool) -> String {
+    let n = format!(
+        "{switches} pusher switch{}",
+        if switches == 1 { "" } else { "es" }
+    );
+    if !solved {
+        if bound > 0 {
+            format!("{n}; a plan needs at least {bound}")
+        } else {
+            n
+        }
+    } else if switches <= bound {
+        format!("{n} (proven minimum)")
+    } else {
+        format!("{n}; at least {bound} needed")
+    }
 }
 
 /// The human summary: pushes grouped by pusher, switches, cost, time,
@@ -277,10 +310,9 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
     let switches = o.plan.pusher_switches();
     let _ = writeln!(
         s,
-        "cost {:.1}, {} pusher switch{}, {} push{}",
+        "cost {:.1}, {}, {} push{}",
         o.cost,
-        switches,
-        if switches == 1 { "" } else { "es" },
+        switches_and_bound(switches, o.switch_lower_bound, o.status.is_solved()),
         steps.len(),
         if steps.len() == 1 { "" } else { "es" }
     );

@@ -12,6 +12,9 @@ use crate::se2::{Pose, Twist};
 use crate::verify::{goal_fault, joined, parameters_fault, StepChecker, VerifyReport};
 use serde::{Deserialize, Serialize};
 
+mod records;
+pub use records::{ParametersRecord, UncertaintyRecord};
+
 /// Planning statistics of a plan file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -44,7 +47,7 @@ pub struct StepRecord {
 /// ```json
 /// {"task": "square-prism-offset", "solved": true, "seed": 1,
 ///  "stats": {"plan_time_s": 0.0012, "iterations": 85, "nodes": 60},
-///  "cost": 2.9, "pusher_switches": 0,
+///  "cost": 2.9, "pusher_switches": 0, "switch_lower_bound": 0,
 ///  "steps": [{"pusher": "left", "from": [x, z, theta_deg], "to": [x, z, theta_deg],
 ///             "twist": [vx, vz, omega_rad]}]}
 /// ```
@@ -69,6 +72,10 @@ pub struct PlanFile {
     pub cost: f64,
     /// Changes of pusher between consecutive steps.
     pub pusher_switches: usize,
+    /// The fewest switches any plan to the goal needs, as the planner
+    /// proved it ([`crate::planner::PlannerOutcome::switch_lower_bound`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub switch_lower_bound: Option<usize>,
     /// The pushes.
     pub steps: Vec<StepRecord>,
     /// Why the planner stopped, for unsolved plans.
@@ -88,70 +95,6 @@ pub struct PlanFile {
     pub uncertainty: Option<UncertaintyRecord>,
 }
 
-/// The box a box-cones plan holds over: each `[low, high]`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct UncertaintyRecord {
-    /// Object mass, kg.
-    pub mass: [f64; 2],
-    /// Grasp force, N.
-    pub grasp_force: [f64; 2],
-    /// Finger friction.
-    pub finger_friction: [f64; 2],
-}
-
-impl From<crate::dynamics::ParameterBox> for UncertaintyRecord {
-    fn from(b: crate::dynamics::ParameterBox) -> Self {
-        UncertaintyRecord {
-            mass: b.mass,
-            grasp_force: b.grasp_force,
-            finger_friction: b.finger_friction,
-        }
-    }
-}
-
-impl From<UncertaintyRecord> for crate::dynamics::ParameterBox {
-    fn from(b: UncertaintyRecord) -> Self {
-        crate::dynamics::ParameterBox {
-            mass: b.mass,
-            grasp_force: b.grasp_force,
-            finger_friction: b.finger_friction,
-        }
-    }
-}
-
-/// Mass (kg), grasp force (N) and finger friction a plan assumed.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ParametersRecord {
-    /// Object mass, kg.
-    pub mass: f64,
-    /// Grasp force, N.
-    pub grasp_force: f64,
-    /// Finger friction coefficient.
-    pub finger_friction: f64,
-}
-
-impl From<PhysicalParameters> for ParametersRecord {
-    fn from(p: PhysicalParameters) -> Self {
-        ParametersRecord {
-            mass: p.mass,
-            grasp_force: p.grasp_force,
-            finger_friction: p.finger_friction,
-        }
-    }
-}
-
-impl From<ParametersRecord> for PhysicalParameters {
-    fn from(p: ParametersRecord) -> Self {
-        PhysicalParameters {
-            mass: p.mass,
-            grasp_force: p.grasp_force,
-            finger_friction: p.finger_friction,
-        }
-    }
-}
-
 impl PlanFile {
     /// The plan file of a planner outcome.
     pub fn from_outcome(task: &Task, seed: u64, outcome: &PlannerOutcome) -> Self {
@@ -168,6 +111,7 @@ impl PlanFile {
             },
             cost: round_cost(outcome.cost),
             pusher_switches: plan.pusher_switches(),
+            switch_lower_bound: Some(outcome.switch_lower_bound),
             steps: plan
                 .steps
                 .iter()
@@ -331,6 +275,15 @@ impl PlanFile {
                 faults.push(format!(
                     "pusher_switches is {}, but the steps change pusher {switches} times",
                     self.pusher_switches
+                ));
+            }
+            if let Some(b) = self.switch_lower_bound {
+                let robust = self.propagation() == Propagation::RobustCones;
+                faults.extend(crate::planner::space::switch_bound_fault(
+                    task,
+                    robust,
+                    b,
+                    self.solved.then_some(switches),
                 ));
             }
             let cost = crate::model::plan_cost(indices.iter().copied());

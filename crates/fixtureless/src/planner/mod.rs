@@ -6,6 +6,7 @@
 //! status, and batch planning in parallel.
 
 pub mod batch;
+mod fewest_switches;
 mod long_pushes;
 pub mod nearest;
 mod pad_distance;
@@ -23,7 +24,7 @@ pub mod trrt_star;
 
 pub use batch::{plan_many, BatchOptions, Query};
 pub use nearest::{LinearNearest, NearestNeighbors};
-pub use settings::{PlannerSettings, Propagation};
+pub use settings::{PlannerSettings, Propagation, Stop};
 pub use space::{pad_can_reach, switch_lower_bound};
 pub use status::{PlannerOutcome, PlannerStatus, TreeNode};
 pub use termination::{CancelToken, Termination};

@@ -10,7 +10,7 @@ use super::termination::Watch;
 use super::transition::TransitionTest;
 use super::tree::Tree;
 use super::TrrtStar;
-use crate::model::{edge_cost, plan_cost, Plan, PlanStep, SAME_PUSHER_COST};
+use crate::model::{edge_cost, plan_cost, pusher_switches, Plan, PlanStep, SAME_PUSHER_COST};
 use crate::se2::{Pose, Twist};
 use rand::RngCore;
 use std::time::Instant;
@@ -231,10 +231,29 @@ impl<'p, 'w> Search<'p, 'w> {
         if !pl.space.transfers_carried(&steps) {
             return;
         }
+        self.offer(steps);
+    }
+
+    /// Keeps `steps` if it beats the best plan: fewer pusher switches, or
+    /// as many and a lower cost. Switches first, so the best plan's switch
+    /// count never rises during a run (docs/design.md §6, "anytime").
+    fn offer(&mut self, steps: Vec<PlanStep>) {
         let cost = plan_cost(steps.iter().map(|s| s.pusher));
-        if self.best.as_ref().is_none_or(|(_, c)| cost < *c) {
+        let switches = pusher_switches(steps.iter().map(|s| s.pusher));
+        let better = self.best.as_ref().is_none_or(|(b, c)| {
+            let bs = pusher_switches(b.iter().map(|s| s.pusher));
+            switches < bs || (switches == bs && cost < *c)
+        });
+        if better {
             self.best = Some((steps, cost));
         }
+    }
+
+    /// The best plan's pusher switches.
+    pub fn best_switches(&self) -> Option<usize> {
+        self.best
+            .as_ref()
+            .map(|(b, _)| pusher_switches(b.iter().map(|s| s.pusher)))
     }
 
     /// Rewiring may have lowered goal nodes' costs since they were recorded.
@@ -247,10 +266,7 @@ impl<'p, 'w> Search<'p, 'w> {
                 }
             }
             let steps = self.tree.path_to(g);
-            let cost = plan_cost(steps.iter().map(|s| s.pusher));
-            if self.best.as_ref().is_none_or(|(_, c)| cost < *c) {
-                self.best = Some((steps, cost));
-            }
+            self.offer(steps);
         }
     }
 
@@ -288,6 +304,7 @@ impl<'p, 'w> Search<'p, 'w> {
                 uncertainty: pl.uncertainty(),
             },
             cost,
+            switch_lower_bound: space.min_switches,
             closest_distance: space.metric.distance(closest_q, space.goal.pose),
             closest: closest_q,
             iterations,

@@ -7,6 +7,32 @@ use crate::limits;
 pub use crate::model::Propagation;
 use serde::{Deserialize, Serialize};
 
+/// When a run stops once it has a plan (docs/design.md §6, "anytime").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Stop {
+    /// Return the first plan found.
+    First,
+    /// Improve the plan until it has the proven fewest switches, or until
+    /// a round of improvement gains nothing (the default).
+    #[default]
+    Converged,
+    /// Improve the plan until the budget (iterations, time) is spent or it
+    /// has the proven fewest switches.
+    Budget,
+}
+
+impl Stop {
+    /// The name used in files and flags.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Stop::First => "first",
+            Stop::Converged => "converged",
+            Stop::Budget => "budget",
+        }
+    }
+}
+
 /// Settings of the T-RRT* planner ([`crate::planner::TrrtStar`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -29,6 +55,10 @@ pub struct PlannerSettings {
     pub time_limit: f64,
     /// Seed of the planner's random number generator.
     pub seed: u64,
+    /// When to stop once a plan exists: `first`, `converged` (default) or
+    /// `budget` ([`Stop`]). The plan's switch count never rises during a
+    /// run, so a larger budget with `budget` never returns more switches.
+    pub stop: Stop,
     /// Keep improving after the first solution while its cost is above this
     /// (the default accepts any plan without a pusher change).
     pub cost_threshold: f64,
@@ -96,6 +126,7 @@ impl Default for PlannerSettings {
             max_iterations: 20_000,
             time_limit: 2.0,
             seed: 1,
+            stop: Stop::Converged,
             cost_threshold: 1.95,
             improvement_iterations: 100,
             initial_temperature: 0.5,

@@ -238,3 +238,32 @@ mod tests {
         }
     }
 }
+
+/// What is wrong with a plan's recorded switch lower bound `bound`, if
+/// anything: more than can be proven for the task's goal (robust plans:
+/// [`switch_lower_bound`]; other propagations prove none), or more than
+/// the `switches` of the solved plan itself.
+pub fn switch_bound_fault(
+    task: &Task,
+    robust: bool,
+    bound: usize,
+    switches: Option<usize>,
+) -> Option<String> {
+    let usable = task.usable_pushers();
+    let proven = if robust && !usable.is_empty() {
+        switch_lower_bound(task, &task.goal_region(), &usable)
+    } else {
+        0
+    };
+    if bound > proven {
+        return Some(format!(
+            "switch_lower_bound is {bound}, but only {proven} can be proven for this goal"
+        ));
+    }
+    match switches {
+        Some(s) if bound > s => Some(format!(
+            "switch_lower_bound is {bound}, but the plan needs only {s}"
+        )),
+        _ => None,
+    }
+}

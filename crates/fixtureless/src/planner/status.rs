@@ -95,6 +95,12 @@ pub struct PlannerOutcome {
     pub plan: Plan,
     /// The plan's cost ([`crate::model::plan_cost`]).
     pub cost: f64,
+    /// The fewest pusher switches any plan to this goal needs, as proven
+    /// before the search ([`crate::planner::switch_lower_bound`]: 1 when no
+    /// usable pusher's Coulomb cone carries the pad from start to goal; 0
+    /// when nothing is proven, and under the box-cones and sampled-dynamics
+    /// propagations).
+    pub switch_lower_bound: usize,
     /// The configuration reached nearest the goal.
     pub closest: Pose,
     /// Its distance to the goal in the task's metric, mm.

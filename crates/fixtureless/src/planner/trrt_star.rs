@@ -26,12 +26,11 @@
 //! 'static`: hold it in a Python object, share it across threads, plan many
 //! seeds from one instance.
 
-use super::long_pushes::LongPushSettings;
 use super::nearest::LinearNearest;
 use super::propagation::{self, Propagator};
 use super::sampler::Sampler;
 use super::search::Search;
-use super::settings::{PlannerSettings, Propagation};
+use super::settings::{PlannerSettings, Propagation, Stop};
 use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
@@ -48,9 +47,6 @@ use std::time::Instant;
 /// Rounds of improvement patience T-RRT* gets on a plan of the long-push
 /// search (one round: `improvement_iterations` iterations).
 const SEEDED_ROUNDS: u64 = 5;
-
-/// Random cone mixtures per pusher fan of the long-push search.
-const RANDOM_DIRECTIONS: usize = 2;
 
 /// The T-RRT* regrasp planner for one task.
 #[derive(Debug)]
@@ -247,21 +243,9 @@ impl TrrtStar {
         }
         let s = &self.settings;
         if self.direct() && s.long_pushes && search.best.is_none() {
-            let settings = LongPushSettings {
-                beam: s.long_push_beam,
-                max_pushes: s.long_push_layers,
-                random_directions: RANDOM_DIRECTIONS,
-                max_fans: termination.max_iterations,
-            };
-            // A plan within one switch of the proven bound is returned at
-            // once; a longer one is T-RRT*'s to improve, with its patience.
-            let near_bound = |b: &(Vec<crate::model::PlanStep>, f64)| {
-                crate::model::pusher_switches(b.0.iter().map(|s| s.pusher))
-                    <= self.space.min_switches + 1
-            };
-            if search.long_pushes(settings, rng) && search.best.as_ref().is_some_and(near_bound) {
+            if let Some(status) = self.fewest_switches(&mut search, rng, termination) {
                 let fans = search.fans;
-                return search.outcome(PlannerStatus::Solved, fans, started);
+                return search.outcome(status, fans, started);
             }
         }
         let (iterations, status) = self.run(&mut search, rng, termination, started);
@@ -296,7 +280,7 @@ impl TrrtStar {
         while iterations < termination.max_iterations {
             if let Some((steps, c)) = &search.best {
                 let c = *c;
-                if c <= threshold {
+                if c <= threshold || s.stop == Stop::First {
                     break;
                 }
                 let (first, last, best) = progress.get_or_insert((iterations, iterations, c));
@@ -313,7 +297,7 @@ impl TrrtStar {
                     rounds
                 };
                 let patience = s.improvement_iterations.max(*first).saturating_mul(rounds);
-                if iterations - *last >= patience {
+                if s.stop != Stop::Budget && iterations - *last >= patience {
                     break;
                 }
             }

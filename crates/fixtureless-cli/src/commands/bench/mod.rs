@@ -13,7 +13,11 @@ use std::sync::Arc;
 use std::time::Instant;
 
 mod compare;
+pub mod reference;
+mod table;
+pub use table::table;
 pub use compare::compare;
+use reference::Reference;
 
 /// One row of the table.
 #[derive(Debug, Clone)]
@@ -40,6 +44,8 @@ pub struct BenchRow {
     pub paper_s: Option<f64>,
     /// The paper's switch count and how many solved seeds match it.
     pub paper_switches: Option<(usize, usize)>,
+    /// The best-known switch count (`--reference`).
+    pub best_known: Option<usize>,
 }
 
 fn percentile<T: Copy + PartialOrd>(sorted: &[T], p: f64) -> T {
@@ -105,72 +111,8 @@ pub fn bench_task(
         unverified,
         paper_s: paper.map(|(t, _)| t),
         paper_switches,
+        best_known: None,
     })
-}
-
-/// The table.
-pub fn table(rows: &[BenchRow]) -> String {
-    let mut s = String::new();
-    let goal = |r: &BenchRow| {
-        format!(
-            "[{}, {}, {}]",
-            short(r.goal[0]),
-            short(r.goal[1]),
-            short(r.goal[2])
-        )
-    };
-    let gw = rows
-        .iter()
-        .map(|r| goal(r).len())
-        .max()
-        .unwrap_or(0)
-        .max(15);
-    let tw = rows.iter().map(|r| r.task.len()).max().unwrap_or(0).max(26);
-    // The paper's columns only when a row is one of the paper's regrasps.
-    let paper = rows.iter().any(|r| r.paper_s.is_some());
-    let _ = write!(
-        s,
-        "{:<tw$} {:<gw$} {:>9} {:>9} {:>8} {:>8} {:>6}",
-        "task", "goal", "median ms", "p90 ms", "success", "switches", "pushes",
-    );
-    if paper {
-        let _ = write!(s, " {:>8} {:>15}", "paper s", "paper switches");
-    }
-    s.push('\n');
-    for r in rows {
-        let _ = write!(
-            s,
-            "{:<tw$} {:<gw$} {:>9.4} {:>9.4} {:>7.0}% {:>8} {:>6}",
-            r.task,
-            goal(r),
-            r.median_s * 1e3,
-            r.p90_s * 1e3,
-            100.0 * r.solved as f64 / r.runs as f64,
-            r.median_switches,
-            r.median_steps,
-        );
-        if paper {
-            let _ = write!(
-                s,
-                " {:>8} {:>15}",
-                r.paper_s
-                    .map(|p| format!("{p:.2}"))
-                    .unwrap_or_else(|| "-".into()),
-                r.paper_switches
-                    .map(|(k, n)| format!("{k} ({n}/{})", r.runs))
-                    .unwrap_or_else(|| "-".into())
-            );
-        }
-        s.push('\n');
-        if !r.unverified.is_empty() {
-            let _ = writeln!(
-                s,
-                "  plans that failed verification: seeds {:?}",
-                r.unverified
-            );
-        }
-    }
-    s
 }
 
 /// The random tasks of `bench --random`.
@@ -180,8 +122,20 @@ pub struct RandomTasks {
     pub seed: u64,
     /// How many.
     pub count: u64,
-    /// A folder to write each one to, as `random-SEED-K.toml`.
+    /// A folder to write each one to, as `FAMILY-SEED-K.toml`.
     pub save: Option<PathBuf>,
+    /// Only this family (default: all, in turn).
+    pub family: Option<fixtureless::examples::Family>,
+}
+
+/// Where `bench` compares with, or records, best-known plans.
+#[derive(Debug, Clone, Default)]
+pub struct ReferenceArgs {
+    /// `--reference FILE`: print each task's gap to its best-known plan.
+    pub compare: Option<PathBuf>,
+    /// `--record-reference FILE`: plan every task with every mode at long
+    /// budgets and merge the fewest switches into FILE.
+    pub record: Option<PathBuf>,
 }
 
 /// Runs the benchmark on `tasks` (default: the built-in examples) on
@@ -192,10 +146,31 @@ pub fn run(
     seeds: u64,
     args: &PlannerArgs,
     threads: Option<usize>,
+    references: &ReferenceArgs,
 ) -> Result<ExitCode> {
     if seeds == 0 {
         anyhow::bail!("--seeds: must be at least 1");
     }
+    let compare_with = match &references.compare {
+        Some(p) => Some(Reference::load(p, false).context("--reference")?),
+        None => None,
+    };
+    let mut recording = match &references.record {
+        Some(p) => Some(Reference::load(p, true).context("--record-reference")?),
+        None => None,
+    };
+    let mut one = |loaded: &LoadedTask, paper: Option<(f64, usize)>| -> Result<BenchRow> {
+        let mut row = bench_task(loaded, seeds, args, threads, paper)?;
+        if let Some(r) = recording.as_mut() {
+            let settings = args.apply(&loaded.settings, &loaded.task.source, None)?;
+            reference::record(loaded, &settings, seeds, threads, r)?;
+        }
+        let known = recording.as_ref().or(compare_with.as_ref());
+        row.best_known = known
+            .and_then(|r| r.best(&row.task, row.goal))
+            .map(|e| e.switches);
+        Ok(row)
+    };
     let wall = Instant::now();
     let mut rows = Vec::new();
     // A bar over the tasks on a terminal's stderr; nothing otherwise.
@@ -217,37 +192,39 @@ pub fn run(
                 .with_context(|| format!("--save-random: cannot create {}", dir.display()))?;
         }
         for i in 0..r.count {
-            let Some(text) = fixtureless::examples::random_task(r.seed, i) else {
+            let Some(text) = fixtureless::examples::family_task(r.seed, i, r.family) else {
                 bar.inc(1);
                 continue;
             };
-            let name = format!("random-{}-{i}", r.seed);
+            let loaded = LoadedTask::from_toml_str(&text, "random")?;
+            let name = loaded.task.name.clone();
             if let Some(dir) = &r.save {
                 let path = dir.join(format!("{name}.toml"));
                 std::fs::write(&path, &text)
                     .with_context(|| format!("--save-random: cannot write {}", path.display()))?;
             }
-            let loaded = LoadedTask::from_toml_str(&text, &name)?;
-            push(bench_task(&loaded, seeds, args, threads, None)?);
+            let loaded = LoadedTask::from_toml_str(&text, &format!("{name}.toml"))?;
+            push(one(&loaded, None)?);
         }
     }
     if tasks.is_empty() && random.is_none() {
         for ex in EXAMPLES {
-            push(bench_task(
+            push(one(
                 &ex.load()?,
-                seeds,
-                args,
-                threads,
                 Some((ex.paper_time_s, ex.paper_switches)),
             )?);
         }
     } else {
         for t in tasks {
             let loaded = super::load(t)?;
-            push(bench_task(&loaded, seeds, args, threads, None)?);
+            push(one(&loaded, None)?);
         }
     }
     bar.finish_and_clear();
+    if let (Some(r), Some(path)) = (recording.as_mut(), &references.record) {
+        r.about = "fixtureless bench --record-reference: the fewest pusher switches of any verified plan, over every mode (defaults, the full 10x budget, long pushes off, a 4x beam) and the seeds".to_string();
+        r.save(path).context("--record-reference")?;
+    }
     let wall = wall.elapsed().as_secs_f64();
     if rows.iter().any(|r| r.paper_s.is_some()) {
         println!(
@@ -258,6 +235,28 @@ pub fn run(
     }
     print!("{}", table(&rows));
     println!("goal: [x mm, z mm, θ deg]; switches and pushes: medians over the solved seeds");
+    if rows.iter().any(|r| r.best_known.is_some()) {
+        let with: Vec<&BenchRow> = rows
+            .iter()
+            .filter(|r| r.best_known.is_some() && r.solved > 0)
+            .collect();
+        let at = with
+            .iter()
+            .filter(|r| Some(r.median_switches) <= r.best_known)
+            .count();
+        let one = with
+            .iter()
+            .filter(|r| Some(r.median_switches) <= r.best_known.map(|b| b + 1))
+            .count();
+        let unsolved = rows
+            .iter()
+            .filter(|r| r.best_known.is_some() && r.solved == 0)
+            .count();
+        println!(
+            "best known: fewest switches of any verified plan in the reference; gap: median − best known. At the best known: {at}/{n}; within one: {one}/{n}; solved in the reference but not here: {unsolved}",
+            n = with.len() + unsolved
+        );
+    }
     if rows.iter().any(|r| r.paper_s.is_some()) {
         println!("paper s: the paper's median plan time (10 trials, MATLAB, Intel i7 2.8 GHz); paper switches: its plan's count (seeds matching it)");
     }
@@ -279,7 +278,14 @@ pub fn run(
 /// The default job (`cargo run --release`): Table II on the built-in
 /// examples, then the figures of seed 1's plans in `out/figures/`.
 pub fn default_job() -> Result<ExitCode> {
-    let code = run(&[], None, 100, &PlannerArgs::default(), None)?;
+    let code = run(
+        &[],
+        None,
+        100,
+        &PlannerArgs::default(),
+        None,
+        &ReferenceArgs::default(),
+    )?;
     let dir = PathBuf::from("out/figures");
     std::fs::create_dir_all(&dir)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
@@ -323,16 +329,4 @@ pub fn threads_used(threads: Option<usize>) -> usize {
 
 fn rayon_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
-/// A goal coordinate as typed: at most three decimals, no trailing zeros
-/// (`60`, not `59.99999999999999`).
-fn short(v: f64) -> String {
-    let s = format!("{:.3}", v);
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
 }

@@ -34,31 +34,36 @@
 
 mod fan;
 mod finish;
+mod layer;
 mod to_go;
 mod two_pushes;
 
 use super::search::Search;
-use super::space::Space;
-use crate::model::edge_cost;
-use crate::se2::{wrap_angle, Pose, Twist};
+use crate::se2::{Pose, Twist};
 use fan::{backward_fan, fan, longest, reach};
+use layer::{best_of, cell};
 use rand::RngCore;
 use std::collections::HashSet;
-use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
+use to_go::{Heuristic, ToGo, FAN_PUSHERS};
 
 /// Points along a push at which the heuristic is sampled for a better
 /// stopping point than its end.
-const STOPS: usize = 6;
+pub(super) const STOPS: usize = 6;
 /// Backward poses each kept forward pose tries to reach.
 const BACKWARD_TRIES: usize = 6;
+/// Rounds per layer that continue each kept pose with its own pusher.
+const SEGMENT_ROUNDS: usize = 3;
 
 /// A pose kept by the search.
 #[derive(Debug, Clone, Copy)]
-struct Kept {
+pub(super) struct Kept {
     /// Its node in the T-RRT* tree.
     node: usize,
-    /// Pushes with alternating pushers from the start.
+    /// Segments from the start: runs of pushes with one pusher (pusher
+    /// switches + 1).
     pushes: usize,
+    /// Its distance to go, when ranked.
+    to_go: Option<ToGo>,
 }
 
 /// A pose from which one straight push of `pusher` along `twist` reaches
@@ -68,17 +73,6 @@ pub(super) struct Backward {
     pub(super) q: Pose,
     pub(super) pusher: usize,
     pub(super) twist: Twist,
-}
-
-/// A candidate child: from tree node `parent`, pusher, twist, end pose.
-#[derive(Debug, Clone, Copy)]
-struct Child {
-    parent: usize,
-    pushes: usize,
-    pusher: usize,
-    twist: Twist,
-    q: Pose,
-    to_go: ToGo,
 }
 
 /// The search's settings (from [`crate::planner::PlannerSettings`]).
@@ -93,17 +87,6 @@ pub(crate) struct LongPushSettings {
     /// Fans (one pusher from one pose) before the search gives up: each
     /// counts as one iteration of the planner's budget.
     pub max_fans: u64,
-}
-
-fn cell(space: &Space, q: Pose) -> (i64, i64, i64) {
-    let c = 0.125 * space.task.fingers.radius.max(1e-3);
-    let p = q.finger_center();
-    let a = (wrap_angle(q.theta) / 2f64.to_radians()).floor();
-    (
-        (p[0] / c).floor() as i64,
-        (p[1] / c).floor() as i64,
-        a as i64,
-    )
 }
 
 impl Search<'_, '_> {
@@ -124,7 +107,11 @@ impl Search<'_, '_> {
         }
         let mut visited: HashSet<(i64, i64, i64)> = HashSet::new();
         visited.insert(cell(space, space.task.start));
-        let root = Kept { node: 0, pushes: 0 };
+        let root = Kept {
+            node: 0,
+            pushes: 0,
+            to_go: None,
+        };
         // (pushes of the plan, goal node)
         let mut found: Option<(usize, usize)> = None;
         self.try_goal(root, &backward, &mut found);
@@ -152,7 +139,14 @@ impl Search<'_, '_> {
                 heuristic = Some(Heuristic::new(space));
             }
             // The longest pushes of the fans, from every pose of the layer.
-            let mut raw = self.fans(&frontier, heuristic.as_ref(), settings, &mut pushers, rng);
+            let mut raw = self.fans(
+                &frontier,
+                heuristic.as_ref(),
+                settings,
+                &mut pushers,
+                false,
+                rng,
+            );
             if heuristic.is_none() && least == 2 {
                 // Before paying for the heuristic: the ends of the first
                 // pushes may reach the goal with the one switch needed.
@@ -162,7 +156,15 @@ impl Search<'_, '_> {
                         let q = self.tree.node(k.node).q.step(w);
                         let gd = space.metric.distance(q, space.goal.pose);
                         let node = self.tree.add(k.node, j, q, w, 1.0, gd);
-                        self.try_goal(Kept { node, pushes: 1 }, &backward, &mut found);
+                        self.try_goal(
+                            Kept {
+                                node,
+                                pushes: 1,
+                                to_go: None,
+                            },
+                            &backward,
+                            &mut found,
+                        );
                         if found.is_some_and(|(f, _)| f <= least) {
                             break 'pre;
                         }
@@ -182,96 +184,44 @@ impl Search<'_, '_> {
             if heuristic.is_none() {
                 // The first layer again, aimed by the heuristic.
                 heuristic = Some(Heuristic::new(space));
-                raw = self.fans(&frontier, heuristic.as_ref(), settings, &mut pushers, rng);
+                raw = self.fans(
+                    &frontier,
+                    heuristic.as_ref(),
+                    settings,
+                    &mut pushers,
+                    false,
+                    rng,
+                );
             }
             let heuristic = heuristic.as_ref().expect("built above");
-            let mut children: Vec<Child> = Vec::new();
-            for &(k, j, d, s) in &raw {
-                let q = self.tree.node(k.node).q;
-                // The end, and the best stops along the way under each
-                // ranking.
-                let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
-                let along: Vec<(f64, ToGo)> = (1..STOPS)
-                    .map(|m| {
-                        let sm = s * m as f64 / STOPS as f64;
-                        (sm, heuristic.at(q.step(d.scale(sm))))
-                    })
-                    .collect();
-                for w in TURN_WEIGHTS {
-                    let best = along
-                        .iter()
-                        .copied()
-                        .min_by(|a, b| a.1.rank(w).total_cmp(&b.1.rank(w)));
-                    if let Some(b) = best {
-                        if b.1.rank(w) < stops[0].1.rank(w) && !stops.iter().any(|x| x.0 == b.0) {
-                            stops.push(b);
-                        }
-                    }
-                }
-                for (sm, to_go) in stops {
-                    children.push(Child {
-                        parent: k.node,
-                        pushes: k.pushes + 1,
-                        pusher: j,
-                        twist: d.scale(sm),
-                        q: q.step(d.scale(sm)),
-                        to_go,
-                    });
-                }
-            }
-            // One child per unvisited cell; the beam is shared by the
-            // rankings, taken in turn, best first.
-            let mut ranked: Vec<Vec<usize>> = TURN_WEIGHTS
-                .iter()
-                .map(|&w| {
-                    let mut order: Vec<usize> = (0..children.len()).collect();
-                    order.sort_by(|&a, &b| {
-                        children[a]
-                            .to_go
-                            .rank(w)
-                            .total_cmp(&children[b].to_go.rank(w))
-                    });
-                    order
-                })
-                .collect();
-            let mut seen: HashSet<(i64, i64, i64)> = HashSet::new();
-            let mut next = Vec::new();
-            let mut cursor = vec![0; ranked.len()];
-            'fill: while next.len() < settings.beam {
-                let mut any = false;
-                for r in 0..ranked.len() {
-                    // The next child of ranking `r` in a new cell.
-                    while cursor[r] < ranked[r].len() {
-                        let c = children[ranked[r][cursor[r]]];
-                        cursor[r] += 1;
-                        let key = cell(space, c.q);
-                        if visited.contains(&key) || !seen.insert(key) {
-                            continue;
-                        }
-                        let parent = self.tree.node(c.parent);
-                        let cost = parent.cost + edge_cost(parent.pusher, c.pusher);
-                        let gd = space.metric.distance(c.q, space.goal.pose);
-                        let node = self.tree.add(c.parent, c.pusher, c.q, c.twist, cost, gd);
-                        let kept = Kept {
-                            node,
-                            pushes: c.pushes,
-                        };
-                        self.try_goal(kept, &backward, &mut found);
-                        next.push(kept);
-                        any = true;
-                        if next.len() >= settings.beam {
-                            break 'fill;
-                        }
-                        break;
-                    }
-                }
-                if !any {
+            // The layer's new segments (a switch from the last layer), then
+            // rounds that continue each kept pose with its own pusher: a
+            // segment is a curved path of several pushes inside one
+            // pusher's cones, and layer `k` holds what `k` segments reach.
+            let children = self.children(&raw, heuristic, false);
+            let mut next = self.keep(&children, &mut visited, settings.beam, &backward, &mut found);
+            let mut grown = next.clone();
+            for _ in 0..SEGMENT_ROUNDS {
+                if grown.is_empty()
+                    || found.is_some_and(|(k, _)| k <= layer.max(least))
+                    || self.fans >= settings.max_fans
+                    || self.watch.stop_now()
+                {
                     break;
                 }
+                let raw = self.fans(
+                    &grown,
+                    Some(heuristic),
+                    settings,
+                    &mut pushers,
+                    true,
+                    rng,
+                );
+                let children = self.children(&raw, heuristic, true);
+                grown = self.keep(&children, &mut visited, settings.beam, &backward, &mut found);
+                next.extend(grown.iter().copied());
             }
-            ranked.clear();
-            visited.extend(seen);
-            frontier = next;
+            frontier = best_of(next, settings.beam);
         }
         match found {
             Some((_, g)) => {
@@ -291,6 +241,7 @@ impl Search<'_, '_> {
         heuristic: Option<&Heuristic>,
         settings: LongPushSettings,
         pushers: &mut Vec<(f64, usize)>,
+        same: bool,
         rng: &mut dyn RngCore,
     ) -> Vec<(Kept, usize, Twist, f64)> {
         let space = &self.planner.space;
@@ -303,7 +254,14 @@ impl Search<'_, '_> {
                 Some(h) => h.aim(q),
                 None => q.twist_to(space.goal.pose),
             };
-            self.fan_pushers(q, parent_pusher, aim, pushers);
+            match (same, parent_pusher) {
+                (true, Some(j)) => {
+                    pushers.clear();
+                    pushers.push((0.0, j));
+                }
+                (true, None) => continue,
+                (false, _) => self.fan_pushers(q, parent_pusher, aim, pushers),
+            }
             for &(_, j) in pushers.iter() {
                 if self.fans >= settings.max_fans || self.watch.stop() {
                     break;

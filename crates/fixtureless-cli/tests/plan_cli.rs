@@ -336,7 +336,10 @@ fn bench_random_tasks_are_seeded_and_every_plan_verifies() {
     // The families in turn: a nut, a gear, a plate, a key.
     let rows: Vec<&str> = out.lines().filter(|l| l.contains("-1-")).collect();
     assert_eq!(rows.len(), 4, "{out}");
-    for (row, family) in rows.iter().zip(["nut-1-0", "gear-1-1", "plate-1-2", "key-1-3"]) {
+    for (row, family) in rows
+        .iter()
+        .zip(["nut-1-0", "gear-1-1", "plate-1-2", "key-1-3"])
+    {
         assert!(row.starts_with(family), "{out}");
     }
     // Another seed, other tasks; the same seed, the same tasks.

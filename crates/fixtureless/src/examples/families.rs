@@ -213,7 +213,11 @@ mod tests {
                     let t = crate::io::task_from_toml(&text, "family.toml")
                         .unwrap_or_else(|e| panic!("{}: {e}\n{text}", family.name()));
                     assert!(t.pushers.len() >= 4, "{}", family.name());
-                    assert!(t.pad_fit(t.start).fits() && t.pad_fit(t.goal).fits(), "{}: {text}", family.name());
+                    assert!(
+                        t.pad_fit(t.start).fits() && t.pad_fit(t.goal).fits(),
+                        "{}: {text}",
+                        family.name()
+                    );
                     valid += 1;
                 }
             }

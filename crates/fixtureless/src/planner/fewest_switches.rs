@@ -90,5 +90,4 @@ impl TrrtStar {
         let now = search.best_switches()?;
         (s.stop != Stop::Budget && now <= bound + 1).then_some(PlannerStatus::Solved)
     }
-
 }

@@ -194,6 +194,35 @@ fn distance_to_cone(x: [f64; 2], rays: [[f64; 2]; 2]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// What is wrong with a plan's recorded switch lower bound `bound`, if
+/// anything: more than can be proven for the task's goal (robust plans:
+/// [`switch_lower_bound`]; other propagations prove none), or more than
+/// the `switches` of the solved plan itself.
+pub fn switch_bound_fault(
+    task: &Task,
+    robust: bool,
+    bound: usize,
+    switches: Option<usize>,
+) -> Option<String> {
+    let usable = task.usable_pushers();
+    let proven = if robust && !usable.is_empty() {
+        switch_lower_bound(task, &task.goal_region(), &usable)
+    } else {
+        0
+    };
+    if bound > proven {
+        return Some(format!(
+            "switch_lower_bound is {bound}, but only {proven} can be proven for this goal"
+        ));
+    }
+    match switches {
+        Some(s) if bound > s => Some(format!(
+            "switch_lower_bound is {bound}, but the plan needs only {s}"
+        )),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -236,34 +265,5 @@ mod tests {
                 t.name
             );
         }
-    }
-}
-
-/// What is wrong with a plan's recorded switch lower bound `bound`, if
-/// anything: more than can be proven for the task's goal (robust plans:
-/// [`switch_lower_bound`]; other propagations prove none), or more than
-/// the `switches` of the solved plan itself.
-pub fn switch_bound_fault(
-    task: &Task,
-    robust: bool,
-    bound: usize,
-    switches: Option<usize>,
-) -> Option<String> {
-    let usable = task.usable_pushers();
-    let proven = if robust && !usable.is_empty() {
-        switch_lower_bound(task, &task.goal_region(), &usable)
-    } else {
-        0
-    };
-    if bound > proven {
-        return Some(format!(
-            "switch_lower_bound is {bound}, but only {proven} can be proven for this goal"
-        ));
-    }
-    match switches {
-        Some(s) if bound > s => Some(format!(
-            "switch_lower_bound is {bound}, but the plan needs only {s}"
-        )),
-        _ => None,
     }
 }

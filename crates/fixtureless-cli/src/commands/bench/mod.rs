@@ -15,9 +15,9 @@ use std::time::Instant;
 mod compare;
 pub mod reference;
 mod table;
-pub use table::table;
 pub use compare::compare;
 use reference::Reference;
+pub use table::table;
 
 /// One row of the table.
 #[derive(Debug, Clone)]

@@ -63,12 +63,7 @@ pub fn table(rows: &[BenchRow]) -> String {
         if reference {
             match r.best_known {
                 Some(b) if r.solved > 0 => {
-                    let _ = write!(
-                        s,
-                        " {:>10} {:>+4}",
-                        b,
-                        r.median_switches as i64 - b as i64
-                    );
+                    let _ = write!(s, " {:>10} {:>+4}", b, r.median_switches as i64 - b as i64);
                 }
                 Some(b) => {
                     let _ = write!(s, " {:>10} {:>4}", b, "-");

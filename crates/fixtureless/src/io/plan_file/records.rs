@@ -67,4 +67,3 @@ impl From<ParametersRecord> for PhysicalParameters {
         }
     }
 }
-

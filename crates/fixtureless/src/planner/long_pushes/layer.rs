@@ -109,8 +109,7 @@ impl Search<'_, '_> {
             // some ranking.
             let parent = k.to_go;
             let improves = |t: ToGo| {
-                !same
-                    || parent.is_none_or(|p| TURN_WEIGHTS.iter().any(|&w| t.rank(w) < p.rank(w)))
+                !same || parent.is_none_or(|p| TURN_WEIGHTS.iter().any(|&w| t.rank(w) < p.rank(w)))
             };
             for (sm, to_go) in stops {
                 if !improves(to_go) {
@@ -193,5 +192,4 @@ impl Search<'_, '_> {
         visited.extend(seen);
         next
     }
-
 }

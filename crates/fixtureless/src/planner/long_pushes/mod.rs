@@ -199,7 +199,13 @@ impl Search<'_, '_> {
             // segment is a curved path of several pushes inside one
             // pusher's cones, and layer `k` holds what `k` segments reach.
             let children = self.children(&raw, heuristic, false);
-            let mut next = self.keep(&children, &mut visited, settings.beam, &backward, &mut found);
+            let mut next = self.keep(
+                &children,
+                &mut visited,
+                settings.beam,
+                &backward,
+                &mut found,
+            );
             let mut grown = next.clone();
             for _ in 0..SEGMENT_ROUNDS {
                 if grown.is_empty()
@@ -209,16 +215,15 @@ impl Search<'_, '_> {
                 {
                     break;
                 }
-                let raw = self.fans(
-                    &grown,
-                    Some(heuristic),
-                    settings,
-                    &mut pushers,
-                    true,
-                    rng,
-                );
+                let raw = self.fans(&grown, Some(heuristic), settings, &mut pushers, true, rng);
                 let children = self.children(&raw, heuristic, true);
-                grown = self.keep(&children, &mut visited, settings.beam, &backward, &mut found);
+                grown = self.keep(
+                    &children,
+                    &mut visited,
+                    settings.beam,
+                    &backward,
+                    &mut found,
+                );
                 next.extend(grown.iter().copied());
             }
             frontier = best_of(next, settings.beam);

@@ -1,0 +1,72 @@
+//! Every hint `plan` prints is one that helps: following it on a case where
+//! it is printed gives a better result (issue 20). The cases are drawn from
+//! the seeded part families, so no hint is tuned to a named task.
+
+mod common;
+
+use common::run;
+use serde_json::Value;
+
+/// Writes family draw `index` of seed 1 to a temporary file.
+fn family_file(dir: &tempfile::TempDir, index: u64) -> String {
+    let text = fixtureless::examples::family_task(1, index, None).unwrap();
+    let path = dir.path().join(format!("family-{index}.toml"));
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+fn switches(args: &[&str]) -> (u64, String) {
+    let mut a = args.to_vec();
+    a.push("--json");
+    let o = run(&a);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    (
+        v["pusher_switches"].as_u64().unwrap(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn the_many_switches_hint_stop_budget_gives_fewer_switches() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = family_file(&dir, 30); // a U section, 10 switches at defaults
+                                      // Iteration budgets only, so the plans are the same on any machine.
+    let base = [
+        "plan",
+        task.as_str(),
+        "--time-limit",
+        "600",
+        "--max-iterations",
+        "20000",
+    ];
+    let (k, err) = switches(&base);
+    assert!(
+        err.contains("What may help: `--stop budget`"),
+        "{k} switches: {err}"
+    );
+    let mut follow = base.to_vec();
+    follow.extend(["--stop", "budget"]);
+    let (k_followed, _) = switches(&follow);
+    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+}
+
+#[test]
+fn the_unsolved_hint_a_larger_budget_solves_it() {
+    let t = "examples/tasks/t-shape.toml";
+    let o = run(&["plan", t, "--max-iterations", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("a larger budget (--max-iterations"), "{err}");
+    let o = run(&["plan", t, "--max-iterations", "20000"]);
+    assert!(o.status.success());
+}
+
+#[test]
+fn a_plan_at_its_proven_minimum_gets_no_hint() {
+    let o = run(&["plan", "examples/tasks/t-shape.toml"]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("1 pusher switch (proven minimum)"), "{out}");
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("may help"));
+}

@@ -1,0 +1,131 @@
+//! The fewest-switch search over segments and its stopping rules
+//! (docs/design.md §6): curved single-pusher paths where straight pushes
+//! need a switch, a switch count that never rises with the budget under
+//! `stop = "budget"`, the first plan under `"first"`, the proven bound in
+//! every outcome and the plan file's check of it. Tasks are drawn from the
+//! seeded part families, never tuned for.
+
+use fixtureless::examples::family_task;
+use fixtureless::io::{LoadedTask, PlanFile};
+use fixtureless::planner::{PlannerSettings, PlannerStatus, Stop, TrrtStar};
+use fixtureless::verify::verify;
+
+fn family(index: u64) -> LoadedTask {
+    let text = family_task(1, index, None).expect("the draw gives a task");
+    LoadedTask::from_toml_str(&text, "family.toml").unwrap()
+}
+
+/// Settings that stop on iterations only: the same plan on any machine.
+fn settings(loaded: &LoadedTask, seed: u64, stop: Stop, iterations: u64) -> PlannerSettings {
+    let mut s = loaded.settings.clone();
+    s.seed = seed;
+    s.stop = stop;
+    s.max_iterations = iterations;
+    s.time_limit = 600.0;
+    s
+}
+
+fn solve(loaded: &LoadedTask, s: PlannerSettings) -> fixtureless::planner::PlannerOutcome {
+    let out = TrrtStar::new(loaded.task.clone(), s).unwrap().solve();
+    if out.status.is_solved() {
+        let report = verify(&loaded.task, &out.plan);
+        assert!(report.ok(), "{}: {:?}", loaded.task.name, report.faults);
+    }
+    out
+}
+
+#[test]
+fn a_curved_segment_needs_no_switch_where_straight_pushes_needed_one() {
+    // Before segments, the long-push search returned 1 switch on these
+    // (a T section turned 84°, a key turned −64°): no
+    // straight push of one pusher reaches their goals, but a path of
+    // several pushes with one pusher does.
+    for index in [8, 15] {
+        let loaded = family(index);
+        let s = settings(&loaded, 1, Stop::Converged, 20_000);
+        let out = solve(&loaded, s);
+        assert_eq!(out.status, PlannerStatus::Solved, "{}", loaded.task.name);
+        assert_eq!(out.plan.pusher_switches(), 0, "{}", loaded.task.name);
+        assert!(out.plan.steps.len() >= 2, "{}", loaded.task.name);
+    }
+}
+
+#[test]
+fn more_budget_never_gives_more_switches_under_stop_budget() {
+    // A gear, a U section and an I section, whose default plans are above
+    // the proven bound.
+    for index in [1, 30, 31] {
+        let loaded = family(index);
+        let mut last = usize::MAX;
+        for iterations in [500, 2_000, 8_000] {
+            let out = solve(&loaded, settings(&loaded, 2, Stop::Budget, iterations));
+            if !out.status.is_solved() {
+                assert_eq!(last, usize::MAX, "{} lost its plan", loaded.task.name);
+                continue;
+            }
+            let k = out.plan.pusher_switches();
+            assert!(
+                k <= last,
+                "{}: {k} switches at {iterations} iterations, {last} with fewer",
+                loaded.task.name
+            );
+            last = k;
+        }
+        assert!(last < usize::MAX, "{}", loaded.task.name);
+    }
+}
+
+#[test]
+fn the_budget_buys_fewer_switches_than_the_first_plan() {
+    let loaded = family(30); // a U section
+    let first = solve(&loaded, settings(&loaded, 1, Stop::First, 20_000));
+    let converged = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
+    let budget = solve(&loaded, settings(&loaded, 1, Stop::Budget, 20_000));
+    let k = |o: &fixtureless::planner::PlannerOutcome| o.plan.pusher_switches();
+    assert!(first.iterations <= converged.iterations);
+    assert!(k(&converged) <= k(&first));
+    assert!(k(&budget) <= k(&converged));
+    assert!(
+        k(&budget) < k(&first),
+        "first {}, budget {}",
+        k(&first),
+        k(&budget)
+    );
+}
+
+#[test]
+fn a_proven_minimum_ends_the_run_under_every_stop() {
+    let t = fixtureless::examples::EXAMPLES[2].load().unwrap();
+    for stop in [Stop::First, Stop::Converged, Stop::Budget] {
+        let out = solve(&t, settings(&t, 1, stop, 20_000));
+        assert_eq!(out.switch_lower_bound, 1);
+        assert_eq!(out.plan.pusher_switches(), 1, "{stop:?}");
+        // Nowhere near the budget: one switch is proven to be needed.
+        assert!(out.iterations < 1_000, "{stop:?}: {}", out.iterations);
+    }
+}
+
+#[test]
+fn a_plan_file_cannot_claim_a_bound_that_is_not_proven() {
+    let t = fixtureless::examples::EXAMPLES[2].load().unwrap();
+    let out = solve(&t, settings(&t, 1, Stop::Converged, 20_000));
+    let mut file = PlanFile::from_outcome(&t.task, 1, &out);
+    assert_eq!(file.switch_lower_bound, Some(1));
+    assert!(file.verify(&t.task).ok());
+    file.switch_lower_bound = Some(2);
+    let faults = file.verify(&t.task).faults;
+    assert!(
+        faults.iter().any(|f| f.contains("only 1 can be proven")),
+        "{faults:?}"
+    );
+    // The square's offset needs no switch: a bound of 1 is false.
+    let sq = fixtureless::examples::EXAMPLES[0].load().unwrap();
+    let out = solve(&sq, settings(&sq, 1, Stop::Converged, 20_000));
+    let mut file = PlanFile::from_outcome(&sq.task, 1, &out);
+    file.switch_lower_bound = Some(1);
+    let faults = file.verify(&sq.task).faults;
+    assert!(
+        faults.iter().any(|f| f.contains("only 0 can be proven")),
+        "{faults:?}"
+    );
+}

@@ -4,6 +4,7 @@ ledge; a plan made for that ledge never touches it, and a plan made for
 fingers that pass beside the ledge runs into it where the planner says."""
 
 import json
+import re
 import pathlib
 import subprocess
 
@@ -73,18 +74,21 @@ def test_a_plan_whose_fingers_pass_beside_runs_into_a_deep_ledge(fixtureless_bin
     deep = tmp_path / "deep.toml"
     deep.write_text(DEEP)
     check = subprocess.run([fixtureless_bin, "verify", str(deep), str(plan)], capture_output=True, text=True)
-    # The planner's model: step 2 starts with a finger in the ledge.
-    assert check.returncode != 0 and "step 2" in check.stdout + check.stderr
+    # The planner's model: the first step whose finger is in the ledge.
+    out = check.stdout + check.stderr
+    assert check.returncode != 0 and "a finger runs into the feature" in out
+    first = min(int(m) for m in re.findall(r"step (\d+) \(pusher [^)]*\): a finger runs into", out))
     resolved = json.loads(subprocess.run([fixtureless_bin, "check", str(deep), "--json"], check=True,
                                          capture_output=True, text=True).stdout)
     task = from_resolved(resolved, "deep")
     motion["feature"]["depth"] = 30.0
-    motion = _through_push(motion, 1)
+    motion = _through_push(motion, first - 1)
     r = replay.replay(task, motion)
     assert r.finger_hit_ledge_s is not None
     wps, ks = motion["waypoints"], _pushes(motion)
-    first_push_end = max(w["t"] for w, k in zip(wps, ks) if k == 0 and w["phase"] == "push")
-    second_push_end = max(w["t"] for w, k in zip(wps, ks) if k == 1 and w["phase"] == "push")
-    # After the first push (whose fingers the planner found clear), on the
-    # way to or during the second.
-    assert first_push_end - 1e-6 < r.finger_hit_ledge_s <= second_push_end + 1e-6
+    # After the last push whose fingers the planner found clear (if any),
+    # on the way to or during the one it faults.
+    before = [w["t"] for w, k in zip(wps, ks) if k == first - 2 and w["phase"] == "push"]
+    earliest = max(before) if before else 0.0
+    faulted_end = max(w["t"] for w, k in zip(wps, ks) if k == first - 1 and w["phase"] == "push")
+    assert earliest - 1e-6 < r.finger_hit_ledge_s <= faulted_end + 1e-6

@@ -37,10 +37,10 @@ fn solve(loaded: &LoadedTask, s: PlannerSettings) -> fixtureless::planner::Plann
 #[test]
 fn a_curved_segment_needs_no_switch_where_straight_pushes_needed_one() {
     // Before segments, the long-push search returned 1 switch on these
-    // (a T section turned 84°, a key turned −64°): no
-    // straight push of one pusher reaches their goals, but a path of
-    // several pushes with one pusher does.
-    for index in [8, 15] {
+    // (a key turned −64°, a Z section turned 35°, a slotted block turned
+    // −61°; seed 1): no straight push of one pusher reaches their goals,
+    // but a path of several pushes with one pusher does.
+    for index in [15, 5, 46] {
         let loaded = family(index);
         let s = settings(&loaded, 1, Stop::Converged, 20_000);
         let out = solve(&loaded, s);
@@ -128,4 +128,28 @@ fn a_plan_file_cannot_claim_a_bound_that_is_not_proven() {
         faults.iter().any(|f| f.contains("only 0 can be proven")),
         "{faults:?}"
     );
+}
+
+#[test]
+fn box_cones_plan_through_the_fewest_switch_search() {
+    // T-RRT*'s sampled unit steps alone gave 5 switches on both (seed 1,
+    // 20,000 iterations, 1.4–1.8 s); the segments search finds 1 and 4.
+    let uncertainty =
+        "\n[uncertainty]\nmass = [0.05, 0.15]\ngrasp_force = [15, 25]\nfinger_friction = [0.7, 0.9]\n";
+    for (name, most) in [("l-bracket", 2), ("u-channel", 4)] {
+        let path = format!("{}/tasks/hard/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).unwrap() + uncertainty;
+        let loaded = LoadedTask::from_toml_str(&text, "box.toml").unwrap();
+        let mut s = settings(&loaded, 1, Stop::Converged, 20_000);
+        s.propagation = fixtureless::planner::Propagation::BoxCones;
+        let out = solve(&loaded, s);
+        assert_eq!(out.status, PlannerStatus::Solved, "{name}");
+        let k = out.plan.pusher_switches();
+        assert!(k <= most, "{name}: {k} switches");
+        assert!(
+            out.iterations < 5_000,
+            "{name}: {} iterations",
+            out.iterations
+        );
+    }
 }

@@ -178,6 +178,16 @@ impl TrrtStar {
         }
     }
 
+    /// The fewest-switch search over segments runs under robust cones and
+    /// box cones (each push of a segment is checked by the exact validator
+    /// under the plan's model); the sampled-dynamics propagation stays the
+    /// prior planners' unit steps, the baseline `bench --compare` measures.
+    pub(crate) fn segments(&self) -> bool {
+        self.settings.direct_connection
+            && (self.propagator.straight_pushes()
+                || matches!(self.space.model, PushModel::BoxCones(_)))
+    }
+
     /// Direct connections and shortcuts are a feature of the robust-cone
     /// propagation only.
     pub(crate) fn direct(&self) -> bool {
@@ -238,11 +248,11 @@ impl TrrtStar {
             search.solved_at_root();
             return search.outcome(PlannerStatus::Solved, 0, started);
         }
-        if self.direct() {
+        if self.direct() || self.segments() {
             search.connect_goal(0);
         }
         let s = &self.settings;
-        if self.direct() && s.long_pushes && search.best.is_none() {
+        if self.segments() && s.long_pushes && search.best.is_none() {
             if let Some(status) = self.fewest_switches(&mut search, rng, termination) {
                 let fans = search.fans;
                 return search.outcome(status, fans, started);

@@ -44,7 +44,7 @@ use fan::{backward_fan, fan, longest, reach};
 use layer::{best_of, cell};
 use rand::RngCore;
 use std::collections::HashSet;
-use to_go::{Heuristic, ToGo, FAN_PUSHERS};
+use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
 
 /// Points along a push at which the heuristic is sampled for a better
 /// stopping point than its end.
@@ -207,6 +207,20 @@ impl Search<'_, '_> {
                 &mut found,
             );
             let mut grown = next.clone();
+            // The layer's best rank under each ranking: growing goes on
+            // while a round improves one of them.
+            let best = |poses: &[Kept]| -> Vec<f64> {
+                TURN_WEIGHTS
+                    .iter()
+                    .map(|&w| {
+                        poses
+                            .iter()
+                            .filter_map(|k| k.to_go.map(|t| t.rank(w)))
+                            .fold(f64::INFINITY, f64::min)
+                    })
+                    .collect()
+            };
+            let mut layer_best = best(&next);
             for _ in 0..SEGMENT_ROUNDS {
                 if grown.is_empty()
                     || found.is_some_and(|(k, _)| k <= layer.max(least))
@@ -225,6 +239,16 @@ impl Search<'_, '_> {
                     &mut found,
                 );
                 next.extend(grown.iter().copied());
+                let round_best = best(&grown);
+                let gained = round_best.iter().zip(&layer_best).any(|(r, b)| r < b);
+                if !gained {
+                    break;
+                }
+                layer_best = round_best
+                    .iter()
+                    .zip(&layer_best)
+                    .map(|(r, b)| r.min(*b))
+                    .collect();
             }
             frontier = best_of(next, settings.beam);
         }
@@ -265,6 +289,9 @@ impl Search<'_, '_> {
                     pushers.push((0.0, j));
                 }
                 (true, None) => continue,
+                // A switch is a transfer the grasp alone must carry (box
+                // cones: at the box's worst corner).
+                (false, Some(_)) if !space.carry_ok(q) => continue,
                 (false, _) => self.fan_pushers(q, parent_pusher, aim, pushers),
             }
             for &(_, j) in pushers.iter() {

@@ -282,6 +282,19 @@ pub fn switches_and_bound(switches: usize, bound: usize, solved: bool) -> String
     }
 }
 
+/// Seconds of robot motion of a solved plan, approach and transfers
+/// included, as `execute` would move it against the task's ledge with its
+/// default speeds; `None` when unsolved or when it cannot be executed
+/// there (`execute` says why).
+pub fn robot_time(task: &Task, o: &PlannerOutcome) -> Option<f64> {
+    if !o.status.is_solved() || o.plan.steps.is_empty() {
+        return None;
+    }
+    let settings = fixtureless::execute::ExecuteSettings::default();
+    let motion = fixtureless::execute::execute(task, &o.plan, task.feature(), &settings).ok()?;
+    motion.waypoints.last().map(|w| w.t)
+}
+
 /// The human summary: pushes grouped by pusher, switches, cost, time,
 /// iterations and tree size.
 pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
@@ -316,6 +329,14 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
         steps.len(),
         if steps.len() == 1 { "" } else { "es" }
     );
+    if let Some(t) = robot_time(task, o) {
+        let d = fixtureless::execute::ExecuteSettings::default();
+        let _ = writeln!(
+            s,
+            "robot time {t:.1} s (`execute`'s default speeds: {} mm/s, {}°/s, {} mm clearance; pushes, lifts, turns and descents)",
+            d.linear_speed, d.angular_speed, d.clearance
+        );
+    }
     let mut i = 0;
     let mut group = 0;
     while i < steps.len() {

@@ -153,3 +153,31 @@ fn box_cones_plan_through_the_fewest_switch_search() {
         );
     }
 }
+
+#[test]
+fn the_robot_time_objective_picks_a_faster_plan() {
+    let path = format!("{}/tasks/hard/polygon-24.toml", env!("CARGO_MANIFEST_DIR"));
+    let loaded = LoadedTask::load(std::path::Path::new(&path)).unwrap();
+    let seconds = |objective| {
+        let mut s = settings(&loaded, 1, Stop::Converged, 20_000);
+        s.objective = objective;
+        let out = solve(&loaded, s);
+        assert!(out.status.is_solved());
+        let settings = fixtureless::execute::ExecuteSettings::default();
+        let m = fixtureless::execute::execute(
+            &loaded.task,
+            &out.plan,
+            loaded.task.feature(),
+            &settings,
+        )
+        .unwrap();
+        m.waypoints.last().unwrap().t
+    };
+    let by_switches = seconds(fixtureless::planner::Objective::Switches);
+    let by_time = seconds(fixtureless::planner::Objective::RobotTime);
+    // Seed 1: 37.9 s by switches, 30.0 s by robot time.
+    assert!(
+        by_time < by_switches - 1.0,
+        "{by_time} s, {by_switches} s by switches"
+    );
+}

@@ -5,7 +5,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 use fixtureless::io::PlanFile;
 use fixtureless::model::Task;
-use fixtureless::planner::{PlannerOutcome, PlannerSettings, Propagation, Stop, TrrtStar};
+use fixtureless::planner::{
+    Objective, PlannerOutcome, PlannerSettings, Propagation, Stop, TrrtStar,
+};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -55,6 +57,10 @@ pub struct PlannerArgs {
     /// count never rises with the budget).
     #[arg(long, value_parser = ["first", "converged", "budget"])]
     pub stop: Option<String>,
+    /// What a better plan is: fewer switches (default) or fewer seconds of
+    /// robot motion (execute's default speeds).
+    #[arg(long, value_parser = ["switches", "robot-time"])]
+    pub objective: Option<String>,
 }
 
 impl PlannerArgs {
@@ -93,6 +99,12 @@ impl PlannerArgs {
         }
         if let Some(k) = self.samples {
             s.samples_per_pusher = k;
+        }
+        if let Some(o) = &self.objective {
+            s.objective = match o.as_str() {
+                "robot-time" => Objective::RobotTime,
+                _ => Objective::Switches,
+            };
         }
         if let Some(stop) = &self.stop {
             s.stop = match stop.as_str() {

@@ -6,7 +6,7 @@
 
 use super::long_pushes::LongPushSettings;
 use super::search::Search;
-use super::settings::Stop;
+use super::settings::{Objective, Stop};
 use super::status::PlannerStatus;
 use super::termination::Termination;
 use super::TrrtStar;
@@ -44,9 +44,12 @@ impl TrrtStar {
         loop {
             // A wider round can only gain with fewer segments than the
             // best plan's.
-            let max_pushes = search
-                .best_switches()
-                .map_or(s.long_push_layers, |k| k.min(s.long_push_layers));
+            let max_pushes = match s.objective {
+                Objective::Switches => search
+                    .best_switches()
+                    .map_or(s.long_push_layers, |k| k.min(s.long_push_layers)),
+                Objective::RobotTime => s.long_push_layers,
+            };
             // Under `converged` the wider rounds together may spend as
             // many fans as the first one did.
             let max_fans = match (s.stop, first_round_fans) {
@@ -59,13 +62,20 @@ impl TrrtStar {
                 random_directions: RANDOM_DIRECTIONS,
                 max_fans,
             };
-            let before = search.best_switches();
+            let before = search.best_score();
             search.long_pushes(settings, rng);
             first_round_fans.get_or_insert(search.fans);
             let now = search.best_switches();
-            if now == Some(bound) || (now.is_some() && s.stop == Stop::First) {
+            // The proven fewest switches cannot be beaten on switches.
+            let proven = s.objective == Objective::Switches && now == Some(bound);
+            if proven || (now.is_some() && s.stop == Stop::First) {
                 return Some(PlannerStatus::Solved);
             }
+            let gained = match (before, search.best_score()) {
+                (None, Some(_)) => true,
+                (Some(b), Some(n)) => n < b,
+                _ => false,
+            };
             let spent = search.fans >= max_fans || search.watch.stop_now();
             let widen = match (s.stop, now) {
                 (_, None) | (Stop::First, _) => false,
@@ -75,9 +85,9 @@ impl TrrtStar {
                 (Stop::Converged, Some(k)) => {
                     !spent
                         && if round == 0 {
-                            k > bound + 1
+                            k > bound + 1 || s.objective == Objective::RobotTime
                         } else {
-                            before.is_none_or(|b| k < b)
+                            gained
                         }
                 }
             };

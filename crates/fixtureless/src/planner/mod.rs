@@ -24,7 +24,7 @@ pub mod trrt_star;
 
 pub use batch::{plan_many, BatchOptions, Query};
 pub use nearest::{LinearNearest, NearestNeighbors};
-pub use settings::{PlannerSettings, Propagation, Stop};
+pub use settings::{Objective, PlannerSettings, Propagation, Stop};
 pub use space::{pad_can_reach, switch_lower_bound};
 pub use status::{PlannerOutcome, PlannerStatus, TreeNode};
 pub use termination::{CancelToken, Termination};

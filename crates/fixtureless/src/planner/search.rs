@@ -4,6 +4,7 @@
 //! docs/design.md §6).
 
 use super::propagation::UnitStep;
+use super::settings::Objective;
 use super::simplify::shortcut;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::Watch;
@@ -21,6 +22,8 @@ pub(crate) struct Search<'p, 'w> {
     goal_nodes: Vec<usize>,
     /// The cheapest plan found so far and its cost.
     pub best: Option<(Vec<PlanStep>, f64)>,
+    /// Its robot time, s, under the robot-time objective.
+    best_time: f64,
     transition: TransitionTest,
     /// Scratch buffer of neighbour indices.
     scratch: Vec<usize>,
@@ -37,6 +40,7 @@ impl<'p, 'w> Search<'p, 'w> {
             tree,
             goal_nodes: Vec::new(),
             best: None,
+            best_time: f64::INFINITY,
             transition: TransitionTest::new(
                 s.initial_temperature,
                 s.temperature_factor,
@@ -234,18 +238,43 @@ impl<'p, 'w> Search<'p, 'w> {
         self.offer(steps);
     }
 
-    /// Keeps `steps` if it beats the best plan: fewer pusher switches, or
-    /// as many and a lower cost. Switches first, so the best plan's switch
-    /// count never rises during a run (docs/design.md §6, "anytime").
+    /// Keeps `steps` if it beats the best plan. Under the switches
+    /// objective: fewer pusher switches, or as many and a lower cost
+    /// (switches first, so the best plan's switch count never rises during
+    /// a run: docs/design.md §6, "anytime"). Under the robot-time
+    /// objective: fewer seconds of robot motion
+    /// ([`Space::robot_time`](super::space::Space::robot_time)).
     fn offer(&mut self, steps: Vec<PlanStep>) {
         let cost = plan_cost(steps.iter().map(|s| s.pusher));
-        let switches = pusher_switches(steps.iter().map(|s| s.pusher));
-        let better = self.best.as_ref().is_none_or(|(b, c)| {
-            let bs = pusher_switches(b.iter().map(|s| s.pusher));
-            switches < bs || (switches == bs && cost < *c)
-        });
+        let better = match self.planner.settings.objective {
+            Objective::Switches => {
+                let switches = pusher_switches(steps.iter().map(|s| s.pusher));
+                self.best.as_ref().is_none_or(|(b, c)| {
+                    let bs = pusher_switches(b.iter().map(|s| s.pusher));
+                    switches < bs || (switches == bs && cost < *c)
+                })
+            }
+            Objective::RobotTime => {
+                let pl = self.planner;
+                let t = pl.space.robot_time(&steps, pl.plan_record());
+                let better = self.best.is_none() || t < self.best_time;
+                if better {
+                    self.best_time = t;
+                }
+                better
+            }
+        };
         if better {
             self.best = Some((steps, cost));
+        }
+    }
+
+    /// The best plan's score under the objective: its switches, or its
+    /// robot time.
+    pub fn best_score(&self) -> Option<f64> {
+        match self.planner.settings.objective {
+            Objective::Switches => self.best_switches().map(|k| k as f64),
+            Objective::RobotTime => self.best.as_ref().map(|_| self.best_time),
         }
     }
 
@@ -299,9 +328,7 @@ impl<'p, 'w> Search<'p, 'w> {
             plan: Plan {
                 solved: status.is_solved(),
                 steps,
-                propagation: pl.settings.propagation,
-                parameters: pl.parameters(),
-                uncertainty: pl.uncertainty(),
+                ..pl.plan_record()
             },
             cost,
             switch_lower_bound: space.min_switches,

@@ -33,6 +33,19 @@ impl Stop {
     }
 }
 
+/// What makes one plan better than another (docs/design.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Objective {
+    /// Fewer pusher switches, then a lower cost (the default).
+    #[default]
+    Switches,
+    /// Fewer seconds of robot motion: the plan as `execute` moves it
+    /// against the task's ledge with its default speeds (pushes, lifts,
+    /// turns, descents).
+    RobotTime,
+}
+
 /// Settings of the T-RRT* planner ([`crate::planner::TrrtStar`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -59,6 +72,9 @@ pub struct PlannerSettings {
     /// `budget` ([`Stop`]). The plan's switch count never rises during a
     /// run, so a larger budget with `budget` never returns more switches.
     pub stop: Stop,
+    /// What a better plan is: `switches` (default) or `robot-time`
+    /// ([`Objective`]).
+    pub objective: Objective,
     /// Keep improving after the first solution while its cost is above this
     /// (the default accepts any plan without a pusher change).
     pub cost_threshold: f64,
@@ -127,6 +143,7 @@ impl Default for PlannerSettings {
             time_limit: 2.0,
             seed: 1,
             stop: Stop::Converged,
+            objective: Objective::Switches,
             cost_threshold: 1.95,
             improvement_iterations: 100,
             initial_temperature: 0.5,

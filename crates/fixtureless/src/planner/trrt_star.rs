@@ -178,6 +178,18 @@ impl TrrtStar {
         }
     }
 
+    /// An empty solved plan that records this planner's propagation and
+    /// the parameters it assumes (the steps are filled in by the caller).
+    pub(crate) fn plan_record(&self) -> crate::model::Plan {
+        crate::model::Plan {
+            solved: true,
+            steps: Vec::new(),
+            propagation: self.settings.propagation,
+            parameters: self.parameters(),
+            uncertainty: self.uncertainty(),
+        }
+    }
+
     /// The fewest-switch search over segments runs under robust cones and
     /// box cones (each push of a segment is checked by the exact validator
     /// under the plan's model); the sampled-dynamics propagation stays the

@@ -78,6 +78,13 @@ impl Plan {
         self.file.pusher_switches
     }
 
+    /// The fewest switches any plan to this goal needs, as the planner
+    /// proved it (`None` for a plan loaded from a file without it).
+    #[getter]
+    fn switch_lower_bound(&self) -> Option<usize> {
+        self.file.switch_lower_bound
+    }
+
     /// The planner seed.
     #[getter]
     fn seed(&self) -> u64 {

@@ -69,6 +69,8 @@ def test_plan_attributes(tasks):
     plan = fx.plan(task, seed=1)
     assert plan.solved and plan.status == "solved"
     assert plan.pusher_switches == 1 and plan.seed == 1
+    # The T's bar and stem cannot each carry the pad alone: 1 is proven.
+    assert plan.switch_lower_bound == 1
     assert plan.cost == pytest.approx(2.0)
     n = len(plan.pushers)
     assert plan.poses.shape == (n + 1, 3) and plan.twists.shape == (n, 3)
@@ -245,3 +247,15 @@ def test_box_cones_plans_through_the_bindings(tasks):
     with pytest.raises(fx.TaskError) as e:
         fx.plan(fx.Task.load(tasks / "t-shape.toml"), propagation="box-cones")
     assert e.value.field == "uncertainty.mass"
+
+
+def test_stop_and_objective_are_planner_keywords(tasks):
+    task = fx.Task.load(tasks / "hard" / "polygon-24.toml")
+    first = fx.plan(task, seed=1, stop="first", max_iterations=20000, time_limit=600.0)
+    budget = fx.plan(task, seed=1, stop="budget", max_iterations=2000, time_limit=600.0)
+    assert first.solved and budget.solved
+    assert budget.pusher_switches <= first.pusher_switches
+    fast = fx.plan(task, seed=1, objective="robot-time", max_iterations=20000, time_limit=600.0)
+    assert fast.solved
+    with pytest.raises(fx.TaskError):
+        fx.plan(task, stop="sometime")

@@ -269,13 +269,10 @@ impl<'p, 'w> Search<'p, 'w> {
         }
     }
 
-    /// The best plan's score under the objective: its switches, or its
-    /// robot time.
-    pub fn best_score(&self) -> Option<f64> {
-        match self.planner.settings.objective {
-            Objective::Switches => self.best_switches().map(|k| k as f64),
-            Objective::RobotTime => self.best.as_ref().map(|_| self.best_time),
-        }
+    /// The best plan's robot time, s, under the robot-time objective
+    /// (infinite before a plan, and under the switches objective).
+    pub fn best_time(&self) -> f64 {
+        self.best_time
     }
 
     /// The best plan's pusher switches.

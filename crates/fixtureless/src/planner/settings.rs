@@ -13,12 +13,14 @@ use serde::{Deserialize, Serialize};
 pub enum Stop {
     /// Return the first plan found.
     First,
-    /// Improve the plan until it has the proven fewest switches, or until
-    /// a round of improvement gains nothing (the default).
+    /// The fewest-switch search's first round, then, for a plan more than
+    /// one switch above the proven bound, T-RRT* until its patience runs
+    /// out (the default).
     #[default]
     Converged,
-    /// Improve the plan until the budget (iterations, time) is spent or it
-    /// has the proven fewest switches.
+    /// Widen the fewest-switch search round after round, then T-RRT*,
+    /// until the budget (iterations, time) is spent or the plan has the
+    /// proven fewest switches.
     Budget,
 }
 

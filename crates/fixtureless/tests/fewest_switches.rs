@@ -181,3 +181,15 @@ fn the_robot_time_objective_picks_a_faster_plan() {
         "{by_time} s, {by_switches} s by switches"
     );
 }
+
+#[test]
+fn a_z_section_flange_to_flange_is_solved_at_defaults() {
+    // Only its two outer flange faces are usable, so the pad zig-zags
+    // along each flange: 74 switches, past the 64 layers the search once
+    // gave up at (then unsolved by every mode).
+    let text = family_task(2, 17, None).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "z.toml").unwrap();
+    assert!(loaded.task.name.starts_with("z-section"));
+    let out = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
+    assert_eq!(out.status, PlannerStatus::Solved);
+}

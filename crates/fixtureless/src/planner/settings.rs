@@ -164,7 +164,7 @@ impl Default for PlannerSettings {
             shortcut: true,
             long_pushes: true,
             long_push_beam: 12,
-            long_push_layers: 64,
+            long_push_layers: 256,
         }
     }
 }

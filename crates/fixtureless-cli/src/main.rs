@@ -118,15 +118,16 @@ enum Command {
         /// Draw only this family of random parts.
         #[arg(long, value_name = "NAME", requires = "random", value_parser = ["nut", "gear", "plate", "key", "l-section", "z-section", "u-section", "i-section", "t-section", "notched", "slotted", "polygon"])]
         family: Option<String>,
-        /// Print each task's gap to the best-known plans in FILE (made by
-        /// --record-reference).
-        #[arg(long, value_name = "FILE", conflicts_with = "record_reference")]
-        reference: Option<PathBuf>,
         /// Plan every task with every mode (defaults, the full 10x budget,
-        /// long pushes off, a 4x beam) and merge the fewest switches of any
-        /// verified plan into FILE (created if missing).
+        /// long pushes off, a 4x beam), merge the fewest switches of any
+        /// verified plan into FILE (created if missing) as the best known,
+        /// and print each task's gap to it.
+        #[arg(long, value_name = "FILE", conflicts_with = "gap_to")]
+        reference: Option<PathBuf>,
+        /// Print each task's gap to the best-known plans in FILE (made by
+        /// --reference), without recording.
         #[arg(long, value_name = "FILE")]
-        record_reference: Option<PathBuf>,
+        gap_to: Option<PathBuf>,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -294,7 +295,7 @@ fn main() -> ExitCode {
             save_random,
             family,
             reference,
-            record_reference,
+            gap_to,
             planner,
         }) => {
             let threads = Some(commands::bench::threads_used(threads.map(|t| t as usize)));
@@ -307,8 +308,8 @@ fn main() -> ExitCode {
                     .and_then(fixtureless::examples::Family::from_name),
             });
             let references = commands::bench::ReferenceArgs {
-                compare: reference,
-                record: record_reference,
+                compare: gap_to,
+                record: reference,
             };
             if compare {
                 commands::bench::compare(&tasks, seeds, &planner, threads)

@@ -70,3 +70,42 @@ fn a_plan_at_its_proven_minimum_gets_no_hint() {
     assert!(out.contains("1 pusher switch (proven minimum)"), "{out}");
     assert!(!String::from_utf8_lossy(&o.stderr).contains("may help"));
 }
+
+#[test]
+fn bench_reference_records_best_known_plans_and_gap_to_reads_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let refs = dir.path().join("refs.json");
+    let task = "examples/tasks/hard/trapezoid-all-faces.toml";
+    let o = run(&[
+        "bench",
+        task,
+        "--seeds",
+        "1",
+        "--reference",
+        refs.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(
+        out.contains("best known") && out.contains("At the best known: 1/1"),
+        "{out}"
+    );
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&refs).unwrap()).unwrap();
+    let e = &v["tasks"][0];
+    assert_eq!(e["task"], "trapezoid-all-faces");
+    assert_eq!(e["switches"], 1);
+    let o = run(&[
+        "bench",
+        task,
+        "--seeds",
+        "1",
+        "--gap-to",
+        refs.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("At the best known: 1/1"));
+    // A missing file to compare with is an error naming the flag.
+    let o = run(&["bench", task, "--seeds", "1", "--gap-to", "no-such.json"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--gap-to"));
+}

@@ -44,7 +44,7 @@ pub struct BenchRow {
     pub paper_s: Option<f64>,
     /// The paper's switch count and how many solved seeds match it.
     pub paper_switches: Option<(usize, usize)>,
-    /// The best-known switch count (`--reference`).
+    /// The best-known switch count (`--reference`, `--gap-to`).
     pub best_known: Option<usize>,
 }
 
@@ -131,9 +131,9 @@ pub struct RandomTasks {
 /// Where `bench` compares with, or records, best-known plans.
 #[derive(Debug, Clone, Default)]
 pub struct ReferenceArgs {
-    /// `--reference FILE`: print each task's gap to its best-known plan.
+    /// `--gap-to FILE`: print each task's gap to its best-known plan.
     pub compare: Option<PathBuf>,
-    /// `--record-reference FILE`: plan every task with every mode at long
+    /// `--reference FILE`: plan every task with every mode at long
     /// budgets and merge the fewest switches into FILE.
     pub record: Option<PathBuf>,
 }
@@ -152,11 +152,11 @@ pub fn run(
         anyhow::bail!("--seeds: must be at least 1");
     }
     let compare_with = match &references.compare {
-        Some(p) => Some(Reference::load(p, false).context("--reference")?),
+        Some(p) => Some(Reference::load(p, false).context("--gap-to")?),
         None => None,
     };
     let mut recording = match &references.record {
-        Some(p) => Some(Reference::load(p, true).context("--record-reference")?),
+        Some(p) => Some(Reference::load(p, true).context("--reference")?),
         None => None,
     };
     let mut one = |loaded: &LoadedTask, paper: Option<(f64, usize)>| -> Result<BenchRow> {
@@ -222,8 +222,8 @@ pub fn run(
     }
     bar.finish_and_clear();
     if let (Some(r), Some(path)) = (recording.as_mut(), &references.record) {
-        r.about = "fixtureless bench --record-reference: the fewest pusher switches of any verified plan, over every mode (defaults, the full 10x budget, long pushes off, a 4x beam) and the seeds".to_string();
-        r.save(path).context("--record-reference")?;
+        r.about = "fixtureless bench --reference: the fewest pusher switches of any verified plan, over every mode (defaults, the full 10x budget, long pushes off, a 4x beam) and the seeds".to_string();
+        r.save(path).context("--reference")?;
     }
     let wall = wall.elapsed().as_secs_f64();
     if rows.iter().any(|r| r.paper_s.is_some()) {

@@ -1,7 +1,7 @@
-//! Best-known plans: `bench --record-reference FILE` plans every task with
+//! Best-known plans: `bench --reference FILE` plans every task with
 //! every mode of the planner at long budgets and keeps the fewest switches
-//! any verified plan needed; `bench --reference FILE` prints each task's
-//! gap to them.
+//! any verified plan needed, and prints each task's gap to them; `bench
+//! --gap-to FILE` prints the gaps alone.
 //!
 //! The file (JSON) is keyed by task name and goal, so a reference made on
 //! one draw of the random families is read back only for the same tasks:

@@ -32,6 +32,7 @@ fn plan_json_has_exactly_the_contract_keys() {
             "cost",
             "pusher_switches",
             "switch_lower_bound",
+            "cone_margin",
             "steps"
         ]
     );

@@ -85,6 +85,14 @@ impl Plan {
         self.file.switch_lower_bound
     }
 
+    /// The cone margin every push keeps, as the plan claims it (`verify`
+    /// checks it): each push still sticks with `1 - cone_margin` of its
+    /// pusher's friction. `None` for a plan made with none.
+    #[getter]
+    fn cone_margin(&self) -> Option<f64> {
+        self.file.cone_margin
+    }
+
     /// The planner seed.
     #[getter]
     fn seed(&self) -> u64 {

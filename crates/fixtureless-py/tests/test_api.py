@@ -71,6 +71,10 @@ def test_plan_attributes(tasks):
     assert plan.pusher_switches == 1 and plan.seed == 1
     # The T's bar and stem cannot each carry the pad alone: 1 is proven.
     assert plan.switch_lower_bound == 1
+    # Every push keeps at least the default margin (a preferred one here).
+    assert plan.cone_margin is not None and plan.cone_margin >= 0.05
+    edge = fx.plan(task, seed=1, cone_margin=0.0, preferred_cone_margin=0.0)
+    assert edge.cone_margin is None
     assert plan.cost == pytest.approx(2.0)
     n = len(plan.pushers)
     assert plan.poses.shape == (n + 1, 3) and plan.twists.shape == (n, 3)

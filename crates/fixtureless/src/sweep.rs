@@ -133,6 +133,9 @@ pub struct SweepStep {
     pub slipping: usize,
     /// Its smallest eq. (7) margin over the grid (negative: slips).
     pub worst_margin: f64,
+    /// The cone margin its push keeps under the plan's own model
+    /// ([`crate::verify::kept_margin`]; `None`: none, it does not hold).
+    pub cone_margin: Option<f64>,
 }
 
 /// The grid point and step with the smallest margin.
@@ -175,6 +178,10 @@ pub struct SweepReport {
     pub worst_margin: f64,
     /// Where it occurs.
     pub worst: Option<WorstCase>,
+    /// The smallest cone margin any push keeps (docs/design.md §4,
+    /// "margin"): every push still holds with `(1 − m)` of its pusher's
+    /// friction.
+    pub cone_margin: Option<f64>,
     /// Per step.
     pub steps: Vec<SweepStep>,
 }
@@ -215,6 +222,8 @@ pub fn sweep_tilted(
     let mut pairs = 0;
     let mut slipping_pairs = 0;
     let mut worst: Option<WorstCase> = None;
+    let checker =
+        crate::verify::StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
     for (i, st) in plan.steps.iter().enumerate() {
         let pusher = &task.pushers[st.pusher];
         let from = st.from;
@@ -225,6 +234,7 @@ pub fn sweep_tilted(
             pusher: pusher.name().to_string(),
             slipping: 0,
             worst_margin: f64::INFINITY,
+            cone_margin: checker.kept_margin(st),
         };
         for prm in grid.points() {
             let margin = points
@@ -276,6 +286,10 @@ pub fn sweep_tilted(
         },
         worst_margin: worst.as_ref().map(|w| w.margin).unwrap_or(0.0),
         worst,
+        cone_margin: steps
+            .iter()
+            .map(|st| st.cone_margin)
+            .try_fold(f64::INFINITY, |acc, m| m.map(|m| acc.min(m))),
         steps,
     })
 }

@@ -143,6 +143,46 @@ impl<'t> StepChecker<'t> {
     }
 }
 
+impl StepChecker<'_> {
+    /// Whether step `st`'s push holds with its pusher held to the cone
+    /// margin `m` ([`crate::contact::Pusher::with_margin`]) under the
+    /// checker's push model (always, for a model that checks no cone).
+    pub fn keeps_margin(&self, st: &PlanStep, m: f64) -> bool {
+        let Some(model) = self.model else {
+            return true;
+        };
+        let pusher = self.task.pushers[st.pusher].with_margin(m);
+        self.validator
+            .check_push(st.from, st.twist, &pusher, model)
+            .is_ok()
+    }
+
+    /// The largest cone margin (to `1e-4`, at most `0.5`) step `st`'s push
+    /// keeps; `None` when it does not hold even without one.
+    pub fn kept_margin(&self, st: &PlanStep) -> Option<f64> {
+        self.model?;
+        self.task.pushers[st.pusher].kept_margin(0.5, |p| {
+            let model = self.model.expect("checked above");
+            self.validator
+                .check_push(st.from, st.twist, p, model)
+                .is_ok()
+        })
+    }
+}
+
+/// The smallest cone margin any push of `plan` keeps (docs/design.md §4,
+/// "margin"): the largest `m` for which every push holds with its pusher
+/// held to `m`, to `1e-4`. `None` for a plan without pushes or one with a
+/// push that does not hold at all (`verify` says which).
+pub fn kept_margin(task: &Task, plan: &Plan) -> Option<f64> {
+    let checker = StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
+    plan.steps
+        .iter()
+        .map(|st| checker.kept_margin(st))
+        .try_fold(f64::INFINITY, |acc, m| m.map(|m| acc.min(m)))
+        .filter(|m| m.is_finite())
+}
+
 /// The fault of a plan that ends at `end`, if it misses the task's goal.
 pub fn goal_fault(task: &Task, end: Pose) -> Option<String> {
     let goal = task.goal_region();

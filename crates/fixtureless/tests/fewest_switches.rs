@@ -39,10 +39,13 @@ fn a_curved_segment_needs_no_switch_where_straight_pushes_needed_one() {
     // Before segments, the long-push search returned 1 switch on these
     // (a key turned −64°, a Z section turned 35°, a slotted block turned
     // −61°; seed 1): no straight push of one pusher reaches their goals,
-    // but a path of several pushes with one pusher does.
+    // but a path of several pushes with one pusher does. They were found
+    // on the full cones (cone margin 0); the key's curved path needs all
+    // of its friction.
     for index in [15, 5, 46] {
         let loaded = family(index);
-        let s = settings(&loaded, 1, Stop::Converged, 20_000);
+        let mut s = settings(&loaded, 1, Stop::Converged, 20_000);
+        s.cone_margin = 0.0;
         let out = solve(&loaded, s);
         assert_eq!(out.status, PlannerStatus::Solved, "{}", loaded.task.name);
         assert_eq!(out.plan.pusher_switches(), 0, "{}", loaded.task.name);

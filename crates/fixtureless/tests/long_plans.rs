@@ -21,6 +21,7 @@ fn plan(steps: usize, cost: f64) -> PlanFile {
         cost,
         pusher_switches: 0,
         switch_lower_bound: None,
+        cone_margin: None,
         steps: vec![
             StepRecord {
                 pusher: "left".into(),

@@ -286,6 +286,7 @@ fn verify_reports_the_pad_leaving_the_object() {
         cost: 1.0,
         pusher_switches: 0,
         switch_lower_bound: None,
+        cone_margin: None,
         steps: vec![StepRecord {
             pusher: "left".into(),
             from: from.to_mm_deg(),

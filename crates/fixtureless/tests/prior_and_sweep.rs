@@ -257,7 +257,12 @@ fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
     for deg in [-11.0, -15.0] {
         let r = tilted(deg, &weak);
         assert!(r.slipping_pairs > 0, "{deg}°");
-        assert_eq!(r.worst.unwrap().step, 1, "bar-left is the step that slips");
+        let worst = r.worst.as_ref().unwrap().step;
+        assert_eq!(
+            r.steps[worst - 1].pusher,
+            "bar-left",
+            "bar-left is the pusher that slips"
+        );
         assert_eq!(r.tilt_deg, deg);
     }
     let firm = SweepGrid {

@@ -5,6 +5,7 @@ use anyhow::Result;
 use fixtureless::contact::PusherGeometry;
 use fixtureless::io::ResolvedTask;
 use fixtureless::model::{describe_balance, not_provided, Task};
+use fixtureless::planner::PlannerSettings;
 use std::fmt::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -20,13 +21,13 @@ pub fn run(path: &Path, json: bool) -> Result<ExitCode> {
         );
     } else {
         super::print_warnings(&loaded.task);
-        print!("{}", report(&loaded.task));
+        print!("{}", report(&loaded.task, &loaded.settings));
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// The human report of a validated task.
-pub fn report(task: &Task) -> String {
+/// The human report of a validated task planned with `settings`.
+pub fn report(task: &Task, settings: &PlannerSettings) -> String {
     let mut s = String::new();
     let o = &task.object;
     let _ = writeln!(s, "task {} ({})", task.name, task.source);
@@ -161,6 +162,27 @@ pub fn report(task: &Task) -> String {
         "no lower bound (a single usable pusher's cone contains the pad's displacement)".to_string()
     };
     let _ = writeln!(s, "pusher switches needed (robust planning): {bound}");
+    let m = settings.cone_margin;
+    if m > 0.0 {
+        let preferred = settings.preferred_cone_margin;
+        let first = if preferred > m {
+            format!(
+                "; a plan with the fewest switches is first looked for with {preferred} (preferred_cone_margin)"
+            )
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            s,
+            "cone margin {m} ([planner] cone_margin): every planned push still sticks with {:.0}% of its pusher's friction{first}",
+            100.0 * (1.0 - m),
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "cone margin 0 ([planner] cone_margin): planned pushes may run on the cones' boundary"
+        );
+    }
     let _ = writeln!(
         s,
         "goal tolerance: {} mm, {}°",

@@ -61,6 +61,16 @@ pub struct PlannerArgs {
     /// robot motion (execute's default speeds).
     #[arg(long, value_parser = ["switches", "robot-time"])]
     pub objective: Option<String>,
+    /// Safety margin of every push, in [0, 0.5): pushes still stick with
+    /// (1 - m) of each pusher's friction (0: the cones' boundary is
+    /// allowed).
+    #[arg(long, allow_negative_numbers = true)]
+    pub cone_margin: Option<f64>,
+    /// A larger margin tried first (then halved while above
+    /// --cone-margin) for a plan with the proven fewest switches, in
+    /// [0, 0.5) (not above --cone-margin: not tried).
+    #[arg(long, allow_negative_numbers = true)]
+    pub preferred_cone_margin: Option<f64>,
 }
 
 impl PlannerArgs {
@@ -85,7 +95,9 @@ impl PlannerArgs {
             initial_temperature,
             temperature_factor,
             max_failures,
-            neighbour_radius
+            neighbour_radius,
+            cone_margin,
+            preferred_cone_margin
         );
         if let Some(seed) = seed {
             s.seed = seed;
@@ -140,6 +152,8 @@ fn flag_of(field: &str) -> Option<&'static str> {
         "temperature_factor" => "temperature-factor",
         "max_failures" => "max-failures",
         "neighbour_radius" => "neighbour-radius",
+        "cone_margin" => "cone-margin",
+        "preferred_cone_margin" => "preferred-cone-margin",
         "seed" => "seed",
         _ => return None,
     })

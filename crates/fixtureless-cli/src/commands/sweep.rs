@@ -66,7 +66,7 @@ pub fn run(
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        print!("{}", human(&report));
+        print!("{}", human(&report, file.cone_margin));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -78,7 +78,7 @@ fn list(v: &[f64]) -> String {
         .join(", ")
 }
 
-fn human(r: &SweepReport) -> String {
+fn human(r: &SweepReport, claimed: Option<f64>) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -110,6 +110,22 @@ fn human(r: &SweepReport) -> String {
         100.0 * r.slip_fraction,
         r.worst_margin
     );
+    match r.cone_margin {
+        Some(m) => {
+            let planned = match claimed {
+                Some(c) => format!("planned with cone_margin {c}"),
+                None => "the plan claims none".to_string(),
+            };
+            let _ = writeln!(
+                s,
+                "cone margin kept by every push: {m:.4} ({planned}): each still sticks with {:.0}% of its pusher's friction",
+                100.0 * (1.0 - m),
+            );
+        }
+        None => {
+            let _ = writeln!(s, "cone margin: none (a push does not hold)");
+        }
+    }
     if let Some(w) = &r.worst {
         let _ = writeln!(
             s,

@@ -81,6 +81,11 @@ class Plan:
     @property
     def switch_lower_bound(self) -> Optional[int]: ...
     @property
+    def cone_margin(self) -> Optional[float]:
+        """The cone margin every push keeps (each still sticks with
+        ``1 - cone_margin`` of its pusher's friction); ``None`` for a plan
+        made with none."""
+    @property
     def seed(self) -> int: ...
     @property
     def plan_time_s(self) -> float:

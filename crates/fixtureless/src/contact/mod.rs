@@ -1,8 +1,9 @@
 //! Contact models (the paper's §IV-A, docs/design.md §3): the finger pads' ellipsoidal
-//! limit surface and the pushers' generalized friction cones.
+//! limit surface, the pushers' generalized friction cones and their margins.
 
 mod balance;
 mod finger;
+mod margin;
 mod pusher;
 
 pub use balance::GravityBalance;

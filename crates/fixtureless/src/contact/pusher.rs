@@ -128,7 +128,7 @@ impl Pusher {
         )
     }
 
-    fn build(
+    pub(super) fn build(
         name: String,
         geometry: PusherGeometry,
         n: [f64; 2],

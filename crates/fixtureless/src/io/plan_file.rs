@@ -47,7 +47,7 @@ pub struct StepRecord {
 /// ```json
 /// {"task": "square-prism-offset", "solved": true, "seed": 1,
 ///  "stats": {"plan_time_s": 0.0012, "iterations": 85, "nodes": 60},
-///  "cost": 2.9, "pusher_switches": 0, "switch_lower_bound": 0,
+///  "cost": 2.9, "pusher_switches": 0, "switch_lower_bound": 0, "cone_margin": 0.2,
 ///  "steps": [{"pusher": "left", "from": [x, z, theta_deg], "to": [x, z, theta_deg],
 ///             "twist": [vx, vz, omega_rad]}]}
 /// ```
@@ -76,6 +76,11 @@ pub struct PlanFile {
     /// proved it ([`crate::planner::PlannerOutcome::switch_lower_bound`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub switch_lower_bound: Option<usize>,
+    /// The cone margin every push keeps (the planner's `cone_margin`,
+    /// [`crate::contact::Pusher::with_margin`]); absent: no claim, as in
+    /// files of earlier versions. `verify` checks it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cone_margin: Option<f64>,
     /// The pushes.
     pub steps: Vec<StepRecord>,
     /// Why the planner stopped, for unsolved plans.
@@ -112,6 +117,7 @@ impl PlanFile {
             cost: round_cost(outcome.cost),
             pusher_switches: plan.pusher_switches(),
             switch_lower_bound: Some(outcome.switch_lower_bound),
+            cone_margin: (solved && outcome.cone_margin > 0.0).then_some(outcome.cone_margin),
             steps: plan
                 .steps
                 .iter()
@@ -248,6 +254,15 @@ impl PlanFile {
             indices.push(j);
             let step = st.to_step(j);
             checker.check(n, &step, &mut faults);
+            if let Some(m) = self.cone_margin.filter(|m| (0.0..0.5).contains(m)) {
+                if !checker.keeps_margin(&step, m) {
+                    faults.push(format!(
+                        "step {n} (pusher \"{}\"): the plan claims cone_margin {m}, but this push keeps only {:.4}",
+                        st.pusher,
+                        checker.kept_margin(&step).unwrap_or(0.0)
+                    ));
+                }
+            }
             checker.check_transfer(n, &step, previous, &mut faults);
             if i == 0 {
                 if !joined(st.from, task.start.to_mm_deg()) {
@@ -294,6 +309,9 @@ impl PlanFile {
                     self.cost
                 ));
             }
+        }
+        if let Some(m) = self.cone_margin.filter(|m| !(0.0..0.5).contains(m)) {
+            faults.push(format!("cone_margin is {m}; it must be in [0, 0.5)"));
         }
         VerifyReport { faults }
     }

@@ -27,6 +27,44 @@ pub fn box_carry_margin(task: &Task, b: &ParameterBox, q: Pose) -> f64 {
         .holding_margin(weight, torque, b.finger_friction[0], b.grasp_force[0])
 }
 
+/// A box plan starts with the approach, carried by the grasp alone: at the
+/// box's worst ([`crate::model::box_carry_margin`]) the grasp must hold the
+/// object at the start, or no plan over the box can be executed.
+pub(crate) fn check_start_is_carried(
+    task: &Task,
+    b: &crate::dynamics::ParameterBox,
+) -> Result<(), crate::error::Error> {
+    let margin = crate::model::box_carry_margin(task, b, task.start);
+    if margin >= 0.0 {
+        return Ok(());
+    }
+    let p = task.start.finger_center();
+    let c = task.object.center_of_mass;
+    let weight = b.mass[1] * crate::dynamics::GRAVITY;
+    let f_max = 2.0 * b.finger_friction[0] * b.grasp_force[0];
+    let rc = task.fingers.radius * task.fingers.pressure_constant;
+    let reach = if f_max > weight {
+        format!(
+            "the pads would have to be within {:.1} mm of the centre of mass",
+            rc * ((f_max / weight).powi(2) - 1.0).sqrt()
+        )
+    } else {
+        "no grasp position can (the weight alone exceeds the pads' friction)".to_string()
+    };
+    Err(crate::error::Error::task(
+        &task.source,
+        "uncertainty",
+        format!(
+            "at the box's heaviest, weakest corner ({} kg, grasp force {} N, finger friction {}) the grasp alone cannot carry the object at its start to the ledge: the pads are {:.1} mm from the centre of mass and {reach} (carrying margin {:.3}); narrow the box (a lighter part, a firmer grasp, more finger friction) or start nearer the centre of mass",
+            crate::limits::show(b.mass[1]),
+            crate::limits::show(b.grasp_force[0]),
+            crate::limits::show(b.finger_friction[0]),
+            (c[0] - p[0]).hypot(c[1] - p[1]),
+            margin
+        ),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

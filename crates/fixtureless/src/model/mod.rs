@@ -11,6 +11,7 @@ pub mod task;
 pub mod validity;
 
 pub use carry::box_carry_margin;
+pub(crate) use carry::check_start_is_carried;
 pub use feature::{not_provided, not_provided_on, object_pose_on_feature};
 pub use goal::GoalRegion;
 pub use plan::{

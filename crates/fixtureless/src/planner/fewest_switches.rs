@@ -31,24 +31,25 @@ impl TrrtStar {
     /// switches ends the search (under the switches objective). Returns the
     /// status when the run ends here (a plan within one switch of the
     /// bound, except under `"budget"`); otherwise T-RRT* goes on from the
-    /// roadmap the rounds left in its tree.
+    /// roadmap the rounds left in its tree. No plan of more than
+    /// `max_segments` segments is searched for.
     pub(super) fn fewest_switches(
         &self,
         search: &mut Search<'_, '_>,
         rng: &mut dyn RngCore,
         termination: &Termination,
+        max_segments: usize,
     ) -> Option<PlannerStatus> {
         let s = &self.settings;
         let bound = self.space.min_switches;
         let mut beam = s.long_push_beam;
+        let layers = s.long_push_layers.min(max_segments);
         loop {
             // A wider round can only gain with fewer segments than the
             // best plan's.
             let max_pushes = match s.objective {
-                Objective::Switches => search
-                    .best_switches()
-                    .map_or(s.long_push_layers, |k| k.min(s.long_push_layers)),
-                Objective::RobotTime => s.long_push_layers,
+                Objective::Switches => search.best_switches().map_or(layers, |k| k.min(layers)),
+                Objective::RobotTime => layers,
             };
             let max_fans = termination.max_iterations;
             let settings = LongPushSettings {

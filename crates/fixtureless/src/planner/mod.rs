@@ -10,6 +10,7 @@ mod fewest_switches;
 mod long_pushes;
 pub mod nearest;
 mod pad_distance;
+mod preferred_margin;
 mod propagation;
 mod sampler;
 mod search;

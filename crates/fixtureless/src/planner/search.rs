@@ -329,6 +329,7 @@ impl<'p, 'w> Search<'p, 'w> {
             },
             cost,
             switch_lower_bound: space.min_switches,
+            cone_margin: pl.settings.cone_margin,
             closest_distance: space.metric.distance(closest_q, space.goal.pose),
             closest: closest_q,
             iterations,

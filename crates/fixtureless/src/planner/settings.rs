@@ -110,12 +110,18 @@ pub struct PlannerSettings {
     /// Half-width of the box sampled around a beacon, mm (angles: divided
     /// by the characteristic length).
     pub beacon_radius: f64,
-    /// Safety margin inside the robust cones: every push keeps the required
-    /// pusher wrench at least this far inside the friction cone (normalised
-    /// facet distance, see `Pusher::wrench_margin`), so model error
-    /// (compliance, tracking lag) does not tip it out. 0 allows the
-    /// boundary.
+    /// Safety margin of every push (docs/design.md §4, "margin"): the
+    /// planner holds each pusher to it ([`crate::contact::Pusher::with_margin`]),
+    /// so a push it plans still sticks with `(1 − m)` of the pusher's
+    /// friction, and model error
+    /// (compliant contacts' creep, tracking lag) does not tip it out of the
+    /// cone. In `[0, 0.5)`; 0 allows the cones' boundary.
     pub cone_margin: f64,
+    /// A larger margin the planner tries first, then half of it and so
+    /// on while above `cone_margin`, for a plan with the proven fewest
+    /// switches, kept when found (docs/design.md §4, "margin"); not above
+    /// `cone_margin`: no such attempt. In `[0, 0.5)`.
+    pub preferred_cone_margin: f64,
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,
     /// Try a straight single-pusher push to the goal from every new node
@@ -158,7 +164,8 @@ impl Default for PlannerSettings {
             theta_band: 30.0,
             beacon_bias: 0.8,
             beacon_radius: 5.0,
-            cone_margin: 0.0,
+            cone_margin: 0.05,
+            preferred_cone_margin: 0.4,
             min_step_fraction: 0.1,
             direct_connection: true,
             shortcut: true,
@@ -251,6 +258,14 @@ impl PlannerSettings {
             return err(
                 "cone_margin",
                 format!("must be in [0, 0.5), got {}", self.cone_margin),
+            );
+        }
+        if !(self.preferred_cone_margin.is_finite()
+            && (0.0..0.5).contains(&self.preferred_cone_margin))
+        {
+            return err(
+                "preferred_cone_margin",
+                format!("must be in [0, 0.5), got {}", self.preferred_cone_margin),
             );
         }
         count(

@@ -17,6 +17,9 @@ pub(crate) struct Space {
     pub metric: Metric,
     /// Indices of the pushers the propagation may use.
     pub usable: Vec<usize>,
+    /// The task's pushers as the planner holds them: each held to the
+    /// settings' `cone_margin` ([`Pusher::with_margin`]), in task order.
+    pub pushers: Arc<[Pusher]>,
     /// What makes a push valid.
     pub model: PushModel,
     /// A proven lower bound on the pusher switches of any plan (0 or 1).
@@ -24,9 +27,10 @@ pub(crate) struct Space {
 }
 
 impl Space {
+    /// Pusher `j` as planned with: held to the cone margin.
     #[inline]
     pub fn pusher(&self, j: usize) -> &Pusher {
-        &self.task.pushers[j]
+        &self.pushers[j]
     }
 
     /// Whether the grasp alone can carry the object at `q` through a

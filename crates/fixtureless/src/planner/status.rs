@@ -101,6 +101,9 @@ pub struct PlannerOutcome {
     /// when nothing is proven, and under the box-cones and sampled-dynamics
     /// propagations).
     pub switch_lower_bound: usize,
+    /// The cone margin every push of the plan keeps: the settings'
+    /// `cone_margin`, to which the planner held each pusher.
+    pub cone_margin: f64,
     /// The configuration reached nearest the goal.
     pub closest: Pose,
     /// Its distance to the goal in the task's metric, mm.

@@ -55,6 +55,10 @@ pub struct TrrtStar {
     pub(crate) settings: PlannerSettings,
     pub(crate) sampler: Sampler,
     pub(crate) propagator: Box<dyn Propagator>,
+    /// The same planner held to the preferred margins, largest first,
+    /// tried before the settings' `cone_margin`
+    /// (`planner/preferred_margin.rs`).
+    pub(crate) preferred: Vec<TrrtStar>,
 }
 
 impl TrrtStar {
@@ -93,7 +97,7 @@ impl TrrtStar {
                         "is required by the box-cones propagation (its pushes hold over the [uncertainty] box of mass, grasp force and finger friction)",
                     )
                 })?;
-                check_start_is_carried(&task, &b)?;
+                crate::model::check_start_is_carried(&task, &b)?;
                 (task.provided_pushers(), PushModel::BoxCones(b))
             }
         };
@@ -106,17 +110,24 @@ impl TrrtStar {
         let space = Space {
             min_switches,
             goal: task.goal_region(),
-            validator: MotionValidator::new(&task).with_cone_margin(settings.cone_margin),
+            validator: MotionValidator::new(&task),
+            pushers: task
+                .pushers
+                .iter()
+                .map(|p| p.with_margin(settings.cone_margin))
+                .collect(),
             metric: task.metric(),
             usable,
             model,
             task,
         };
+        let preferred = Self::preferred_planners(&space.task, &settings)?;
         Ok(TrrtStar {
             sampler: Self::sampler(&space, &settings),
             propagator: propagation::for_settings(&settings),
             space,
             settings,
+            preferred,
         })
     }
 
@@ -142,6 +153,10 @@ impl TrrtStar {
                 super::space::switch_lower_bound(t, &self.space.goal, &self.space.usable);
         }
         self.sampler = Self::sampler(&self.space, &self.settings);
+        self.preferred = std::mem::take(&mut self.preferred)
+            .into_iter()
+            .map(|p| p.with_goal(goal))
+            .collect();
         self
     }
 
@@ -225,8 +240,20 @@ impl TrrtStar {
         self.solve_with_rng_until(rng, &Termination::from_settings(&self.settings))
     }
 
-    /// Plans until `termination`, drawing every random number from `rng`.
+    /// Plans until `termination`, drawing every random number from `rng`:
+    /// first held to the preferred cone margin, then, unless that plan has
+    /// the proven fewest switches, to the settings' `cone_margin`; the
+    /// preferred plan is kept when it is no worse (docs/design.md §4).
     pub fn solve_with_rng_until<R: RngCore>(
+        &self,
+        rng: &mut R,
+        termination: &Termination,
+    ) -> PlannerOutcome {
+        self.solve_preferring_margin(rng, termination)
+    }
+
+    /// Plans held to the settings' `cone_margin` only.
+    pub(crate) fn solve_at_margin<R: RngCore>(
         &self,
         rng: &mut R,
         termination: &Termination,
@@ -265,7 +292,7 @@ impl TrrtStar {
         }
         let s = &self.settings;
         if self.segments() && s.long_pushes && search.best.is_none() {
-            if let Some(status) = self.fewest_switches(&mut search, rng, termination) {
+            if let Some(status) = self.fewest_switches(&mut search, rng, termination, usize::MAX) {
                 let fans = search.fans;
                 return search.outcome(status, fans, started);
             }
@@ -341,39 +368,4 @@ pub fn plan(
     termination: &Termination,
 ) -> Result<PlannerOutcome, Error> {
     Ok(TrrtStar::new(task, settings)?.solve_with(termination))
-}
-
-/// A box plan starts with the approach, carried by the grasp alone: at the
-/// box's worst ([`crate::model::box_carry_margin`]) the grasp must hold the
-/// object at the start, or no plan over the box can be executed.
-fn check_start_is_carried(task: &Task, b: &crate::dynamics::ParameterBox) -> Result<(), Error> {
-    let margin = crate::model::box_carry_margin(task, b, task.start);
-    if margin >= 0.0 {
-        return Ok(());
-    }
-    let p = task.start.finger_center();
-    let c = task.object.center_of_mass;
-    let weight = b.mass[1] * crate::dynamics::GRAVITY;
-    let f_max = 2.0 * b.finger_friction[0] * b.grasp_force[0];
-    let rc = task.fingers.radius * task.fingers.pressure_constant;
-    let reach = if f_max > weight {
-        format!(
-            "the pads would have to be within {:.1} mm of the centre of mass",
-            rc * ((f_max / weight).powi(2) - 1.0).sqrt()
-        )
-    } else {
-        "no grasp position can (the weight alone exceeds the pads' friction)".to_string()
-    };
-    Err(Error::task(
-        &task.source,
-        "uncertainty",
-        format!(
-            "at the box's heaviest, weakest corner ({} kg, grasp force {} N, finger friction {}) the grasp alone cannot carry the object at its start to the ledge: the pads are {:.1} mm from the centre of mass and {reach} (carrying margin {:.3}); narrow the box (a lighter part, a firmer grasp, more finger friction) or start nearer the centre of mass",
-            crate::limits::show(b.mass[1]),
-            crate::limits::show(b.grasp_force[0]),
-            crate::limits::show(b.finger_friction[0]),
-            (c[0] - p[0]).hypot(c[1] - p[1]),
-            margin
-        ),
-    ))
 }

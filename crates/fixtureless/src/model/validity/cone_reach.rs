@@ -29,12 +29,12 @@ impl MotionValidator {
     /// `q · exp(τ d)`, `τ ∈ [0, t]` (or, when `backward`, the push that ends
     /// at `q` along `d`, from `q · exp(−t d)`) keeps `d` in `pusher`'s robust
     /// motion cone: `0` when `d` is outside at `q`, `INFINITY` when it never
-    /// leaves. `None` when the closed form does not apply: a cone margin is
-    /// demanded (the margin of a unit wrench is not affine in `(cos φ,
-    /// sin φ)`) or the pusher's wrench cone is flat (an equality facet).
+    /// leaves. `None` when the closed form does not apply: the pusher's
+    /// wrench cone is flat (an equality facet). A margin is a pusher held
+    /// to it ([`Pusher::with_margin`]), a cone like any other.
     pub fn cone_reach(&self, q: Pose, d: Twist, pusher: &Pusher, backward: bool) -> Option<f64> {
         let constraints = pusher.scaled_constraints();
-        if self.cone_margin != 0.0 || constraints.iter().any(|c| c.equality) {
+        if constraints.iter().any(|c| c.equality) {
             return None;
         }
         let path = PadPath::new(q, d);

@@ -54,9 +54,6 @@ pub struct MotionValidator {
     center_of_mass: [f64; 2],
     metric: Metric,
     fingers: FingerLimitSurface,
-    /// Margin (the pusher's normalised wrench margin) a twist must keep
-    /// inside the cone all along a motion; 0 for plain membership.
-    cone_margin: f64,
     /// The task's orientation error (rad): eq. (7) must hold for every
     /// gravity direction within it.
     orientation_error: f64,
@@ -80,19 +77,10 @@ impl MotionValidator {
             center_of_mass: task.object.center_of_mass,
             metric: task.metric(),
             fingers: task.limit_surface(),
-            cone_margin: 0.0,
             orientation_error: task.orientation_error,
             finger_feature: task.finger_blocking_feature(),
             finger_length: task.object.polygon.diameter(),
         }
-    }
-
-    /// The same validator demanding that twists keep `margin` inside the
-    /// cones (a safety margin against model error: the planner's
-    /// `cone_margin`); `verify` uses plain membership.
-    pub fn with_cone_margin(mut self, margin: f64) -> Self {
-        self.cone_margin = margin;
-        self
     }
 
     /// Pad clearance (mm) at configuration `q`.
@@ -126,7 +114,7 @@ impl MotionValidator {
         let path = PadPath::new(from, v);
         let at = |s: f64| -> Result<(), MotionFault> {
             let margin = pusher.wrench_margin(self.fingers.h(path.at(s), v));
-            if margin >= self.cone_margin - CONE_TOLERANCE {
+            if margin >= -CONE_TOLERANCE {
                 Ok(())
             } else {
                 Err(MotionFault::OutsideCone { s, margin })

@@ -1,0 +1,135 @@
+//! The preferred cone margin (docs/design.md §4, "margin"): a plan held to
+//! a larger margin than the settings' minimum `cone_margin`, kept when it
+//! costs nothing.
+//!
+//! Long pushes end where the twist leaves the cone, so a plan runs on the
+//! edge of whatever cone it is held to. A larger margin keeps its pushes
+//! further inside, at the price of smaller cones, and sometimes of more
+//! switches. So the planner first runs the fewest-switch search's first
+//! round held to `preferred_cone_margin`, then to half of it, and so on
+//! while above `cone_margin`, each over the segments of a plan with the
+//! proven fewest switches only (no T-RRT*: it stops at its first plan
+//! or gives up). Such a plan cannot be beaten on switches and is returned
+//! at once (under the robot-time objective, when the plan held to
+//! `cone_margin` is not faster); otherwise the planner plans held to
+//! `cone_margin`. The attempt costs a layer or two of the search.
+
+use super::settings::{Objective, PlannerSettings, Stop};
+use super::status::{PlannerOutcome, PlannerStatus};
+use super::termination::{Termination, Watch};
+use super::tree::Tree;
+use super::{nearest::LinearNearest, search::Search, TrrtStar};
+use crate::error::Error;
+use crate::model::Task;
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Mixed into the seed of the preferred attempt's generator (any fixed
+/// constant: it only keeps that stream apart from the planner's).
+const PREFERRED_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// The smallest preferred margin tried (the halving stops below it).
+const MIN_PREFERRED: f64 = 0.01;
+
+impl TrrtStar {
+    /// The planners held to the preferred margins, largest first:
+    /// `preferred_cone_margin`, then halving while above `cone_margin`
+    /// (each stopping at its first plan).
+    pub(super) fn preferred_planners(
+        task: &Arc<Task>,
+        settings: &PlannerSettings,
+    ) -> Result<Vec<TrrtStar>, Error> {
+        let mut planners = Vec::new();
+        let mut m = settings.preferred_cone_margin;
+        while m > settings.cone_margin && m >= MIN_PREFERRED {
+            let s = PlannerSettings {
+                cone_margin: m,
+                preferred_cone_margin: m,
+                stop: Stop::First,
+                ..settings.clone()
+            };
+            planners.push(TrrtStar::new(task.clone(), s)?);
+            m *= 0.5;
+        }
+        Ok(planners)
+    }
+
+    /// See the module docs.
+    pub(super) fn solve_preferring_margin<R: RngCore>(
+        &self,
+        rng: &mut R,
+        termination: &Termination,
+    ) -> PlannerOutcome {
+        let started = Instant::now();
+        if self.preferred.is_empty() {
+            return self.solve_at_margin(rng, termination);
+        }
+        // Only a plan with the proven fewest switches is looked for: it
+        // cannot be beaten on switches, and the search stops at once where
+        // the larger margin needs more (a layer or two of segments). The
+        // attempts draw from their own generator, seeded from the seed, so
+        // that the plan at the minimum margin is the one it would be
+        // without them.
+        let mut own = ChaCha8Rng::seed_from_u64(self.settings.seed ^ PREFERRED_STREAM);
+        let bound = self.space.min_switches;
+        let first = self
+            .preferred
+            .iter()
+            .find_map(|p| p.first_segments_plan(&mut own, termination, bound + 1));
+        let done = |mut o: PlannerOutcome| {
+            o.plan_time_s = started.elapsed().as_secs_f64();
+            o
+        };
+        let first = match first {
+            Some(f) if self.settings.objective == Objective::Switches => return done(f),
+            Some(f) => f,
+            None => return self.solve_at_margin(rng, termination),
+        };
+        // Robot time: the plan at the minimum margin may be faster.
+        let plan = self.solve_at_margin(rng, termination);
+        let time = |o: &PlannerOutcome| self.space.robot_time(&o.plan.steps, self.plan_record());
+        let keep_first = !plan.status.is_solved() || time(&first) <= time(&plan);
+        done(if keep_first { first } else { plan })
+    }
+
+    /// The first plan of the fewest-switch search's first round (or of the
+    /// straight push to the goal), without T-RRT*: `None` when it finds
+    /// none, or when the start is invalid, already at the goal, or the
+    /// propagation does not use the search (the planner at the minimum
+    /// margin then says why).
+    fn first_segments_plan<R: RngCore>(
+        &self,
+        rng: &mut R,
+        termination: &Termination,
+        max_segments: usize,
+    ) -> Option<PlannerOutcome> {
+        let space = &self.space;
+        let (start, goal) = (space.task.start, space.goal.pose);
+        let plain = space.validator.state_valid(start)
+            && space.validator.state_valid(goal)
+            && !space.usable.is_empty()
+            && !space.goal.reached(start);
+        if !(plain && self.segments() && self.settings.long_pushes) {
+            return None;
+        }
+        let started = Instant::now();
+        let tree = Tree::new(
+            start,
+            space.metric.distance(start, goal),
+            Box::new(LinearNearest::new(space.metric)),
+        );
+        let mut search = Search::new(self, tree, Watch::new(termination, started));
+        search.connect_goal(0);
+        if search.best.is_none() {
+            self.fewest_switches(&mut search, rng, termination, max_segments)?;
+        }
+        let switches = search.best_switches()?;
+        if switches + 1 > max_segments {
+            return None; // found, but with more switches than wanted
+        }
+        let fans = search.fans;
+        Some(search.outcome(PlannerStatus::Solved, fans, started))
+    }
+}

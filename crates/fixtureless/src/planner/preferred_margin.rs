@@ -6,11 +6,12 @@
 //! edge of whatever cone it is held to. A larger margin keeps its pushes
 //! further inside, at the price of smaller cones, and sometimes of more
 //! switches. So the planner first runs the fewest-switch search's first
-//! round held to `preferred_cone_margin`, then to half of it, and so on
-//! while above `cone_margin`, each over the segments of a plan with the
-//! proven fewest switches only (no T-RRT*: it stops at its first plan
-//! or gives up). Such a plan cannot be beaten on switches and is returned
-//! at once (under the robot-time objective, when the plan held to
+//! round held to the halvings of `preferred_cone_margin` above
+//! `cone_margin`, smallest first (0.1, 0.2, 0.4 by default), each over the
+//! segments of a plan with the proven fewest switches only (no T-RRT*: it
+//! stops at its first plan or gives up), climbing while they find one. The
+//! plan of the largest margin that found one cannot be beaten on switches
+//! and is returned at once (under the robot-time objective, when the plan held to
 //! `cone_margin` is not faster); otherwise the planner plans held to
 //! `cone_margin`. The attempt costs a layer or two of the search.
 
@@ -34,9 +35,9 @@ const PREFERRED_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 const MIN_PREFERRED: f64 = 0.01;
 
 impl TrrtStar {
-    /// The planners held to the preferred margins, largest first:
-    /// `preferred_cone_margin`, then halving while above `cone_margin`
-    /// (each stopping at its first plan).
+    /// The planners held to the preferred margins, smallest first: the
+    /// halvings of `preferred_cone_margin` that are above `cone_margin`
+    /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
     pub(super) fn preferred_planners(
         task: &Arc<Task>,
         settings: &PlannerSettings,
@@ -53,6 +54,7 @@ impl TrrtStar {
             planners.push(TrrtStar::new(task.clone(), s)?);
             m *= 0.5;
         }
+        planners.reverse();
         Ok(planners)
     }
 
@@ -74,10 +76,15 @@ impl TrrtStar {
         // without them.
         let mut own = ChaCha8Rng::seed_from_u64(self.settings.seed ^ PREFERRED_STREAM);
         let bound = self.space.min_switches;
-        let first = self
-            .preferred
-            .iter()
-            .find_map(|p| p.first_segments_plan(&mut own, termination, bound + 1));
+        // Smallest margin first: a failed attempt costs the most (its
+        // layers searched in vain), so the climb stops at the first one.
+        let mut first = None;
+        for p in &self.preferred {
+            match p.first_segments_plan(&mut own, termination, bound + 1) {
+                Some(f) => first = Some(f),
+                None => break,
+            }
+        }
         let done = |mut o: PlannerOutcome| {
             o.plan_time_s = started.elapsed().as_secs_f64();
             o

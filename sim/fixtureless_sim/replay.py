@@ -248,8 +248,8 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     o = _pose_of(data, body_obj)
     q = compose(inverse(palm), o)
     result.final_in_grasp = (q[0], q[1], wrap_deg(math.degrees(q[2])))
-    result.final_error_mm = math.hypot(q[0] - task.goal[0], q[1] - task.goal[1])
-    result.final_error_deg = abs(wrap_deg(math.degrees(q[2]) - task.goal[2]))
+    # Against the goal pose, or the goal region's box (any pose of it will do).
+    result.final_error_mm, result.final_error_deg = task.goal_offset(q[0], q[1], math.degrees(q[2]))
     if keep_trace:
         result.trace = {k: np.asarray(v) if k != "phase" else v for k, v in trace.items()}
     if recorder is not None:

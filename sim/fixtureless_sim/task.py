@@ -47,6 +47,22 @@ class Task:
     # The [uncertainty] ranges given ("mass", "grasp_force",
     # "finger_friction": [low, high]), as `check --json` resolves them.
     uncertainty: dict = None
+    # `[task] goal_region` ({"x", "z", "theta": [min, max]}, mm and deg):
+    # any pose of it will do; `goal` is then the pose planned towards.
+    goal_region: dict = None
+
+    def goal_offset(self, x, z, theta_deg):
+        """How far the pose (mm, mm, deg) is from the goal: the position
+        (mm) and angle (deg) distances to the goal pose, or to the goal
+        region's box."""
+        wrap = lambda a: (a + 180.0) % 360.0 - 180.0
+        if self.goal_region is None:
+            return math.hypot(x - self.goal[0], z - self.goal[1]), abs(wrap(theta_deg - self.goal[2]))
+        r = self.goal_region
+        out = lambda v, lo_hi: max(lo_hi[0] - v, v - lo_hi[1], 0.0)
+        mid, half = 0.5 * (r["theta"][0] + r["theta"][1]), 0.5 * (r["theta"][1] - r["theta"][0])
+        return (math.hypot(out(x, r["x"]), out(z, r["z"])),
+                max(abs(wrap(theta_deg - mid)) - half, 0.0))
 
 
 def resolve(path):
@@ -92,6 +108,8 @@ def from_resolved(d, source):
             goal=tuple(map(float, d["goal"])),
             uncertainty={k: tuple(map(float, v)) for k, v in d.get("uncertainty", {}).items()
                          if k in ("mass", "grasp_force", "finger_friction")},
+            goal_region=({k: tuple(map(float, d["goal_region"][k])) for k in ("x", "z", "theta")}
+                         if d.get("goal_region") else None),
         )
     except (KeyError, TypeError) as e:
         raise TaskError(source, "", f"not a resolved task (`fixtureless check --json`): missing {e}") from None

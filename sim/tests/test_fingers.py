@@ -81,14 +81,18 @@ def test_a_plan_whose_fingers_pass_beside_runs_into_a_deep_ledge(fixtureless_bin
     resolved = json.loads(subprocess.run([fixtureless_bin, "check", str(deep), "--json"], check=True,
                                          capture_output=True, text=True).stdout)
     task = from_resolved(resolved, "deep")
+    # Consecutive steps of one pusher are one push phase of the motion:
+    # the faulted step's phase is the number of pusher changes before it.
+    steps = json.loads(plan.read_text())["steps"]
+    seg = sum(steps[i]["pusher"] != steps[i - 1]["pusher"] for i in range(1, first))
     motion["feature"]["depth"] = 30.0
-    motion = _through_push(motion, first - 1)
+    motion = _through_push(motion, seg)
     r = replay.replay(task, motion)
     assert r.finger_hit_ledge_s is not None
     wps, ks = motion["waypoints"], _pushes(motion)
     # After the last push whose fingers the planner found clear (if any),
     # on the way to or during the one it faults.
-    before = [w["t"] for w, k in zip(wps, ks) if k == first - 2 and w["phase"] == "push"]
+    before = [w["t"] for w, k in zip(wps, ks) if k == seg - 1 and w["phase"] == "push"]
     earliest = max(before) if before else 0.0
-    faulted_end = max(w["t"] for w, k in zip(wps, ks) if k == first - 1 and w["phase"] == "push")
+    faulted_end = max(w["t"] for w, k in zip(wps, ks) if k == seg and w["phase"] == "push")
     assert earliest - 1e-6 < r.finger_hit_ledge_s <= faulted_end + 1e-6

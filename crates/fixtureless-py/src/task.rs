@@ -152,6 +152,22 @@ impl Task {
         pose_array(py, self.task.goal.to_mm_deg())
     }
 
+    /// The `[task] goal_region`, when the task has one: a dict `{"x": (min,
+    /// max), "z": (min, max), "theta": (min, max)}` (mm, mm, deg), any pose
+    /// of which will do (`goal` is then the pose planned towards); `None`
+    /// for a goal pose.
+    #[getter]
+    fn goal_region<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(b) = self.task.goal_box else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("x", (b.x[0], b.x[1]))?;
+        d.set_item("z", (b.z[0], b.z[1]))?;
+        d.set_item("theta", (b.theta[0].to_degrees(), b.theta[1].to_degrees()))?;
+        Ok(Some(d))
+    }
+
     /// The resolved task as a dict: exactly what `fixtureless check --json`
     /// prints (defaults filled in, derived quantities, the settings).
     fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

@@ -263,3 +263,19 @@ def test_stop_and_objective_are_planner_keywords(tasks):
     assert fast.solved
     with pytest.raises(fx.TaskError):
         fx.plan(task, stop="sometime")
+
+
+def test_a_goal_region_plans_to_any_pose_of_it(tasks):
+    text = (tasks / "t-shape.toml").read_text().replace(
+        "goal = [25, 17.5, 0]", "goal_region = { x = [20, 30], z = [15, 20], theta = [-10, 10] }")
+    task = fx.Task.from_toml(text, name="t-region.toml")
+    assert task.goal_region == {"x": (20.0, 30.0), "z": (15.0, 20.0), "theta": (-10.0, 10.0)}
+    assert task.check()["goal_region"] == {"x": [20.0, 30.0], "z": [15.0, 20.0], "theta": [-10.0, 10.0]}
+    plan = fx.plan(task, seed=1)
+    assert plan.solved and fx.verify(task, plan) == []
+    x, z, theta = plan.poses[-1]
+    assert 20 - 0.5 <= x <= 30 + 0.5 and 15 - 0.5 <= z <= 20 + 0.5 and -10.5 <= theta <= 10.5
+    assert fx.Task.from_toml((tasks / "t-shape.toml").read_text()).goal_region is None
+    with pytest.raises(fx.TaskError) as e:
+        fx.Task.from_toml(text.replace("theta = [-10, 10]", "theta = [10, -10]"))
+    assert e.value.field == "task.goal_region.theta"

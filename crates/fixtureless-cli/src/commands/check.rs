@@ -152,6 +152,18 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
             fit.clearance
         );
     }
+    if let Some(b) = &task.goal_box {
+        let _ = writeln!(
+            s,
+            "goal region: x [{}, {}] mm, z [{}, {}] mm, θ [{}, {}]°: any pose of it will do (the goal above is the pose planned towards: the region's centre, or its pose nearest the centre where the pad fits)",
+            b.x[0],
+            b.x[1],
+            b.z[0],
+            b.z[1],
+            fixtureless::limits::show(b.theta[0].to_degrees()),
+            fixtureless::limits::show(b.theta[1].to_degrees())
+        );
+    }
     let usable = task.usable_pushers();
     let bound = if usable.is_empty() {
         "no usable pusher".to_string()

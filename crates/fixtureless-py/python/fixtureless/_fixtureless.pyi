@@ -51,7 +51,12 @@ class Task:
         """(3,): x mm, z mm, θ deg."""
     @property
     def goal(self) -> npt.NDArray[np.float64]:
-        """(3,): x mm, z mm, θ deg."""
+        """(3,): x mm, z mm, θ deg (for a goal region, the pose planned
+        towards)."""
+    @property
+    def goal_region(self) -> Optional[Dict[str, Tuple[float, float]]]:
+        """``[task] goal_region``: ``{"x": (min, max), "z": ..., "theta": ...}``
+        (mm, mm, deg), any pose of which will do; ``None`` for a goal pose."""
     def check(self) -> Dict[str, Any]:
         """What ``fixtureless check --json`` prints."""
     def cone(self, at: Pose) -> Dict[str, Any]:

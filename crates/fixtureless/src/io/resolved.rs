@@ -24,8 +24,13 @@ pub struct ResolvedTask {
     pub pushers: Vec<ResolvedPusher>,
     /// Start `[x mm, z mm, θ deg]`.
     pub start: [f64; 3],
-    /// Goal `[x mm, z mm, θ deg]`.
+    /// Goal `[x mm, z mm, θ deg]` (for a goal region: the pose planned
+    /// towards).
     pub goal: [f64; 3],
+    /// `[task] goal_region`, when given: `{"x": [min, max], "z": [min,
+    /// max], "theta": [min, max]}` (mm, mm, deg).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_region: Option<ResolvedGoalRegion>,
     /// Goal position tolerance, mm.
     pub position_tolerance: f64,
     /// Goal angle tolerance, degrees.
@@ -148,6 +153,17 @@ impl From<PadFit> for ResolvedFit {
     }
 }
 
+/// A goal region in the resolved task.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResolvedGoalRegion {
+    /// `[min, max]`, mm.
+    pub x: [f64; 2],
+    /// `[min, max]`, mm.
+    pub z: [f64; 2],
+    /// `[min, max]`, degrees.
+    pub theta: [f64; 2],
+}
+
 impl ResolvedTask {
     /// The resolved form of `task` with the settings of its file.
     pub fn new(task: &Task, settings: &PlannerSettings) -> Self {
@@ -202,6 +218,11 @@ impl ResolvedTask {
                 .collect(),
             start: task.start.to_mm_deg(),
             goal: task.goal.to_mm_deg(),
+            goal_region: task.goal_box.map(|b| ResolvedGoalRegion {
+                x: b.x,
+                z: b.z,
+                theta: [b.theta[0].to_degrees(), b.theta[1].to_degrees()],
+            }),
             position_tolerance: task.position_tolerance,
             angle_tolerance: task.angle_tolerance.to_degrees(),
             start_fit: task.pad_fit(task.start).into(),

@@ -98,8 +98,12 @@ pub struct Task {
     pub pushers: Vec<Pusher>,
     /// Start configuration `q = pose_g_o`.
     pub start: Pose,
-    /// Goal configuration.
+    /// Goal configuration (for a goal region: its pose where the pad fits
+    /// nearest the region's centre, planned towards).
     pub goal: Pose,
+    /// `[task] goal_region`: any pose of this box will do (with the
+    /// tolerances); `None` for a goal pose.
+    pub goal_box: Option<super::GoalBox>,
     /// Goal position tolerance, mm.
     pub position_tolerance: f64,
     /// Goal angle tolerance, radians.
@@ -163,13 +167,16 @@ impl Task {
     /// The goal region: the goal pose within the task's tolerances.
     pub fn goal_region(&self) -> GoalRegion {
         GoalRegion::new(self.goal, self.position_tolerance, self.angle_tolerance)
+            .with_bounds(self.goal_box)
     }
 
-    /// The same task with another goal (mm, rad). The pad need not fit
-    /// there: the planner then reports an invalid goal.
+    /// The same task with another goal (mm, rad), a pose (a goal region is
+    /// dropped). The pad need not fit there: the planner then reports an
+    /// invalid goal.
     pub fn with_goal(&self, goal: Pose) -> Task {
         Task {
             goal,
+            goal_box: None,
             ..self.clone()
         }
     }

@@ -54,7 +54,7 @@ impl<'p, 'w> Search<'p, 'w> {
 
     fn goal_distance(&self, q: Pose) -> f64 {
         let space = &self.planner.space;
-        space.metric.distance(q, space.goal.pose)
+        space.goal.distance(&space.metric, q)
     }
 
     /// The root is the goal.
@@ -211,9 +211,11 @@ impl<'p, 'w> Search<'p, 'w> {
     /// A straight push from node `i` to the goal, if one pusher allows it.
     pub fn connect_goal(&mut self, i: usize) {
         let space = &self.planner.space;
-        let goal = space.goal.pose;
         let node = self.tree.node(i);
-        if let Some((j, w, c)) = space.connect(node.q, node.pusher, goal) {
+        let found = space
+            .goal_targets(node.q)
+            .find_map(|goal| Some((goal, space.connect(node.q, node.pusher, goal)?)));
+        if let Some((goal, (j, w, c))) = found {
             let cost = node.cost + c;
             let gd = self.goal_distance(goal);
             let g = self.tree.add(i, j, goal, w, cost, gd);
@@ -330,7 +332,7 @@ impl<'p, 'w> Search<'p, 'w> {
             cost,
             switch_lower_bound: space.min_switches,
             cone_margin: pl.settings.cone_margin,
-            closest_distance: space.metric.distance(closest_q, space.goal.pose),
+            closest_distance: space.goal.distance(&space.metric, closest_q),
             closest: closest_q,
             iterations,
             nodes: self.tree.len(),

@@ -33,6 +33,15 @@ impl Space {
         &self.pushers[j]
     }
 
+    /// The goal poses a straight push from `q` may aim at: the goal
+    /// region's pose nearest `q`, then the goal pose (one pose for a point
+    /// goal).
+    pub fn goal_targets(&self, q: Pose) -> impl Iterator<Item = Pose> {
+        let aim = self.goal.aim(q);
+        let pose = self.goal.pose;
+        std::iter::once(aim).chain((aim != pose).then_some(pose))
+    }
+
     /// Whether the grasp alone can carry the object at `q` through a
     /// transfer: for box-cones plans, at the box's worst
     /// ([`crate::model::box_carry_margin`]); the other modes know no box
@@ -137,7 +146,7 @@ pub fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize]) -> u
     let p1 = goal.pose.finger_center();
     let d = [p1[0] - p0[0], p1[1] - p0[1]];
     let q = goal.pose;
-    let slack = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
+    let slack = goal_slack(goal, q);
     let one_pusher = usable.iter().any(|&j| {
         let p = &task.pushers[j];
         let (n, t, mu) = (p.normal(), p.tangent(), p.friction());
@@ -161,7 +170,7 @@ pub fn pad_can_reach(task: &Task, goal: &GoalRegion, pushers: &[usize]) -> bool 
     let p1 = goal.pose.finger_center();
     let d = [p1[0] - p0[0], p1[1] - p0[1]];
     let q = goal.pose;
-    let slack = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
+    let slack = goal_slack(goal, q);
     if d[0].hypot(d[1]) <= slack {
         return true;
     }
@@ -198,6 +207,29 @@ pub fn pad_can_reach(task: &Task, goal: &GoalRegion, pushers: &[usize]) -> bool 
         return b[0] * d[1] - b[1] * d[0] >= -slack;
     }
     distance_to_cone(d, [ray(after), ray(after + span)]) <= slack
+}
+
+/// How far (mm) the pad may end from `q`'s pad position and still reach
+/// the goal: the tolerances (the angle's moves the pad by up to
+/// `angle_tolerance · |q|`, `|q|` the pose's distance from the grasp) and,
+/// for a goal region, the spread of its pad positions
+/// ([`crate::model::GoalBox::pad_spread`], measured from the region's
+/// centre, to which `q`'s pad position adds its distance).
+fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
+    let tolerances = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
+    match &goal.bounds {
+        None => tolerances,
+        Some(b) => {
+            let c = b.centre().finger_center();
+            let p = q.finger_center();
+            let far = b.centre().x.hypot(b.centre().z) + b.pad_spread();
+            goal.position_tolerance
+                + goal.angle_tolerance * far
+                + b.pad_spread()
+                + (p[0] - c[0]).hypot(p[1] - c[1])
+                + 1e-9
+        }
+    }
 }
 
 /// Distance from `x` to the planar cone spanned by `rays` (at most a

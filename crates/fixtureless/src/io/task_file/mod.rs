@@ -5,6 +5,7 @@
 //! once.
 
 pub mod auto;
+mod goal;
 mod pusher;
 pub mod schema;
 mod uncertainty;

@@ -187,14 +187,29 @@ pub struct PusherSection {
     pub friction: FrictionSpec,
 }
 
+/// `[task] goal_region = { x = [min, max], z = [min, max], theta = [min, max] }`
+/// (mm, mm, deg).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalRegionSection {
+    /// `[min, max]`, mm.
+    pub x: Exact<2>,
+    /// `[min, max]`, mm.
+    pub z: Exact<2>,
+    /// `[min, max]`, deg.
+    pub theta: Exact<2>,
+}
+
 /// `[task]`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TaskSection {
     /// Start configuration `[x mm, z mm, θ deg]`.
     pub start: Exact<3>,
-    /// Goal configuration `[x mm, z mm, θ deg]`.
-    pub goal: Exact<3>,
+    /// Goal configuration `[x mm, z mm, θ deg]` (or `goal_region`).
+    pub goal: Option<Exact<3>>,
+    /// A box of goal configurations (instead of `goal`).
+    pub goal_region: Option<GoalRegionSection>,
     /// mm; default 0.5.
     pub position_tolerance: Option<f64>,
     /// deg; default 0.5.

@@ -3,21 +3,15 @@
 //! file).
 
 use super::pusher::validate_pusher;
-use super::schema::{Exact, FeatureSection, FingersSection, ObjectSection, TaskFile, TaskSection};
-use super::values::{
-    bounded, bounded_with, configuration, coordinates, finite, friction, length, positive,
-};
+use super::schema::{Exact, FeatureSection, FingersSection, ObjectSection, TaskFile};
+use super::values::{bounded, bounded_with, coordinates, finite, friction, length, positive};
 use super::LoadedTask;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::geometry::{Polygon, PolygonError};
 use crate::limits::{self, printable};
-use crate::model::{
-    Fingers, ObjectModel, Task, DEFAULT_ANGLE_TOLERANCE_DEG, DEFAULT_POSITION_TOLERANCE,
-    DEFAULT_PRESSURE_CONSTANT,
-};
+use crate::model::{Fingers, ObjectModel, Task, DEFAULT_PRESSURE_CONSTANT};
 use crate::planner::PlannerSettings;
-use crate::se2::Pose;
 
 /// Validates a parsed task file.
 pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
@@ -37,7 +31,13 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     let object = object(file, &raw.object)?;
     let fingers = fingers(file, &raw.fingers)?;
     let pushers = pushers(file, &raw, &object)?;
-    let (start, goal, position_tolerance, angle_tolerance) = start_and_goal(file, &raw.task)?;
+    let super::goal::Ends {
+        start,
+        goal,
+        goal_box,
+        position_tolerance,
+        angle_tolerance,
+    } = super::goal::start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
     let (feature_position, feature_width, feature_depth) = feature(file, raw.feature.as_ref())?;
     if feature_depth.is_some() && object.thickness.is_none() {
@@ -53,7 +53,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         Some(w) => rest_on_ledge(file, pushers, w, &object)?,
         None => pushers,
     };
-    let task = Task {
+    let mut task = Task {
         name: raw.name,
         source: file.to_string(),
         object,
@@ -61,6 +61,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         pushers,
         start,
         goal,
+        goal_box,
         position_tolerance,
         angle_tolerance,
         feature_position,
@@ -69,7 +70,19 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         orientation_error,
         uncertainty,
     };
-    for (field, q) in [("task.start", start), ("task.goal", goal)] {
+    if let Some(b) = &goal_box {
+        task.goal = super::goal::fitting_pose(&task, b).ok_or_else(|| {
+            Error::task(
+                file,
+                "task.goal_region",
+                format!(
+                    "the finger pad (radius {} mm) fits inside the object at no pose of the region (searched on a grid of it)",
+                    task.fingers.radius
+                ),
+            )
+        })?;
+    }
+    for (field, q) in [("task.start", start), ("task.goal", task.goal)] {
         let fit = task.pad_fit(q);
         if !fit.fits() {
             return Err(Error::task(
@@ -270,27 +283,6 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
         }
     }
     Ok(pushers)
-}
-
-/// Start, goal (degrees to radians) and tolerances.
-fn start_and_goal(file: &str, t: &TaskSection) -> Result<(Pose, Pose, f64, f64), Error> {
-    configuration(file, "task.start", t.start.0)?;
-    configuration(file, "task.goal", t.goal.0)?;
-    let position_tolerance = match t.position_tolerance {
-        Some(v) => length(file, "task.position_tolerance", v)?,
-        None => DEFAULT_POSITION_TOLERANCE,
-    };
-    let angle_tolerance = match t.angle_tolerance {
-        Some(v) => bounded(file, "task.angle_tolerance", v, (0.0, 180.0), " deg")?,
-        None => DEFAULT_ANGLE_TOLERANCE_DEG,
-    }
-    .to_radians();
-    Ok((
-        Pose::from_mm_deg(t.start.0),
-        Pose::from_mm_deg(t.goal.0),
-        position_tolerance,
-        angle_tolerance,
-    ))
 }
 
 /// The `[planner]` table: defaults for what it does not say.

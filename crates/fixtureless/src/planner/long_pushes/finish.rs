@@ -16,7 +16,6 @@ impl Search<'_, '_> {
         found: &mut Option<(usize, usize)>,
     ) {
         let space = &self.planner.space;
-        let goal = space.goal.pose;
         let node = self.tree.node(k.node);
         let (q, p) = (node.q, node.pusher);
         let better =
@@ -27,7 +26,10 @@ impl Search<'_, '_> {
             }
             return;
         }
-        if let Some((j, w, c)) = space.connect(q, p, goal) {
+        let direct = space
+            .goal_targets(q)
+            .find_map(|goal| Some((goal, space.connect(q, p, goal)?)));
+        if let Some((goal, (j, w, c))) = direct {
             let pushes = k.pushes + usize::from(Some(j) != p);
             if better(pushes, found) {
                 let gd = 0.0;
@@ -61,6 +63,8 @@ impl Search<'_, '_> {
                 let pushes = k.pushes + usize::from(Some(j) != p) + usize::from(j != b.pusher);
                 if better(pushes, found) {
                     let cost = self.tree.node(k.node).cost + c;
+                    // Backward pushes end at the goal pose.
+                    let goal = space.goal.pose;
                     let gd = space.metric.distance(b.q, goal);
                     let m = self.tree.add(k.node, j, b.q, w, cost, gd);
                     let cost = cost + edge_cost(Some(j), b.pusher);

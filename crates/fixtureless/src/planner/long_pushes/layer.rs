@@ -169,7 +169,7 @@ impl Search<'_, '_> {
                     }
                     let parent = self.tree.node(c.parent);
                     let cost = parent.cost + edge_cost(parent.pusher, c.pusher);
-                    let gd = space.metric.distance(c.q, space.goal.pose);
+                    let gd = space.goal.distance(&space.metric, c.q);
                     let node = self.tree.add(c.parent, c.pusher, c.q, c.twist, cost, gd);
                     let kept = Kept {
                         node,

@@ -154,7 +154,7 @@ impl Search<'_, '_> {
                     for &(k, j, d, s) in &raw {
                         let w = d.scale(f * s);
                         let q = self.tree.node(k.node).q.step(w);
-                        let gd = space.metric.distance(q, space.goal.pose);
+                        let gd = space.goal.distance(&space.metric, q);
                         let node = self.tree.add(k.node, j, q, w, 1.0, gd);
                         self.try_goal(
                             Kept {
@@ -281,7 +281,7 @@ impl Search<'_, '_> {
             let (q, parent_pusher) = (node.q, node.pusher);
             let aim = match heuristic {
                 Some(h) => h.aim(q),
-                None => q.twist_to(space.goal.pose),
+                None => q.twist_to(space.goal.aim(q)),
             };
             match (same, parent_pusher) {
                 (true, Some(j)) => {

@@ -349,11 +349,20 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
     let switches = o.plan.pusher_switches();
     let _ = writeln!(
         s,
-        "cost {:.1}, {}, {} push{}",
+        "cost {:.1}, {}, {} push{}{}",
         o.cost,
         switches_and_bound(switches, o.switch_lower_bound, o.status.is_solved()),
         steps.len(),
-        if steps.len() == 1 { "" } else { "es" }
+        if steps.len() == 1 { "" } else { "es" },
+        if o.status.is_solved() && o.cone_margin > 0.0 {
+            format!(
+                ", cone margin {} (every push would still stick with {:.0}% of its pusher's friction)",
+                o.cone_margin,
+                100.0 * (1.0 - o.cone_margin)
+            )
+        } else {
+            String::new()
+        }
     );
     if let Some(t) = robot_time(task, o) {
         let d = fixtureless::execute::ExecuteSettings::default();

@@ -152,21 +152,32 @@ fn task_for(py: Python<'_>, task: &Bound<'_, Task>, goal: Option<[f64; 3]>) -> P
 ///
 /// `seed` seeds the planner (the same task, settings and seed give the same
 /// plan, byte for byte); `goal` (`[x mm, z mm, θ deg]`) replaces the task's
-/// goal; `time_limit` (seconds) and any `[planner]` key given as a keyword
+/// goal, or `goal_region` (`{"x": (min, max), "z": ..., "theta": ...}`, mm,
+/// mm, deg) with a box any pose of which will do; `time_limit` (seconds) and any `[planner]` key given as a keyword
 /// (`max_iterations=...`, `long_pushes=...`) override the task file's
 /// settings. Not solved is a status (`plan.solved`, `plan.status`), never
 /// an exception; invalid settings raise `TaskError`. Ctrl-C stops the run
 /// and raises `KeyboardInterrupt`.
 #[pyfunction]
-#[pyo3(signature = (task, seed = 1, goal = None, time_limit = None, **settings_kwargs))]
+#[pyo3(signature = (task, seed = 1, goal = None, time_limit = None, goal_region = None, **settings_kwargs))]
 pub fn plan(
     py: Python<'_>,
     task: &Bound<'_, Task>,
     seed: u64,
     goal: Option<[f64; 3]>,
     time_limit: Option<f64>,
+    goal_region: Option<&Bound<'_, PyDict>>,
     settings_kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Plan> {
+    if let Some(d) = goal_region {
+        if goal.is_some() {
+            return Err(pyo3::exceptions::PyValueError::new_err(
+                "give goal or goal_region, not both",
+            ));
+        }
+        let regioned = Bound::new(py, task.get().regioned(crate::task::region_of(d)?)?)?;
+        return plan(py, &regioned, seed, None, time_limit, None, settings_kwargs);
+    }
     let t = task.get();
     let s = settings(t, seed, time_limit, settings_kwargs)?;
     let mut planner = TrrtStar::new(Arc::clone(&t.task), s).py()?;

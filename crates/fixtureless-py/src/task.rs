@@ -1,11 +1,12 @@
 //! `fixtureless.Task`: a validated task file, its planner settings and the
 //! text it came from (so it pickles).
 
-use crate::errors::IntoPy;
+use crate::errors::{to_py, IntoPy};
 use crate::json;
 use fixtureless::cone::MotionCone;
+use fixtureless::error::Error;
 use fixtureless::io::{LoadedTask, ResolvedTask};
-use fixtureless::model::Task as CoreTask;
+use fixtureless::model::{GoalBox, Task as CoreTask};
 use fixtureless::planner::PlannerSettings;
 use fixtureless::se2::Pose;
 use numpy::{PyArray1, PyArrayMethods};
@@ -26,6 +27,9 @@ pub struct Task {
     pub source: String,
     /// A goal replacing the file's (`Task.with_goal`), `[x mm, z mm, θ deg]`.
     pub goal: Option<[f64; 3]>,
+    /// A goal region replacing the file's goal (`Task.with_goal_region`):
+    /// `[x, z, θ]` ranges, mm, mm, deg.
+    pub region: Option<[[f64; 2]; 3]>,
 }
 
 impl Task {
@@ -37,6 +41,7 @@ impl Task {
             text,
             source,
             goal: None,
+            region: None,
         })
     }
 
@@ -48,7 +53,40 @@ impl Task {
             text: self.text.clone(),
             source: self.source.clone(),
             goal: Some(goal),
+            region: None,
         }
+    }
+
+    /// The same task with the goal region `[x, z, θ]` (`[min, max]` each,
+    /// mm, mm, deg): a `TaskError` naming `goal_region.x` (or `.z`,
+    /// `.theta`) when a range is invalid, or `goal_region` when the pad
+    /// fits at no pose of it.
+    pub fn regioned(&self, r: [[f64; 2]; 3]) -> PyResult<Task> {
+        let b = GoalBox::from_mm_deg(r[0], r[1], r[2]).map_err(|(axis, problem)| {
+            to_py(Error::task(
+                &self.source,
+                format!("goal_region.{axis}"),
+                problem,
+            ))
+        })?;
+        let task = self.task.with_goal_region(b).ok_or_else(|| {
+            to_py(Error::task(
+                &self.source,
+                "goal_region",
+                format!(
+                    "the finger pad (radius {} mm) fits inside the object at no pose of the region",
+                    self.task.fingers.radius
+                ),
+            ))
+        })?;
+        Ok(Task {
+            task: Arc::new(task),
+            settings: self.settings.clone(),
+            text: self.text.clone(),
+            source: self.source.clone(),
+            goal: None,
+            region: Some(r),
+        })
     }
 }
 
@@ -89,15 +127,27 @@ impl Task {
         Ok(self.aimed(goal))
     }
 
+    /// The same task with a goal region instead of its goal: `x`, `z` and
+    /// `theta` are `(min, max)` (mm, mm, deg); any pose of the box will do.
+    fn with_goal_region(&self, x: [f64; 2], z: [f64; 2], theta: [f64; 2]) -> PyResult<Task> {
+        self.regioned([x, z, theta])
+    }
+
     /// Rebuilds a pickled task.
     #[staticmethod]
-    #[pyo3(signature = (text, source, goal = None))]
-    fn _restore(text: String, source: String, goal: Option<[f64; 3]>) -> PyResult<Task> {
+    #[pyo3(signature = (text, source, goal = None, region = None))]
+    fn _restore(
+        text: String,
+        source: String,
+        goal: Option<[f64; 3]>,
+        region: Option<[[f64; 2]; 3]>,
+    ) -> PyResult<Task> {
         let t = Task::from_text(text, source)?;
-        Ok(match goal {
-            Some(g) => t.aimed(g),
-            None => t,
-        })
+        match (goal, region) {
+            (Some(g), _) => Ok(t.aimed(g)),
+            (None, Some(r)) => t.regioned(r),
+            (None, None) => Ok(t),
+        }
     }
 
     /// The task's name.
@@ -226,7 +276,10 @@ impl Task {
             .cast::<Task>()
             .map(|o| {
                 let o = o.get();
-                o.text == self.text && o.source == self.source && o.goal == self.goal
+                o.text == self.text
+                    && o.source == self.source
+                    && o.goal == self.goal
+                    && o.region == self.region
             })
             .unwrap_or(false)
     }
@@ -237,15 +290,42 @@ impl Task {
         self.text.hash(&mut h);
         self.source.hash(&mut h);
         self.goal.map(|g| g.map(f64::to_bits)).hash(&mut h);
+        self.region
+            .map(|r| r.map(|v| v.map(f64::to_bits)))
+            .hash(&mut h);
         h.finish()
     }
 
-    /// Pickles as its text, name and goal.
+    /// Pickles as its text, name, goal and goal region.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
         let ctor = slf.get_type().getattr("_restore")?;
         let me = slf.get();
-        let args = (me.text.clone(), me.source.clone(), me.goal).into_pyobject(py)?;
+        let args = (me.text.clone(), me.source.clone(), me.goal, me.region).into_pyobject(py)?;
         PyTuple::new(py, [ctor, args.into_any()])
     }
+}
+
+/// A `goal_region` keyword: a dict with `x`, `z` and `theta`, each
+/// `(min, max)` (mm, mm, deg); a `ValueError` naming what is wrong.
+pub fn region_of(d: &Bound<'_, PyDict>) -> PyResult<[[f64; 2]; 3]> {
+    let mut out = [[0.0; 2]; 3];
+    for (i, key) in ["x", "z", "theta"].into_iter().enumerate() {
+        let v = d.get_item(key)?.ok_or_else(|| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "goal_region: needs \"{key}\" (a (min, max) pair; x and z in mm, theta in deg)"
+            ))
+        })?;
+        out[i] = v.extract().map_err(|_| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "goal_region.{key}: must be a (min, max) pair of numbers"
+            ))
+        })?;
+    }
+    if d.len() > 3 {
+        return Err(pyo3::exceptions::PyValueError::new_err(
+            "goal_region: only \"x\", \"z\" and \"theta\" are allowed",
+        ));
+    }
+    Ok(out)
 }

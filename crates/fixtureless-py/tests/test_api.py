@@ -279,3 +279,27 @@ def test_a_goal_region_plans_to_any_pose_of_it(tasks):
     with pytest.raises(fx.TaskError) as e:
         fx.Task.from_toml(text.replace("theta = [-10, 10]", "theta = [10, -10]"))
     assert e.value.field == "task.goal_region.theta"
+
+
+def test_a_goal_region_from_python(tasks):
+    import pickle
+    t = t_shape(tasks)
+    region = {"x": (20.0, 30.0), "z": (-2.0, 20.0), "theta": (-10.0, 10.0)}
+    plan = fx.plan(t, seed=1, goal_region=region)
+    # Bar-left alone reaches this region; the T's goal needs a switch.
+    assert plan.solved and plan.pusher_switches == 0
+    assert fx.plan(t, seed=1).pusher_switches == 1
+    r = t.with_goal_region(region["x"], region["z"], region["theta"])
+    assert r.goal_region == region and t.goal_region is None
+    assert fx.verify(r, plan) == [] and fx.verify(t, plan) != []
+    assert pickle.loads(pickle.dumps(r)) == r and r != t
+    with pytest.raises(fx.TaskError) as e:
+        t.with_goal_region((30, 20), (0, 1), (0, 0))
+    assert e.value.field == "goal_region.x"
+    with pytest.raises(fx.TaskError) as e:
+        t.with_goal_region((500, 600), (0, 1), (0, 0))
+    assert e.value.field == "goal_region"
+    with pytest.raises(ValueError, match="not both"):
+        fx.plan(t, goal=[25, 17.5, 0], goal_region=region)
+    with pytest.raises(ValueError, match="goal_region.z"):
+        fx.plan(t, goal_region={"x": (0, 1), "z": "no", "theta": (0, 0)})

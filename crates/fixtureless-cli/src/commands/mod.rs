@@ -6,6 +6,7 @@ pub mod cone;
 pub mod execute;
 pub mod map;
 pub mod plan;
+pub mod planner_args;
 pub mod render;
 pub mod sweep;
 pub mod verify;

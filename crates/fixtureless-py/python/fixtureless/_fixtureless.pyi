@@ -33,6 +33,13 @@ class Task:
         """Parses and validates a task from TOML text; ``name`` labels messages."""
     def with_goal(self, goal: Pose) -> Task:
         """The same task aimed at ``goal`` (x mm, z mm, θ deg)."""
+    def with_goal_region(
+        self, x: Tuple[float, float], z: Tuple[float, float], theta: Tuple[float, float]
+    ) -> Task:
+        """The same task with a goal region (``(min, max)`` each, mm, mm, deg):
+        any pose of the box will do. ``TaskError`` naming ``goal_region.x``
+        (``.z``, ``.theta``) for a bad range, ``goal_region`` when the pad fits
+        at no pose of it."""
     @property
     def name(self) -> str: ...
     @property
@@ -121,10 +128,13 @@ def plan(
     seed: int = 1,
     goal: Optional[Pose] = None,
     time_limit: Optional[float] = None,
+    goal_region: Optional[Dict[str, Tuple[float, float]]] = None,
     **planner_settings: Any,
 ) -> Plan:
-    """Plans a regrasp; ``time_limit`` in seconds; any ``[planner]`` key as a
-    keyword. Ctrl-C raises ``KeyboardInterrupt``."""
+    """Plans a regrasp; ``goal`` replaces the task's goal, or ``goal_region``
+    (``{"x": (min, max), "z": ..., "theta": ...}``, mm, mm, deg) with a box
+    any pose of which will do; ``time_limit`` in seconds; any ``[planner]``
+    key as a keyword. Ctrl-C raises ``KeyboardInterrupt``."""
 
 def plan_many(
     task: Task,

@@ -16,6 +16,58 @@ pub struct GoalBox {
 }
 
 impl GoalBox {
+    /// The box `x`, `z` (mm) × `theta` (deg), checked: finite, within the
+    /// coordinate and angle limits ([`crate::limits`]), minimum not above
+    /// maximum, at most a whole turn. An error names the axis (`"x"`,
+    /// `"z"` or `"theta"`) and the problem.
+    pub fn from_mm_deg(
+        x: [f64; 2],
+        z: [f64; 2],
+        theta_deg: [f64; 2],
+    ) -> Result<Self, (&'static str, String)> {
+        use crate::limits::{show, MAX_ANGLE_DEG, MAX_COORDINATE};
+        for (axis, v, limit, unit) in [
+            ("x", x, MAX_COORDINATE, " mm"),
+            ("z", z, MAX_COORDINATE, " mm"),
+            ("theta", theta_deg, MAX_ANGLE_DEG, "°"),
+        ] {
+            if let Some(c) = v.iter().find(|c| !c.is_finite()) {
+                return Err((axis, format!("{c} is not a finite number")));
+            }
+            if let Some(c) = v.iter().find(|c| c.abs() > limit) {
+                return Err((
+                    axis,
+                    format!("{}{unit} is outside ±{limit}{unit}", show(*c)),
+                ));
+            }
+            if v[0] > v[1] {
+                return Err((
+                    axis,
+                    format!(
+                        "[{}, {}]: the minimum is above the maximum",
+                        show(v[0]),
+                        show(v[1])
+                    ),
+                ));
+            }
+        }
+        let span = theta_deg[1] - theta_deg[0];
+        if span > 360.0 {
+            return Err((
+                "theta",
+                format!(
+                    "spans {}°; at most 360° (a whole turn) makes sense",
+                    show(span)
+                ),
+            ));
+        }
+        Ok(GoalBox {
+            x,
+            z,
+            theta: [theta_deg[0].to_radians(), theta_deg[1].to_radians()],
+        })
+    }
+
     /// Its centre.
     pub fn centre(&self) -> Pose {
         Pose::new(

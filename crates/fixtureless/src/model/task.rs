@@ -181,6 +181,44 @@ impl Task {
         }
     }
 
+    /// The same task with the goal region `b` (a goal pose is dropped),
+    /// planned towards its pose where the pad fits nearest its centre;
+    /// `None` when the pad fits at no pose of it
+    /// ([`Task::region_pose`]).
+    pub fn with_goal_region(&self, b: super::GoalBox) -> Option<Task> {
+        Some(Task {
+            goal: self.region_pose(&b)?,
+            goal_box: Some(b),
+            ..self.clone()
+        })
+    }
+
+    /// A goal region's pose where the pad fits nearest its centre, on a
+    /// 9 × 9 × 9 grid of the box in the task's metric (the centre itself
+    /// when the pad fits there); `None` when it fits at none.
+    pub fn region_pose(&self, b: &super::GoalBox) -> Option<Pose> {
+        const GRID: usize = 9;
+        let centre = b.centre();
+        if self.pad_fit(centre).fits() {
+            return Some(centre);
+        }
+        let metric = self.metric();
+        let at = |r: [f64; 2], k: usize| r[0] + (r[1] - r[0]) * k as f64 / (GRID - 1) as f64;
+        let mut best: Option<(f64, Pose)> = None;
+        for i in 0..GRID {
+            for j in 0..GRID {
+                for k in 0..GRID {
+                    let q = Pose::new(at(b.x, i), at(b.z, j), at(b.theta, k));
+                    let d = metric.distance(q, centre);
+                    if best.is_none_or(|(bd, _)| d < bd) && self.pad_fit(q).fits() {
+                        best = Some((d, q));
+                    }
+                }
+            }
+        }
+        best.map(|(_, q)| q)
+    }
+
     /// The index of the pusher called `name`.
     pub fn pusher_index(&self, name: &str) -> Option<usize> {
         self.pushers.iter().position(|p| p.name() == name)

@@ -71,7 +71,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         uncertainty,
     };
     if let Some(b) = &goal_box {
-        task.goal = super::goal::fitting_pose(&task, b).ok_or_else(|| {
+        task.goal = task.region_pose(b).ok_or_else(|| {
             Error::task(
                 file,
                 "task.goal_region",

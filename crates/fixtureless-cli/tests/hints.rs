@@ -30,8 +30,10 @@ fn switches(args: &[&str]) -> (u64, String) {
 #[test]
 fn the_many_switches_hint_stop_budget_gives_fewer_switches() {
     let dir = tempfile::tempdir().unwrap();
-    let task = family_file(&dir, 30); // a U section, 10 switches at defaults
-                                      // Iteration budgets only, so the plans are the same on any machine.
+    // A U section: 13 switches at defaults, the widening rounds stop
+    // finding fewer before the budget is spent.
+    let task = family_file(&dir, 42);
+    // Iteration budgets only, so the plans are the same on any machine.
     let base = [
         "plan",
         task.as_str(),
@@ -48,6 +50,37 @@ fn the_many_switches_hint_stop_budget_gives_fewer_switches() {
     let mut follow = base.to_vec();
     follow.extend(["--stop", "budget"]);
     let (k_followed, _) = switches(&follow);
+    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+}
+
+#[test]
+fn the_many_switches_hint_after_a_spent_budget_a_larger_one_gives_fewer_switches() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = family_file(&dir, 30); // a U section
+    let (k, err) = switches(&[
+        "plan",
+        task.as_str(),
+        "--time-limit",
+        "600",
+        "--max-iterations",
+        "2000",
+    ]);
+    assert!(
+        err.contains(
+            "What may help: a larger budget (e.g. --max-iterations 20000, --time-limit 6000) with `--stop budget`"
+        ),
+        "{k} switches: {err}"
+    );
+    let (k_followed, _) = switches(&[
+        "plan",
+        task.as_str(),
+        "--time-limit",
+        "6000",
+        "--max-iterations",
+        "20000",
+        "--stop",
+        "budget",
+    ]);
     assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
 }
 

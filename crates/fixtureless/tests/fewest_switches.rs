@@ -97,6 +97,27 @@ fn the_budget_buys_fewer_switches_than_the_first_plan() {
 }
 
 #[test]
+fn converged_widens_while_the_rounds_find_fewer_switches() {
+    // A U section and a slotted block whose first round's plan is far
+    // above the bound: before `"converged"` widened, it kept that plan
+    // (12 and 41 switches at seed 1; 6 and 21 after).
+    for index in [30, 34] {
+        let loaded = family(index);
+        let first = solve(&loaded, settings(&loaded, 1, Stop::First, 20_000));
+        let converged = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
+        let (kf, kc) = (
+            first.plan.pusher_switches(),
+            converged.plan.pusher_switches(),
+        );
+        assert!(
+            5 * kc <= 3 * kf,
+            "{}: first {kf}, converged {kc}",
+            loaded.task.name
+        );
+    }
+}
+
+#[test]
 fn a_proven_minimum_ends_the_run_under_every_stop() {
     let t = fixtureless::examples::EXAMPLES[2].load().unwrap();
     for stop in [Stop::First, Stop::Converged, Stop::Budget] {

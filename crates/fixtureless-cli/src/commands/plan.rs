@@ -4,7 +4,7 @@ use crate::format;
 use anyhow::{Context, Result};
 use fixtureless::io::PlanFile;
 use fixtureless::model::Task;
-use fixtureless::planner::{PlannerOutcome, TrrtStar};
+use fixtureless::planner::{PlannerOutcome, PlannerSettings, Stop, TrrtStar};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -32,7 +32,7 @@ pub fn run(
     super::print_warnings(&task);
     let settings = args.apply(&loaded.settings, &task.source, seed)?;
     let seed = settings.seed;
-    let outcome = TrrtStar::new(Arc::clone(&task), settings)?.solve();
+    let outcome = TrrtStar::new(Arc::clone(&task), settings.clone())?.solve();
     let file = PlanFile::from_outcome(&task, seed, &outcome);
     if let Some(out) = output {
         std::fs::write(out, file.to_json())
@@ -46,7 +46,7 @@ pub fn run(
             println!("plan written to {}", out.display());
         }
     }
-    for note in advice(&task, &outcome) {
+    for note in advice(&task, &settings, &outcome) {
         eprintln!("note: {note}");
     }
     Ok(if outcome.status.is_solved() {
@@ -61,8 +61,9 @@ const MANY_SWITCHES: usize = 3;
 
 /// What the user should know about an outcome and what may help: a budget
 /// that ran out, a plan with many switches (each a lift, a turn and a
-/// descent on the robot), no usable pusher.
-pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
+/// descent on the robot), no usable pusher. `settings` are the ones the
+/// outcome was planned with (its budgets and stopping rule).
+pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Vec<String> {
     use fixtureless::planner::PlannerStatus as S;
     let faces = fixtureless::io::task_file::auto::faces(&task.object.polygon).len();
     let more_pushers = if task.pushers.len() < faces {
@@ -133,8 +134,21 @@ pub fn advice(task: &Task, o: &PlannerOutcome) -> Vec<String> {
     }
     let switches = o.plan.pusher_switches();
     if o.status.is_solved() && switches > MANY_SWITCHES {
+        // A run that spent its budget needs a larger one; one that stopped
+        // because its rounds stopped finding fewer switches needs only to
+        // go on.
+        let spent = o.iterations >= settings.max_iterations || o.plan_time_s >= settings.time_limit;
+        let what = if spent || settings.stop == Stop::Budget {
+            format!(
+                "a larger budget (e.g. --max-iterations {}, --time-limit {}) with `--stop budget`, which widens the search until the budget is spent",
+                settings.max_iterations.saturating_mul(10),
+                settings.time_limit * 10.0
+            )
+        } else {
+            "`--stop budget`, which keeps widening the search until the budget (--max-iterations, --time-limit) is spent".to_string()
+        };
         notes.push(format!(
-            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: `--stop budget`, which keeps widening the search until the budget (--max-iterations, --time-limit) is spent{more_pushers}{feature}",
+            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{more_pushers}{feature}",
             o.switch_lower_bound
         ));
     }

@@ -15,24 +15,30 @@ use rand::RngCore;
 /// Random cone mixtures per pusher fan of the long-push search.
 const RANDOM_DIRECTIONS: usize = 2;
 
+/// Rounds in a row without fewer switches after which `stop =
+/// "converged"` stops widening (one stale round cost 13 more switches
+/// over 48 held-out family parts than two; three gained 2 more at 1.7x
+/// the time).
+const STALE_ROUNDS: usize = 2;
+
 /// The widest beam the widening rounds of the long-push search reach.
 const MAX_BEAM: usize = 10_000;
 
 impl TrrtStar {
     /// The fewest-switch search over segments (docs/design.md §6), run
-    /// before T-RRT*, in rounds: the first has the settings' beam. Under
-    /// `stop = "budget"` each further round has twice the last one's beam
-    /// and searches only layers that could beat the best plan, until the
-    /// budget is spent; `"first"` and `"converged"` keep the first round's
-    /// plan (on the part families a wider round gained 2 switches over 48
-    /// held-out parts and doubled the time), except that under the
-    /// robot-time objective `"converged"` widens while the best plan gets
-    /// faster. A plan with the proven fewest
-    /// switches ends the search (under the switches objective). Returns the
-    /// status when the run ends here (a plan within one switch of the
-    /// bound, except under `"budget"`); otherwise T-RRT* goes on from the
-    /// roadmap the rounds left in its tree. No plan of more than
-    /// `max_segments` segments is searched for.
+    /// before T-RRT*, in rounds: the first has the settings' beam, each
+    /// further round twice the last one's and searches only layers that
+    /// could beat the best plan. Under `stop = "budget"` the rounds go on
+    /// until the budget is spent; under `"converged"` while the best plan
+    /// is more than one switch above the proven bound and one of the last
+    /// [`STALE_ROUNDS`] rounds found fewer switches (under the robot-time
+    /// objective: while the best plan gets faster); `"first"` keeps the
+    /// first plan. A plan with the proven fewest switches ends the search
+    /// (under the switches objective). Returns the status when the run
+    /// ends here (a plan within one switch of the bound, except under
+    /// `"budget"`); otherwise T-RRT* goes on from the roadmap the rounds
+    /// left in its tree. No plan of more than `max_segments` segments is
+    /// searched for.
     pub(super) fn fewest_switches(
         &self,
         search: &mut Search<'_, '_>,
@@ -44,6 +50,8 @@ impl TrrtStar {
         let bound = self.space.min_switches;
         let mut beam = s.long_push_beam;
         let layers = s.long_push_layers.min(max_segments);
+        // Rounds in a row that found no fewer switches.
+        let mut stale = 0usize;
         loop {
             // A wider round can only gain with fewer segments than the
             // best plan's.
@@ -59,8 +67,14 @@ impl TrrtStar {
                 max_fans,
             };
             let before = search.best_time();
+            let before_switches = search.best_switches();
             search.long_pushes(settings, rng);
             let now = search.best_switches();
+            if before_switches.is_some() && now >= before_switches {
+                stale += 1;
+            } else {
+                stale = 0;
+            }
             // The proven fewest switches cannot be beaten on switches.
             let proven = s.objective == Objective::Switches && now == Some(bound);
             if proven || (now.is_some() && s.stop == Stop::First) {
@@ -75,8 +89,12 @@ impl TrrtStar {
                 // all over 48 held-out parts) and doubled the time.
                 // Under the robot-time objective, wider rounds go on while
                 // the best plan gets faster.
-                (Stop::Converged, Some(_)) => {
-                    s.objective == Objective::RobotTime && !spent && search.best_time() < before
+                (Stop::Converged, Some(k)) => {
+                    !spent
+                        && match s.objective {
+                            Objective::Switches => k > bound + 1 && stale < STALE_ROUNDS,
+                            Objective::RobotTime => search.best_time() < before,
+                        }
                 }
             };
             if !widen || beam >= MAX_BEAM {

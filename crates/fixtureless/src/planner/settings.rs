@@ -13,9 +13,9 @@ use serde::{Deserialize, Serialize};
 pub enum Stop {
     /// Return the first plan found.
     First,
-    /// The fewest-switch search's first round, then, for a plan more than
-    /// one switch above the proven bound, T-RRT* until its patience runs
-    /// out (the default).
+    /// For a plan more than one switch above the proven bound, widen the
+    /// fewest-switch search while its rounds still find fewer switches,
+    /// then T-RRT* until its patience runs out (the default).
     #[default]
     Converged,
     /// Widen the fewest-switch search round after round, then T-RRT*,

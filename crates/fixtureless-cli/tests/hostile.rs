@@ -155,10 +155,16 @@ fn small_inputs_cannot_ask_for_unbounded_memory_or_time() {
         &["--samples"],
     );
     // The time limit holds inside one long iteration (a million candidates
-    // per pusher take far longer than 0.05 s).
+    // per pusher take far longer than 0.05 s) of T-RRT* over unit steps
+    // (the fewest-switch search off: it would solve the square at once).
+    let text = std::fs::read_to_string(&task).unwrap();
+    let unit_steps = d.write(
+        "unit-steps.toml",
+        &format!("{text}\n[planner]\ndirect_connection = false\n"),
+    );
     let o = run(&[
         "plan",
-        s(&task),
+        s(&unit_steps),
         "--propagation",
         "sampled-dynamics",
         "--samples",

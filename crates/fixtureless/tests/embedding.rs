@@ -109,6 +109,9 @@ fn a_long_run_is_cancelled_from_another_thread_within_10_ms() {
     let LoadedTask { task, mut settings } = EXAMPLES[0].load().unwrap();
     settings.propagation = Propagation::SampledDynamics;
     settings.samples_per_pusher = fixtureless::limits::MAX_SAMPLES_PER_PUSHER;
+    // T-RRT* over unit steps (the fewest-switch search would solve the
+    // square at once).
+    settings.direct_connection = false;
     settings.time_limit = 600.0;
     let planner = TrrtStar::new(task, settings).unwrap();
     // A loaded machine may deschedule this process at the wrong moment:

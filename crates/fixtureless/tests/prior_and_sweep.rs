@@ -94,7 +94,12 @@ fn a_sampled_plan_is_not_a_robust_plan() {
     let mut found = false;
     for ex in EXAMPLES {
         let task = ex.task().unwrap();
-        let mut p = plan(&task, 1, Propagation::SampledDynamics);
+        // T-RRT*'s sampled unit steps (the fewest-switch search draws its
+        // directions from the robust cones, so its plans may stay in them).
+        let mut s = settings(&task, 1, Propagation::SampledDynamics);
+        s.direct_connection = false;
+        let out = TrrtStar::new(task.clone(), s).unwrap().solve();
+        let mut p = PlanFile::from_outcome(&task, 1, &out);
         if !p.solved {
             continue;
         }

@@ -125,7 +125,9 @@ pub struct PlannerSettings {
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,
     /// Try a straight single-pusher push to the goal from every new node
-    /// (docs/design.md, "direct connection").
+    /// (docs/design.md, "direct connection"), and run the fewest-switch
+    /// search first; `false` leaves T-RRT* over unit steps alone (for
+    /// sampled dynamics, the prior planners' baseline).
     pub direct_connection: bool,
     /// Shorten each solution by merging steps into straight pushes.
     pub shortcut: bool,

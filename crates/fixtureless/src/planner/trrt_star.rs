@@ -205,14 +205,14 @@ impl TrrtStar {
         }
     }
 
-    /// The fewest-switch search over segments runs under robust cones and
-    /// box cones (each push of a segment is checked by the exact validator
-    /// under the plan's model); the sampled-dynamics propagation stays the
-    /// prior planners' unit steps, the baseline `bench --compare` measures.
+    /// The fewest-switch search over segments runs under every propagation
+    /// (each push of a segment is checked by the exact validator under the
+    /// plan's model: the robust cone, eq. (7) at the box's corners, or
+    /// eq. (7) with the task's parameters), unless `direct_connection` is
+    /// off: then T-RRT* plans over unit steps alone, the prior planners'
+    /// baseline `bench --compare` measures for sampled dynamics.
     pub(crate) fn segments(&self) -> bool {
         self.settings.direct_connection
-            && (self.propagator.straight_pushes()
-                || matches!(self.space.model, PushModel::BoxCones(_)))
     }
 
     /// Direct connections and shortcuts are a feature of the robust-cone

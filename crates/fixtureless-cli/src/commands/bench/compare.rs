@@ -30,7 +30,7 @@ pub fn compare(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "Robust motion cones against the prior planners' sampled dynamics: {seeds} seeds (1..={seeds}) per task, every plan verified"
+        "Robust motion cones against the prior planners' sampled dynamics (T-RRT* over unit steps, no fewest-switch search): {seeds} seeds (1..={seeds}) per task, every plan verified"
     );
     let _ = writeln!(
         s,
@@ -51,7 +51,11 @@ pub fn compare(
     for (loaded, paper) in &list {
         let task = &loaded.task;
         let r = bench_task(loaded, seeds, &robust_args, threads, None)?;
-        let d = bench_task(loaded, seeds, &sampled_args, threads, None)?;
+        // The prior planners had no fewest-switch search: T-RRT* over the
+        // sampled unit steps alone.
+        let mut prior = loaded.clone();
+        prior.settings.direct_connection = false;
+        let d = bench_task(&prior, seeds, &sampled_args, threads, None)?;
         let pct = |row: &BenchRow| format!("{:.0}%", 100.0 * row.solved as f64 / row.runs as f64);
         let _ = writeln!(
             s,

@@ -128,6 +128,49 @@ pub fn stable_push_check(
     }
 }
 
+/// The least eq. (7) margin over several parameter sets (the corners of a
+/// box, or one set) for one twist at one pad position: the parameter-free
+/// part, `H(p) v / sqrt(|u|² + (r c ω)²)` and the gravity wrench's
+/// direction `(ĝ, c × ĝ)`, is computed once, and each set only scales it
+/// (`2 μ_c N` and `m g`), the same arithmetic as [`stable_push_check`].
+/// The sets are tried in order and the first margin below `stop_below` is
+/// returned at once (a check needs no more; `f64::NEG_INFINITY` for the
+/// least of all).
+#[allow(clippy::too_many_arguments)]
+pub fn least_stable_push_margin(
+    pusher: &Pusher,
+    fingers: FingerLimitSurface,
+    finger_center: [f64; 2],
+    com: [f64; 2],
+    gravity_dir: [f64; 2],
+    params: &[PhysicalParameters],
+    v: Twist,
+    stop_below: f64,
+) -> f64 {
+    let h = fingers.h(finger_center, v);
+    let norm = fingers.friction_normaliser(finger_center, v);
+    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    let mut least = f64::INFINITY;
+    for p in params {
+        let k = if norm > 0.0 {
+            2.0 * p.finger_friction * p.grasp_force / norm
+        } else {
+            0.0
+        };
+        let weight = p.mass * GRAVITY;
+        let m = pusher.wrench_margin([
+            k * h[0] - weight * gravity_dir[0],
+            k * h[1] - weight * gravity_dir[1],
+            k * h[2] - weight * gm,
+        ]);
+        least = least.min(m);
+        if least < stop_below {
+            break;
+        }
+    }
+    least
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -145,6 +188,28 @@ mod tests {
             Pusher::line("bottom", [-50.0, -12.5], [50.0, -12.5], 0.3, 30.0).unwrap(),
             Pusher::line("top", [50.0, 12.5], [-50.0, 12.5], 0.8, 30.0).unwrap(),
         ]
+    }
+
+    proptest! {
+        #[test]
+        fn the_least_margin_is_the_least_of_the_single_checks(
+            a in params(), b in params(),
+            (vx, vz, w) in (-5.0..5.0f64, -5.0..5.0f64, -0.2..0.2f64),
+            (px, pz) in (-20.0..20.0f64, -10.0..10.0f64),
+            theta in -3.0..3.0f64,
+            j in 0usize..4,
+        ) {
+            let p = &pushers()[j];
+            let v = Twist::new(vx, vz, w);
+            let g = upright_gravity_direction(theta);
+            let (c, com) = ([px, pz], [1.0, -2.0]);
+            let single = |q| stable_push_check(p, fingers(), c, com, g, q, v).margin;
+            let least = least_stable_push_margin(p, fingers(), c, com, g, &[a, b], v, f64::NEG_INFINITY);
+            prop_assert_eq!(least, single(a).min(single(b)));
+            // Stopping early returns the first margin below the threshold.
+            let first = least_stable_push_margin(p, fingers(), c, com, g, &[a, b], v, 1e9);
+            prop_assert_eq!(first, single(a));
+        }
     }
 
     #[test]

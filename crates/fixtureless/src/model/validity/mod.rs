@@ -29,7 +29,8 @@ use super::task::{Feature, Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
 use crate::dynamics::{
-    gravity_balancing_direction, stable_push_check, upright_gravity_direction, PhysicalParameters,
+    gravity_balancing_direction, least_stable_push_margin, upright_gravity_direction,
+    PhysicalParameters,
 };
 use crate::geometry::Polygon;
 use crate::se2::{Metric, Pose, Twist};
@@ -186,9 +187,23 @@ impl MotionValidator {
         tilt: f64,
     ) -> f64 {
         let path = PadPath::new(from, v);
-        self.push_margin_on(&path, from, v, s, pusher, params, gravity, tilt)
+        self.push_margin_on(
+            &path,
+            from,
+            v,
+            s,
+            pusher,
+            &[params],
+            gravity,
+            tilt,
+            f64::NEG_INFINITY,
+        )
     }
 
+    /// The least eq. (7) margin over `params` at fraction `s` of the
+    /// motion: the pad position and gravity are the same for every set, so
+    /// they are found once ([`least_stable_push_margin`], which stops at
+    /// the first margin below `stop_below`).
     #[allow(clippy::too_many_arguments)]
     fn push_margin_on(
         &self,
@@ -197,9 +212,10 @@ impl MotionValidator {
         v: Twist,
         s: f64,
         pusher: &Pusher,
-        params: PhysicalParameters,
+        params: &[PhysicalParameters],
         gravity: GravityOrientation,
         tilt: f64,
+        stop_below: f64,
     ) -> f64 {
         let g = match gravity {
             GravityOrientation::Balancing => gravity_balancing_direction(pusher),
@@ -212,17 +228,18 @@ impl MotionValidator {
             let (sn, cs) = tilt.sin_cos();
             [cs * g[0] + sn * g[1], -sn * g[0] + cs * g[1]]
         };
+        let pad = path.at(s);
         let margin = |g: [f64; 2]| {
-            stable_push_check(
+            least_stable_push_margin(
                 pusher,
                 self.fingers,
-                path.at(s),
+                pad,
                 self.center_of_mass,
                 g,
                 params,
                 v,
+                stop_below,
             )
-            .margin
         };
         let d = self.orientation_error;
         if d == 0.0 {
@@ -253,36 +270,52 @@ impl MotionValidator {
         pusher: &Pusher,
         model: PushModel,
     ) -> Option<f64> {
+        let path = PadPath::new(from, v);
+        let on = |params: &[PhysicalParameters], gravity| {
+            self.push_margin_on(
+                &path,
+                from,
+                v,
+                s,
+                pusher,
+                params,
+                gravity,
+                0.0,
+                f64::NEG_INFINITY,
+            )
+        };
         match model {
             PushModel::RobustCone => None,
-            PushModel::StablePush(p) => {
-                Some(self.push_margin_at(from, v, s, pusher, p, GravityOrientation::Upright))
-            }
-            PushModel::BoxCones(b) => Some(
-                b.corners()
-                    .into_iter()
-                    .map(|p| {
-                        self.push_margin_at(from, v, s, pusher, p, GravityOrientation::Balancing)
-                    })
-                    .fold(f64::INFINITY, f64::min),
-            ),
+            PushModel::StablePush(p) => Some(on(&[p], GravityOrientation::Upright)),
+            PushModel::BoxCones(b) => Some(on(&b.corners(), GravityOrientation::Balancing)),
         }
     }
 
     /// Eq. (7) along the whole motion, at [`MotionValidator::dynamics_points`]:
-    /// the pusher sticks for the given parameters and orientation.
+    /// the pusher sticks for every one of the parameter sets `params` (one
+    /// set, or a box's corners) and the orientation.
     pub fn check_stable_push(
         &self,
         from: Pose,
         v: Twist,
         pusher: &Pusher,
-        params: PhysicalParameters,
+        params: &[PhysicalParameters],
         gravity: GravityOrientation,
     ) -> Result<(), MotionFault> {
         let path = PadPath::new(from, v);
         // Ends first: most candidates fail there.
         for s in [0.0, 1.0].into_iter().chain(self.dynamics_points(v)) {
-            let margin = self.push_margin_on(&path, from, v, s, pusher, params, gravity, 0.0);
+            let margin = self.push_margin_on(
+                &path,
+                from,
+                v,
+                s,
+                pusher,
+                params,
+                gravity,
+                0.0,
+                -CONE_TOLERANCE,
+            );
             if margin < -CONE_TOLERANCE {
                 return Err(MotionFault::Slips { s, margin });
             }
@@ -302,11 +335,11 @@ impl MotionValidator {
         match model {
             PushModel::RobustCone => self.check_cone(from, v, pusher),
             PushModel::StablePush(params) => {
-                self.check_stable_push(from, v, pusher, params, GravityOrientation::Upright)
+                self.check_stable_push(from, v, pusher, &[params], GravityOrientation::Upright)
             }
-            PushModel::BoxCones(b) => b.corners().into_iter().try_for_each(|params| {
-                self.check_stable_push(from, v, pusher, params, GravityOrientation::Balancing)
-            }),
+            PushModel::BoxCones(b) => {
+                self.check_stable_push(from, v, pusher, &b.corners(), GravityOrientation::Balancing)
+            }
         }?;
         self.check_fingers(from, v, pusher)
     }

@@ -6,10 +6,11 @@
 //! edge of whatever cone it is held to. A larger margin keeps its pushes
 //! further inside, at the price of smaller cones, and sometimes of more
 //! switches. So the planner first runs the fewest-switch search's first
-//! round held to the halvings of `preferred_cone_margin` above
-//! `cone_margin`, smallest first (0.1, 0.2, 0.4 by default), each over the
-//! segments of a plan with the proven fewest switches only (no T-RRT*: it
-//! stops at its first plan or gives up), climbing while they find one. The
+//! round held to `preferred_cone_margin` (0.4 by default), and when that
+//! finds nothing, to its halvings above `cone_margin` (0.1, 0.2),
+//! smallest first, climbing while they find one; each attempt searches
+//! the segments of a plan with the proven fewest switches only (no
+//! T-RRT*: it stops at its first plan or gives up). The
 //! plan of the largest margin that found one cannot be beaten on switches
 //! and is returned at once (under the robot-time objective, when the plan held to
 //! `cone_margin` is not faster); otherwise the planner plans held to
@@ -35,7 +36,8 @@ const PREFERRED_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 const MIN_PREFERRED: f64 = 0.01;
 
 impl TrrtStar {
-    /// The planners held to the preferred margins, smallest first: the
+    /// The planners held to the preferred margins, smallest first (the
+    /// largest, last, is tried first: see the module docs): the
     /// halvings of `preferred_cone_margin` that are above `cone_margin`
     /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
     pub(super) fn preferred_planners(
@@ -76,13 +78,21 @@ impl TrrtStar {
         // without them.
         let mut own = ChaCha8Rng::seed_from_u64(self.settings.seed ^ PREFERRED_STREAM);
         let bound = self.space.min_switches;
-        // Smallest margin first: a failed attempt costs the most (its
-        // layers searched in vain), so the climb stops at the first one.
-        let mut first = None;
-        for p in &self.preferred {
-            match p.first_segments_plan(&mut own, termination, bound + 1) {
-                Some(f) => first = Some(f),
-                None => break,
+        // The largest margin first: where it finds a plan (the paper's T,
+        // the rectangle) one attempt is all. Otherwise the others climb
+        // smallest first and stop at the first that fails, as a failed
+        // attempt costs the most (its layers searched in vain).
+        let (largest, rest) = self
+            .preferred
+            .split_last()
+            .expect("checked non-empty above");
+        let mut first = largest.first_segments_plan(&mut own, termination, bound + 1);
+        if first.is_none() {
+            for p in rest {
+                match p.first_segments_plan(&mut own, termination, bound + 1) {
+                    Some(f) => first = Some(f),
+                    None => break,
+                }
             }
         }
         let done = |mut o: PlannerOutcome| {

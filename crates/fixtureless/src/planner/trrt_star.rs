@@ -55,7 +55,7 @@ pub struct TrrtStar {
     pub(crate) settings: PlannerSettings,
     pub(crate) sampler: Sampler,
     pub(crate) propagator: Box<dyn Propagator>,
-    /// The same planner held to the preferred margins, largest first,
+    /// The same planner held to the preferred margins, smallest first,
     /// tried before the settings' `cone_margin`
     /// (`planner/preferred_margin.rs`).
     pub(crate) preferred: Vec<TrrtStar>,

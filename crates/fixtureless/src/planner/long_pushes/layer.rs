@@ -130,7 +130,8 @@ impl Search<'_, '_> {
 
     /// One child per cell no layer has seen, at most `beam`, taken in turn
     /// from the rankings, best first; each joins the tree and tries the
-    /// goal. The cells are marked visited.
+    /// goal, and the layer ends once a plan of at most `enough` segments
+    /// (the proven fewest) is found. The cells are marked visited.
     pub(super) fn keep(
         &mut self,
         children: &[Child],
@@ -138,6 +139,7 @@ impl Search<'_, '_> {
         beam: usize,
         backward: &[Backward],
         found: &mut Option<(usize, usize)>,
+        enough: usize,
     ) -> Vec<Kept> {
         let space = &self.planner.space;
         let ranked: Vec<Vec<usize>> = TURN_WEIGHTS
@@ -179,7 +181,7 @@ impl Search<'_, '_> {
                     self.try_goal(kept, backward, found);
                     next.push(kept);
                     any = true;
-                    if next.len() >= beam {
+                    if next.len() >= beam || found.is_some_and(|(k, _)| k <= enough) {
                         break 'fill;
                     }
                     break;

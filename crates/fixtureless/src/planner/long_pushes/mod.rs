@@ -205,6 +205,7 @@ impl Search<'_, '_> {
                 settings.beam,
                 &backward,
                 &mut found,
+                least,
             );
             let mut grown = next.clone();
             // The layer's best rank under each ranking: growing goes on
@@ -237,6 +238,7 @@ impl Search<'_, '_> {
                     settings.beam,
                     &backward,
                     &mut found,
+                    least,
                 );
                 next.extend(grown.iter().copied());
                 let round_best = best(&grown);

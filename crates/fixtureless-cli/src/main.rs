@@ -154,6 +154,11 @@ enum Command {
         /// Seeds 1..=K per cell; the best plan is kept.
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
         seeds: u64,
+        /// Plan to each cell's goal region (half a grid step on each side
+        /// of its goal, along each axis of more than one value) instead of
+        /// to its goal pose: any pose in the cell will do.
+        #[arg(long)]
+        regions: bool,
         /// Worker threads (default: all cores).
         #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
         threads: Option<u64>,
@@ -267,6 +272,7 @@ fn main() -> ExitCode {
             z,
             theta,
             seeds,
+            regions,
             threads,
             output,
             svg,
@@ -278,6 +284,7 @@ fn main() -> ExitCode {
             z,
             theta,
             seeds,
+            regions,
             threads: threads.map(|t| t as usize),
             output,
             svg,

@@ -192,6 +192,47 @@ fn every_solved_cell_verifies_against_its_goal() {
 }
 
 #[test]
+fn regions_give_every_cell_its_box_and_plans_that_end_in_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let points = map(dir.path(), "p.json", &[]);
+    let v = map(dir.path(), "r.json", &["--regions"]);
+    let solved = |v: &Value| v["stats"]["solved"].as_u64().unwrap();
+    assert!(solved(&v) >= solved(&points));
+    for c in v["cells"].as_array().unwrap() {
+        let r = &c["goal_region"];
+        assert_eq!(keys(r), ["x", "z", "theta"]);
+        let g = c["goal"].as_array().unwrap();
+        let x = r["x"].as_array().unwrap();
+        assert!(x[0].as_f64() <= g[0].as_f64() && g[0].as_f64() <= x[1].as_f64());
+        if c["status"] == "solved" {
+            if let Some(last) = c["plan"]["steps"].as_array().unwrap().last() {
+                let to = last["to"][0].as_f64().unwrap();
+                let tol = 0.5; // the task's position tolerance, mm
+                assert!(x[0].as_f64().unwrap() - tol <= to && to <= x[1].as_f64().unwrap() + tol);
+            }
+        }
+    }
+    // Without --regions the cells have no goal_region.
+    assert!(points["cells"][0].get("goal_region").is_none());
+    // A region of more than a turn is refused, naming the flag.
+    let o = run(&[
+        "map",
+        "examples/tasks/t-shape.toml",
+        "--x",
+        "0:1:2",
+        "--z",
+        "0:1:2",
+        "--theta",
+        "-1000:1000:2",
+        "--regions",
+        "-o",
+        "/dev/null",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--regions: "));
+}
+
+#[test]
 fn bad_grids_name_the_flag() {
     for (flag, value, needle) in [
         ("--x", "0:25", "MIN:MAX:N"),

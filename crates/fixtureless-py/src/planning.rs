@@ -278,10 +278,11 @@ pub fn plan_many(
 /// The regrasp atlas as `fixtureless map` writes it (a dict of the
 /// `atlas.json` shape); `x`, `z` and `theta` are `(min, max, n)` (mm, mm,
 /// degrees; `theta` defaults to the task goal's angle), `cells` an optional
-/// `(start, end)` range of cell indices (one shard). `fixtureless.atlas`
-/// wraps it and adds the `switches` array.
+/// `(start, end)` range of cell indices (one shard), `regions` plans to
+/// each cell's goal region (`map --regions`). `fixtureless.atlas` wraps it
+/// and adds the `switches` array.
 #[pyfunction]
-#[pyo3(signature = (task, x, z, theta = None, seeds = 1, threads = None, time_limit = None, cells = None, **settings_kwargs))]
+#[pyo3(signature = (task, x, z, theta = None, seeds = 1, threads = None, time_limit = None, cells = None, regions = false, **settings_kwargs))]
 #[allow(clippy::too_many_arguments)]
 pub fn _atlas<'py>(
     py: Python<'py>,
@@ -293,6 +294,7 @@ pub fn _atlas<'py>(
     threads: Option<usize>,
     time_limit: Option<f64>,
     cells: Option<(usize, usize)>,
+    regions: bool,
     settings_kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     use fixtureless::atlas::{atlas, AtlasOptions, Axis, Grid};
@@ -310,6 +312,7 @@ pub fn _atlas<'py>(
         threads,
         cancel: Some(cancel.clone()),
         cells: cells.map(|(a, b)| a..b),
+        regions,
     };
     let arc = Arc::clone(&t.task);
     let slot = Slot::new();

@@ -77,3 +77,18 @@ def test_ray_atlas_equals_atlas(tasks):
     assert untimed(spread) == untimed(local)
     np.testing.assert_array_equal(spread["switches"], local["switches"])
     assert spread["stats"]["threads"] == 5
+
+
+def test_regions_plan_each_cell_to_its_box(tasks):
+    task = fx.Task.load(tasks / "t-shape.toml")
+    grid = dict(x=(-30.0, 30.0, 5), z=(-20.0, 20.0, 5))
+    points = fx.atlas(task, **grid)
+    regions = fx.atlas(task, regions=True, **grid)
+    assert regions["stats"]["solved"] > points["stats"]["solved"]
+    for c in regions["cells"]:
+        r = c["goal_region"]
+        assert r["x"][0] <= c["goal"][0] <= r["x"][1]
+        if c["status"] == "solved":
+            cell = task.with_goal_region(**r)
+            assert fx.verify(cell, fx.Plan.from_json(json.dumps(c["plan"]))) == []
+    assert "goal_region" not in points["cells"][0]

@@ -140,3 +140,49 @@ fn bad_regions_are_errors_naming_the_field() {
         assert!(shown.contains(says), "{says}: {shown}");
     }
 }
+
+#[test]
+fn an_atlas_of_regions_plans_each_cell_to_its_own_box() {
+    use fixtureless::atlas::{atlas, AtlasOptions, Axis, CellStatus, Grid};
+    let t = LoadedTask::from_toml_str(T, "t-shape.toml").unwrap();
+    let task = std::sync::Arc::new(t.task.clone());
+    let grid = Grid {
+        x: Axis::new(-30.0, 30.0, 5, "x").unwrap(),
+        z: Axis::new(-20.0, 20.0, 5, "z").unwrap(),
+        theta: Axis::new(0.0, 0.0, 1, "theta").unwrap(),
+    };
+    let run = |regions| {
+        let options = AtlasOptions {
+            threads: Some(1),
+            regions,
+            ..AtlasOptions::default()
+        };
+        atlas(&task, &t.settings, &grid, 1, &options, &|_| {}).unwrap()
+    };
+    let (points, regions) = (run(false), run(true));
+    let solved = |a: &fixtureless::atlas::Atlas| {
+        a.cells
+            .iter()
+            .filter(|c| c.status == CellStatus::Solved)
+            .count()
+    };
+    // Goals where the pad does not fit have cells where it does.
+    assert!(solved(&regions) > solved(&points));
+    for c in &regions.cells {
+        let b = c.region.expect("every cell has its region");
+        // The cells tile the grid: half a step each side, clipped.
+        assert!(b.x[0] <= c.goal[0] && c.goal[0] <= b.x[1]);
+        assert!(b.x[1] - b.x[0] <= 15.0 + 1e-12 && b.z[1] - b.z[0] <= 10.0 + 1e-12);
+        assert_eq!(b.theta, [0.0, 0.0]);
+        if c.status != CellStatus::Solved {
+            continue;
+        }
+        let out = c.outcome.as_ref().unwrap();
+        let cell_task = task.with_goal_region(b).unwrap();
+        let report = verify(&cell_task, &out.plan);
+        assert!(report.ok(), "{:?}: {:?}", c.goal, report.faults);
+        if let Some(last) = out.plan.steps.last() {
+            assert!(cell_task.goal_region().reached(last.to));
+        }
+    }
+}

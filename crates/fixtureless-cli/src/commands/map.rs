@@ -1,5 +1,5 @@
 //! `fixtureless map TASK --x MIN:MAX:N --z MIN:MAX:N [--theta MIN:MAX:N]
-//! [--seeds K] [--threads T] -o atlas.json [--svg atlas.svg] [--html
+//! [--seeds K] [--regions] [--threads T] -o atlas.json [--svg atlas.svg] [--html
 //! atlas.html]`: the regrasp atlas.
 
 use super::plan::PlannerArgs;
@@ -21,6 +21,7 @@ pub struct MapArgs {
     pub z: (f64, f64, usize),
     pub theta: Option<(f64, f64, usize)>,
     pub seeds: u64,
+    pub regions: bool,
     pub threads: Option<usize>,
     pub output: PathBuf,
     pub svg: Option<PathBuf>,
@@ -79,9 +80,16 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
     };
     let options = AtlasOptions {
         threads: args.threads,
+        regions: args.regions,
         ..AtlasOptions::default()
     };
-    let result = atlas(&task, &settings, &grid, args.seeds, &options, &progress)?;
+    let result = atlas(&task, &settings, &grid, args.seeds, &options, &progress).map_err(|e| {
+        if e.field() == "regions" {
+            anyhow::anyhow!("--regions: {}", e.problem())
+        } else {
+            e.into()
+        }
+    })?;
     bar.finish_and_clear();
     let file = AtlasFile::new(&task, &result);
     std::fs::write(&args.output, file.to_json())
@@ -113,13 +121,18 @@ pub fn summary(name: &str, atlas: &Atlas, file: &AtlasFile) -> String {
     let hist = |k: usize| switches.iter().filter(|&&v| v == k).count();
     let more = switches.iter().filter(|&&v| v >= 3).count();
     format!(
-        "atlas of {name}: {} cells ({} x, {} z, {} θ; seeds 1..={}) in {:.3} s on {} thread{} ({:.0} cells/s)\n\
+        "atlas of {name}: {} cells ({} x, {} z, {} θ; seeds 1..={}{}) in {:.3} s on {} thread{} ({:.0} cells/s)\n\
          solved {}: {} with 0 switches, {} with 1, {} with 2, {} with 3 or more; not solved {}; invalid goals {}\n",
         s.cells,
         atlas.grid.x.n,
         atlas.grid.z.n,
         atlas.grid.theta.n,
         atlas.seeds,
+        if atlas.cells.iter().any(|c| c.region.is_some()) {
+            "; each cell a goal region"
+        } else {
+            ""
+        },
         s.wall_s,
         s.threads,
         if s.threads == 1 { "" } else { "s" },

@@ -30,6 +30,7 @@ def atlas(
     seeds: int = 1,
     threads: Optional[int] = None,
     time_limit: Optional[float] = None,
+    regions: bool = False,
     **planner_settings: Any,
 ) -> Dict[str, Any]:
     """Plans from the task's start to every goal of a grid, in parallel
@@ -42,6 +43,9 @@ def atlas(
     ``fixtureless map`` writes it) plus ``"switches"``, an array
     ``(nx, nz, nθ)`` with NaN where not solved. A goal where the pad does
     not fit is a cell with status ``invalid-goal``; Ctrl-C stops the map.
+    With ``regions=True`` each cell is the goal region around its goal
+    (half a grid step on each side, as ``fixtureless map --regions``): any
+    pose in it will do, and each cell records its ``"goal_region"``.
     """
     result = _fixtureless._atlas(
         task,
@@ -51,6 +55,7 @@ def atlas(
         seeds=seeds,
         threads=threads,
         time_limit=time_limit,
+        regions=regions,
         **planner_settings,
     )
     result["switches"] = switches_of(result)

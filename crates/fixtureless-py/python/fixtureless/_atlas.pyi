@@ -15,7 +15,9 @@ def atlas(
     seeds: int = 1,
     threads: Optional[int] = None,
     time_limit: Optional[float] = None,
+    regions: bool = False,
     **planner_settings: Any,
 ) -> Dict[str, Any]:
     """The regrasp atlas (``atlas.json``'s content) plus ``switches``
-    ``(nx, nz, nθ)``, NaN where not solved."""
+    ``(nx, nz, nθ)``, NaN where not solved; ``regions``: each cell its
+    goal region."""

@@ -162,6 +162,8 @@ def _atlas(
     threads: Optional[int] = None,
     time_limit: Optional[float] = None,
     cells: Optional[Tuple[int, int]] = None,
+    regions: bool = False,
     **planner_settings: Any,
 ) -> Dict[str, Any]:
-    """The atlas as ``atlas.json`` holds it; ``cells``: a shard's range."""
+    """The atlas as ``atlas.json`` holds it; ``cells``: a shard's range;
+    ``regions``: each cell its goal region."""

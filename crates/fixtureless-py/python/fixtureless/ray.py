@@ -24,6 +24,7 @@ def _shard(
     threads: Optional[int],
     time_limit: Optional[float],
     cells: Tuple[int, int],
+    regions: bool,
     planner_settings: Dict[str, Any],
 ) -> Dict[str, Any]:
     return _fixtureless._atlas(
@@ -35,6 +36,7 @@ def _shard(
         threads=threads,
         time_limit=time_limit,
         cells=cells,
+        regions=regions,
         **planner_settings,
     )
 
@@ -59,6 +61,7 @@ def atlas(
     threads: Optional[int] = 1,
     time_limit: Optional[float] = None,
     shards: Optional[int] = None,
+    regions: bool = False,
     **planner_settings: Any,
 ) -> Dict[str, Any]:
     """``fixtureless.atlas`` as Ray tasks: the same arguments, plus
@@ -79,7 +82,9 @@ def atlas(
         raise ValueError(f"shards: must be at least 1, got {shards}")
     remote = ray.remote(num_cpus=1)(_shard)
     refs = [
-        remote.remote(task, x, z, theta, seeds, threads, time_limit, r, planner_settings)
+        remote.remote(
+            task, x, z, theta, seeds, threads, time_limit, r, regions, planner_settings
+        )
         for r in _ranges(n, shards)
     ]
     parts = ray.get(refs)

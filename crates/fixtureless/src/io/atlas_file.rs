@@ -5,12 +5,15 @@
 //! {"task": "t-shape", "start": [0, 0, 0],
 //!  "axes": {"x": [..], "z": [..], "theta": [..]}, "seeds": 1,
 //!  "cells": [{"goal": [x, z, theta], "status": "solved", "seed": 1,
+//!             (with `map --regions`: "goal_region": {"x": [..], "z": [..],
+//!             "theta": [..]}, mm and degrees)
 //!             "pusher_switches": 1, "pushes": 2, "plan_time_s": 0.0002,
 //!             "plan": { ...what plan --json prints... }, "reason": null}],
 //!  "stats": {"cells": 189, "solved": 150, "not_solved": 9, "invalid": 30,
 //!            "wall_s": 0.4, "threads": 2}}
 //! ```
 
+use super::resolved::ResolvedGoalRegion;
 use super::PlanFile;
 use crate::atlas::{Atlas, CellStatus};
 use crate::model::Task;
@@ -49,6 +52,11 @@ pub struct AxesRecord {
 pub struct CellRecord {
     /// `[x mm, z mm, θ deg]`.
     pub goal: [f64; 3],
+    /// The cell's goal region (`map --regions`): the grid cell around
+    /// `goal`, any pose of which will do; absent when the atlas plans to
+    /// the goal poses.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_region: Option<ResolvedGoalRegion>,
     /// `solved`, `not-solved` or `invalid-goal`.
     pub status: &'static str,
     /// The kept plan's seed (`null` for an invalid goal).
@@ -96,6 +104,7 @@ impl AtlasFile {
                 });
                 CellRecord {
                     goal: c.goal,
+                    goal_region: c.region.map(|b| ResolvedGoalRegion::from(&b)),
                     status: c.status.as_str(),
                     seed: c.seed,
                     pusher_switches: plan.as_ref().filter(|_| solved).map(|p| p.pusher_switches),

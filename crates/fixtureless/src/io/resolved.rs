@@ -164,6 +164,16 @@ pub struct ResolvedGoalRegion {
     pub theta: [f64; 2],
 }
 
+impl From<&crate::model::GoalBox> for ResolvedGoalRegion {
+    fn from(b: &crate::model::GoalBox) -> Self {
+        ResolvedGoalRegion {
+            x: b.x,
+            z: b.z,
+            theta: [b.theta[0].to_degrees(), b.theta[1].to_degrees()],
+        }
+    }
+}
+
 impl ResolvedTask {
     /// The resolved form of `task` with the settings of its file.
     pub fn new(task: &Task, settings: &PlannerSettings) -> Self {
@@ -218,11 +228,7 @@ impl ResolvedTask {
                 .collect(),
             start: task.start.to_mm_deg(),
             goal: task.goal.to_mm_deg(),
-            goal_region: task.goal_box.map(|b| ResolvedGoalRegion {
-                x: b.x,
-                z: b.z,
-                theta: [b.theta[0].to_degrees(), b.theta[1].to_degrees()],
-            }),
+            goal_region: task.goal_box.as_ref().map(ResolvedGoalRegion::from),
             position_tolerance: task.position_tolerance,
             angle_tolerance: task.angle_tolerance.to_degrees(),
             start_fit: task.pad_fit(task.start).into(),

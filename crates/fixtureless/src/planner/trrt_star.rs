@@ -145,17 +145,33 @@ impl TrrtStar {
     /// The same planner aimed at another goal (mm, rad), with the task's
     /// tolerances. A goal where the pad does not fit is reported by
     /// [`TrrtStar::solve`] as [`PlannerStatus::InvalidGoal`].
-    pub fn with_goal(mut self, goal: Pose) -> Self {
+    pub fn with_goal(self, goal: Pose) -> Self {
         let t = &self.space.task;
-        self.space.goal = GoalRegion::new(goal, t.position_tolerance, t.angle_tolerance);
+        let region = GoalRegion::new(goal, t.position_tolerance, t.angle_tolerance);
+        self.with_goal_of(region)
+    }
+
+    /// The same planner aimed at the goal region `b` with the task's
+    /// tolerances (docs/design.md §6, "goal regions"): any pose of it will
+    /// do, planned towards its pose where the pad fits nearest its centre
+    /// ([`Task::region_pose`]); `None` when the pad fits at no pose of it.
+    pub fn with_goal_region(self, b: crate::model::GoalBox) -> Option<Self> {
+        let t = &self.space.task;
+        let region = GoalRegion::new(t.region_pose(&b)?, t.position_tolerance, t.angle_tolerance)
+            .with_bounds(Some(b));
+        Some(self.with_goal_of(region))
+    }
+
+    fn with_goal_of(mut self, region: GoalRegion) -> Self {
+        self.space.goal = region;
         if self.space.model == PushModel::RobustCone {
             self.space.min_switches =
-                super::space::switch_lower_bound(t, &self.space.goal, &self.space.usable);
+                super::space::switch_lower_bound(&self.space.task, &region, &self.space.usable);
         }
         self.sampler = Self::sampler(&self.space, &self.settings);
         self.preferred = std::mem::take(&mut self.preferred)
             .into_iter()
-            .map(|p| p.with_goal(goal))
+            .map(|p| p.with_goal_of(region))
             .collect();
         self
     }

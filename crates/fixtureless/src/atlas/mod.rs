@@ -11,112 +11,17 @@
 //! its goal and the seeds, so the atlas is the same on any number of
 //! threads (timings aside).
 
+mod grid;
+
+pub use grid::{Axis, Grid, MAX_AXIS_POINTS, MAX_CELLS};
+
 use crate::error::Error;
-use crate::model::Task;
+use crate::model::{GoalBox, Task};
 use crate::planner::{CancelToken, PlannerOutcome, PlannerSettings, Termination, TrrtStar};
 use crate::se2::Pose;
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-
-/// `n` values from `min` to `max` inclusive (one value, `min`, when `n` is
-/// 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Axis {
-    /// First value.
-    pub min: f64,
-    /// Last value.
-    pub max: f64,
-    /// Number of values, at least 1.
-    pub n: usize,
-}
-
-/// Grid points per axis at most, and cells per atlas at most.
-pub const MAX_AXIS_POINTS: usize = 10_000;
-/// Cells of one atlas at most.
-pub const MAX_CELLS: usize = 1_000_000;
-
-impl Axis {
-    /// An axis; `field` names it in the error (e.g. `--x`).
-    pub fn new(min: f64, max: f64, n: usize, field: &str) -> Result<Axis, Error> {
-        if !(min.is_finite() && max.is_finite()) {
-            return Err(Error::argument(field, "MIN and MAX must be finite numbers"));
-        }
-        if n == 0 || n > MAX_AXIS_POINTS {
-            return Err(Error::argument(
-                field,
-                format!("N must be from 1 to {MAX_AXIS_POINTS}, got {n}"),
-            ));
-        }
-        if max < min {
-            return Err(Error::argument(
-                field,
-                format!("MAX ({max}) is below MIN ({min})"),
-            ));
-        }
-        if n > 1 && max == min {
-            return Err(Error::argument(
-                field,
-                format!("{n} points need MAX > MIN (got {min} twice)"),
-            ));
-        }
-        Ok(Axis { min, max, n })
-    }
-
-    /// The values, exactly `min` and `max` at the ends.
-    pub fn values(&self) -> Vec<f64> {
-        if self.n == 1 {
-            return vec![self.min];
-        }
-        let step = (self.max - self.min) / (self.n - 1) as f64;
-        (0..self.n)
-            .map(|i| {
-                if i + 1 == self.n {
-                    self.max
-                } else {
-                    self.min + i as f64 * step
-                }
-            })
-            .collect()
-    }
-}
-
-/// The goals of an atlas: x, z in mm, θ in degrees.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Grid {
-    /// Goal x values, mm.
-    pub x: Axis,
-    /// Goal z values, mm.
-    pub z: Axis,
-    /// Goal angles, degrees.
-    pub theta: Axis,
-}
-
-impl Grid {
-    /// The goals `[x mm, z mm, θ deg]`, x-major, then z, then θ.
-    pub fn goals(&self) -> Vec<[f64; 3]> {
-        let (xs, zs, ts) = (self.x.values(), self.z.values(), self.theta.values());
-        let mut out = Vec::with_capacity(xs.len() * zs.len() * ts.len());
-        for &x in &xs {
-            for &z in &zs {
-                for &t in &ts {
-                    out.push([x, z, t]);
-                }
-            }
-        }
-        out
-    }
-
-    /// Number of cells.
-    pub fn len(&self) -> usize {
-        self.x.n * self.z.n * self.theta.n
-    }
-
-    /// Whether the grid has no cells (never, for valid axes).
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-}
 
 /// What became of one goal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -146,6 +51,9 @@ impl CellStatus {
 pub struct Cell {
     /// `[x mm, z mm, θ deg]`.
     pub goal: [f64; 3],
+    /// The cell's goal region, when the atlas plans to regions
+    /// ([`AtlasOptions::regions`]): any pose of it will do.
+    pub region: Option<GoalBox>,
     /// What became of it.
     pub status: CellStatus,
     /// The seed of the kept plan (`None` for an invalid goal).
@@ -183,6 +91,10 @@ pub struct AtlasOptions {
     /// Plan only these cells (indices into [`Grid::goals`]): one shard of
     /// an atlas spread over machines. `None`: all of them.
     pub cells: Option<std::ops::Range<usize>>,
+    /// Plan to each cell's goal region ([`Grid::region_of`]: the grid
+    /// cell around its goal) instead of to its goal pose: where the pad
+    /// can get with how few switches, anywhere in the cell.
+    pub regions: bool,
 }
 
 /// Whether outcome `a` (of seed `sa`) is a better plan than `b` (of `sb`):
@@ -212,31 +124,47 @@ fn cell(
     task: &Arc<Task>,
     settings: &PlannerSettings,
     goal: [f64; 3],
+    region: Option<GoalBox>,
     seeds: u64,
     cancel: &Option<CancelToken>,
 ) -> Cell {
     let pose = Pose::from_mm_deg(goal);
+    let invalid = |reason: String| Cell {
+        goal,
+        region,
+        status: CellStatus::InvalidGoal,
+        seed: None,
+        outcome: None,
+        reason: Some(reason),
+    };
+    if let Some(b) = &region {
+        if task.region_pose(b).is_none() {
+            return invalid(format!(
+                "the finger pad (radius {} mm) fits inside the object at no pose of the cell's region",
+                task.fingers.radius
+            ));
+        }
+    }
     let fit = task.pad_fit(pose);
-    if !fit.fits() {
+    if region.is_none() && !fit.fits() {
         let p = fit.finger_center;
-        return Cell {
-            goal,
-            status: CellStatus::InvalidGoal,
-            seed: None,
-            outcome: None,
-            reason: Some(format!(
-                "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",
-                task.fingers.radius, p[0], p[1], -fit.clearance
-            )),
-        };
+        return invalid(format!(
+            "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",
+            task.fingers.radius, p[0], p[1], -fit.clearance
+        ));
     }
     let mut best: Option<(u64, PlannerOutcome)> = None;
     for seed in 1..=seeds {
         let mut s = settings.clone();
         s.seed = seed;
-        let planner = TrrtStar::new(Arc::clone(task), s)
-            .expect("the settings were checked for this task")
-            .with_goal(pose);
+        let planner =
+            TrrtStar::new(Arc::clone(task), s).expect("the settings were checked for this task");
+        let planner = match region {
+            Some(b) => planner
+                .with_goal_region(b)
+                .expect("the pad fits in the region: checked above"),
+            None => planner.with_goal(pose),
+        };
         let mut termination = Termination::from_settings(planner.settings());
         if let Some(c) = cancel {
             termination = termination.with_cancel(c.clone());
@@ -257,6 +185,7 @@ fn cell(
     };
     Cell {
         goal,
+        region,
         status,
         seed: Some(seed),
         outcome: Some(out),
@@ -305,11 +234,29 @@ pub fn atlas(
         }
         goals = goals[r.clone()].to_vec();
     }
+    let regions: Vec<Option<GoalBox>> = if options.regions {
+        goals
+            .iter()
+            .map(|&g| {
+                grid.region_of(g).map(Some).ok_or_else(|| {
+                    Error::argument(
+                        "regions",
+                        format!(
+                            "the region of the cell at {g:?} is outside the task format's limits (coordinates, angles, at most a turn)"
+                        ),
+                    )
+                })
+            })
+            .collect::<Result<_, _>>()?
+    } else {
+        vec![None; goals.len()]
+    };
     let run = || -> Vec<Cell> {
         goals
             .par_iter()
-            .map(|&g| {
-                let c = cell(task, settings, g, seeds, &options.cancel);
+            .zip(&regions)
+            .map(|(&g, &region)| {
+                let c = cell(task, settings, g, region, seeds, &options.cancel);
                 progress(&c);
                 c
             })
@@ -323,49 +270,4 @@ pub fn atlas(
         wall_s: started.elapsed().as_secs_f64(),
         threads,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn axes_include_both_ends_and_refuse_nonsense() {
-        let a = Axis::new(-10.0, 10.0, 5, "--x").unwrap();
-        assert_eq!(a.values(), vec![-10.0, -5.0, 0.0, 5.0, 10.0]);
-        assert_eq!(Axis::new(3.0, 3.0, 1, "--x").unwrap().values(), vec![3.0]);
-        // 0.1 steps do not drift past the end.
-        assert_eq!(
-            *Axis::new(0.0, 0.7, 8, "--x")
-                .unwrap()
-                .values()
-                .last()
-                .unwrap(),
-            0.7
-        );
-        for (min, max, n) in [
-            (0.0, 1.0, 0),
-            (1.0, 0.0, 3),
-            (2.0, 2.0, 3),
-            (f64::NAN, 1.0, 2),
-        ] {
-            let e = Axis::new(min, max, n, "--z").unwrap_err();
-            assert_eq!(e.field(), "--z");
-        }
-    }
-
-    #[test]
-    fn goals_are_x_major_then_z_then_theta() {
-        let g = Grid {
-            x: Axis::new(0.0, 1.0, 2, "x").unwrap(),
-            z: Axis::new(5.0, 6.0, 2, "z").unwrap(),
-            theta: Axis::new(-10.0, 10.0, 2, "t").unwrap(),
-        };
-        let goals = g.goals();
-        assert_eq!(goals.len(), 8);
-        assert_eq!(goals[0], [0.0, 5.0, -10.0]);
-        assert_eq!(goals[1], [0.0, 5.0, 10.0]);
-        assert_eq!(goals[2], [0.0, 6.0, -10.0]);
-        assert_eq!(goals[4], [1.0, 5.0, -10.0]);
-    }
 }

@@ -5,7 +5,7 @@
 //! the tree, the roadmap T-RRT* goes on from.
 
 use super::long_pushes::LongPushSettings;
-use super::search::Search;
+use super::long_pushes::SegmentSearch;
 use super::settings::{Objective, Stop};
 use super::status::PlannerStatus;
 use super::termination::Termination;
@@ -41,7 +41,7 @@ impl TrrtStar {
     /// searched for.
     pub(super) fn fewest_switches(
         &self,
-        search: &mut Search<'_, '_>,
+        search: &mut SegmentSearch<'_, '_>,
         rng: &mut dyn RngCore,
         termination: &Termination,
         max_segments: usize,
@@ -56,7 +56,7 @@ impl TrrtStar {
             // A wider round can only gain with fewer segments than the
             // best plan's.
             let max_pushes = match s.objective {
-                Objective::Switches => search.best_switches().map_or(layers, |k| k.min(layers)),
+                Objective::Switches => search.map.best_switches().map_or(layers, |k| k.min(layers)),
                 Objective::RobotTime => layers,
             };
             let max_fans = termination.max_iterations;
@@ -66,10 +66,10 @@ impl TrrtStar {
                 random_directions: RANDOM_DIRECTIONS,
                 max_fans,
             };
-            let before = search.best_time();
-            let before_switches = search.best_switches();
+            let before = search.map.best_time();
+            let before_switches = search.map.best_switches();
             search.long_pushes(settings, rng);
-            let now = search.best_switches();
+            let now = search.map.best_switches();
             if before_switches.is_some() && now >= before_switches {
                 stale += 1;
             } else {
@@ -80,7 +80,7 @@ impl TrrtStar {
             if proven || (now.is_some() && s.stop == Stop::First) {
                 return Some(PlannerStatus::Solved);
             }
-            let spent = search.fans >= max_fans || search.watch.stop_now();
+            let spent = search.map.fans >= max_fans || search.watch.stop_now();
             let widen = match (s.stop, now) {
                 (_, None) | (Stop::First, _) => false,
                 (Stop::Budget, Some(_)) => !spent,
@@ -93,7 +93,7 @@ impl TrrtStar {
                     !spent
                         && match s.objective {
                             Objective::Switches => k > bound + 1 && stale < STALE_ROUNDS,
-                            Objective::RobotTime => search.best_time() < before,
+                            Objective::RobotTime => search.map.best_time() < before,
                         }
                 }
             };
@@ -102,7 +102,7 @@ impl TrrtStar {
             }
             beam = beam.saturating_mul(2).min(MAX_BEAM);
         }
-        let now = search.best_switches()?;
+        let now = search.map.best_switches()?;
         (s.stop != Stop::Budget && now <= bound + 1).then_some(PlannerStatus::Solved)
     }
 }

@@ -12,6 +12,7 @@ pub mod nearest;
 mod pad_distance;
 mod preferred_margin;
 mod propagation;
+mod roadmap;
 mod sampler;
 mod search;
 pub mod settings;

@@ -16,11 +16,13 @@
 //! `cone_margin` is not faster); otherwise the planner plans held to
 //! `cone_margin`. The attempt costs a layer or two of the search.
 
+use super::long_pushes::SegmentSearch;
+use super::roadmap::Roadmap;
 use super::settings::{Objective, PlannerSettings, Stop};
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
 use super::tree::Tree;
-use super::{nearest::LinearNearest, search::Search, TrrtStar};
+use super::{nearest::LinearNearest, TrrtStar};
 use crate::error::Error;
 use crate::model::Task;
 use rand::{RngCore, SeedableRng};
@@ -137,16 +139,21 @@ impl TrrtStar {
             space.metric.distance(start, goal),
             Box::new(LinearNearest::new(space.metric)),
         );
-        let mut search = Search::new(self, tree, Watch::new(termination, started));
+        let mut search =
+            SegmentSearch::new(self, Roadmap::new(tree), Watch::new(termination, started));
         search.connect_goal(0);
-        if search.best.is_none() {
+        if search.map.best.is_none() {
             self.fewest_switches(&mut search, rng, termination, max_segments)?;
         }
-        let switches = search.best_switches()?;
+        let switches = search.map.best_switches()?;
         if switches + 1 > max_segments {
             return None; // found, but with more switches than wanted
         }
-        let fans = search.fans;
-        Some(search.outcome(PlannerStatus::Solved, fans, started))
+        let fans = search.map.fans;
+        Some(
+            search
+                .map
+                .outcome(self, PlannerStatus::Solved, fans, started),
+        )
     }
 }

@@ -4,52 +4,63 @@
 //! docs/design.md §6).
 
 use super::propagation::UnitStep;
-use super::settings::Objective;
-use super::simplify::shortcut;
+use super::roadmap::Roadmap;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::Watch;
 use super::transition::TransitionTest;
-use super::tree::Tree;
 use super::TrrtStar;
-use crate::model::{edge_cost, plan_cost, pusher_switches, Plan, PlanStep, SAME_PUSHER_COST};
+use crate::model::{edge_cost, SAME_PUSHER_COST};
 use crate::se2::{Pose, Twist};
 use rand::RngCore;
 use std::time::Instant;
 
+/// T-RRT*'s run: the roadmap it grows (taken from the fewest-switch
+/// search), its transition test and its termination watch.
 pub(crate) struct Search<'p, 'w> {
     pub planner: &'p TrrtStar,
-    pub tree: Tree,
-    goal_nodes: Vec<usize>,
-    /// The cheapest plan found so far and its cost.
-    pub best: Option<(Vec<PlanStep>, f64)>,
-    /// Its robot time, s, under the robot-time objective.
-    best_time: f64,
+    /// The tree and the best plan, handed over by the stage before.
+    pub map: Roadmap,
     transition: TransitionTest,
     /// Scratch buffer of neighbour indices.
     scratch: Vec<usize>,
-    /// Fans of the long-push search so far (they count as iterations).
-    pub fans: u64,
     pub watch: Watch<'w>,
 }
 
 impl<'p, 'w> Search<'p, 'w> {
-    pub fn new(planner: &'p TrrtStar, tree: Tree, watch: Watch<'w>) -> Self {
+    /// T-RRT* going on from `map`.
+    pub fn new(planner: &'p TrrtStar, map: Roadmap, watch: Watch<'w>) -> Self {
         let s = &planner.settings;
         Search {
             planner,
-            tree,
-            goal_nodes: Vec::new(),
-            best: None,
-            best_time: f64::INFINITY,
+            map,
             transition: TransitionTest::new(
                 s.initial_temperature,
                 s.temperature_factor,
                 s.max_failures,
             ),
             scratch: Vec::new(),
-            fans: 0,
             watch,
         }
+    }
+
+    /// Node `g` reaches the goal ([`Roadmap::record_goal`]).
+    fn record_goal(&mut self, g: usize) {
+        self.map.record_goal(self.planner, g, &mut self.watch);
+    }
+
+    /// A straight push from node `i` to the goal ([`Roadmap::connect_goal`]).
+    fn connect_goal(&mut self, i: usize) {
+        self.map.connect_goal(self.planner, i, &mut self.watch);
+    }
+
+    /// The outcome of the run ([`Roadmap::outcome`]).
+    pub fn outcome(
+        self,
+        status: PlannerStatus,
+        iterations: u64,
+        started: Instant,
+    ) -> PlannerOutcome {
+        self.map.outcome(self.planner, status, iterations, started)
     }
 
     fn goal_distance(&self, q: Pose) -> f64 {
@@ -57,16 +68,10 @@ impl<'p, 'w> Search<'p, 'w> {
         space.goal.distance(&space.metric, q)
     }
 
-    /// The root is the goal.
-    pub fn solved_at_root(&mut self) {
-        self.goal_nodes.push(0);
-        self.best = Some((Vec::new(), 0.0));
-    }
-
     pub fn iterate(&mut self, rng: &mut dyn RngCore) {
         let pl = self.planner;
         let space = &pl.space;
-        let beacon = match &self.best {
+        let beacon = match &self.map.best {
             Some((steps, _)) => pl.sampler.beacon(steps, rng),
             None => None,
         };
@@ -74,8 +79,8 @@ impl<'p, 'w> Search<'p, 'w> {
             Some(q) => q,
             None => pl.sampler.sample(&space.task.object.polygon, rng),
         };
-        let near = self.tree.nearest(q_rand);
-        let q_near = self.tree.node(near).q;
+        let near = self.map.tree.nearest(q_rand);
+        let q_near = self.map.tree.node(near).q;
         if pl.direct() && self.extend_directly(near, q_rand, rng) {
             return;
         }
@@ -92,7 +97,7 @@ impl<'p, 'w> Search<'p, 'w> {
         if !self.transition_test(near, q_sample, space.metric.twist_norm(v), rng) {
             return;
         }
-        let parent_pusher = self.tree.node(near).pusher;
+        let parent_pusher = self.map.tree.node(near).pusher;
         let step = UnitStep {
             q: q_near,
             parent_pusher,
@@ -104,7 +109,7 @@ impl<'p, 'w> Search<'p, 'w> {
             return;
         };
         let q_new = q_near.step(v_new);
-        let cost = self.tree.node(near).cost + edge_cost(parent_pusher, j);
+        let cost = self.map.tree.node(near).cost + edge_cost(parent_pusher, j);
         self.insert(near, j, q_new, v_new, cost);
     }
 
@@ -117,7 +122,7 @@ impl<'p, 'w> Search<'p, 'w> {
         let space = &pl.space;
         let mut parent = (near, j, v, cost);
         let mut neighbours = std::mem::take(&mut self.scratch);
-        self.tree.near(
+        self.map.tree.near(
             q_new,
             pl.settings.neighbour_radius,
             pl.settings.max_neighbours,
@@ -129,7 +134,7 @@ impl<'p, 'w> Search<'p, 'w> {
             if n == near {
                 continue;
             }
-            let node = self.tree.node(n);
+            let node = self.map.tree.node(n);
             if node.cost + SAME_PUSHER_COST >= parent.3 {
                 continue;
             }
@@ -141,20 +146,21 @@ impl<'p, 'w> Search<'p, 'w> {
         }
         let gd = self.goal_distance(q_new);
         let new = self
+            .map
             .tree
             .add(parent.0, parent.1, q_new, parent.2, parent.3, gd);
         for &n in &neighbours {
             if n == parent.0 || n == 0 {
                 continue;
             }
-            let cost_new = self.tree.node(new).cost;
-            if cost_new + SAME_PUSHER_COST >= self.tree.node(n).cost {
+            let cost_new = self.map.tree.node(new).cost;
+            if cost_new + SAME_PUSHER_COST >= self.map.tree.node(n).cost {
                 continue;
             }
-            let (new_pusher, qn) = (self.tree.node(new).pusher, self.tree.node(n).q);
+            let (new_pusher, qn) = (self.map.tree.node(new).pusher, self.map.tree.node(n).q);
             if let Some((jn, w, c)) = space.connect(q_new, new_pusher, qn) {
-                if cost_new + c < self.tree.node(n).cost {
-                    self.tree.reparent(n, new, jn, w, cost_new + c);
+                if cost_new + c < self.map.tree.node(n).cost {
+                    self.map.tree.reparent(n, new, jn, w, cost_new + c);
                 }
             }
         }
@@ -176,7 +182,7 @@ impl<'p, 'w> Search<'p, 'w> {
         }
         let mut found = None;
         for from in [near, 0] {
-            let node = self.tree.node(from);
+            let node = self.map.tree.node(from);
             if let Some((j, w, c)) = space.connect(node.q, node.pusher, q_rand) {
                 found = Some((from, j, w, node.cost + c));
                 break;
@@ -203,141 +209,8 @@ impl<'p, 'w> Search<'p, 'w> {
         d: f64,
         rng: &mut dyn RngCore,
     ) -> bool {
-        let c_parent = self.tree.node(parent).goal_distance;
+        let c_parent = self.map.tree.node(parent).goal_distance;
         let c_child = self.goal_distance(child);
         self.transition.accept(c_parent, c_child, d, rng)
-    }
-
-    /// A straight push from node `i` to the goal, if one pusher allows it.
-    pub fn connect_goal(&mut self, i: usize) {
-        let space = &self.planner.space;
-        let node = self.tree.node(i);
-        let found = space
-            .goal_targets(node.q)
-            .find_map(|goal| Some((goal, space.connect(node.q, node.pusher, goal)?)));
-        if let Some((goal, (j, w, c))) = found {
-            let cost = node.cost + c;
-            let gd = self.goal_distance(goal);
-            let g = self.tree.add(i, j, goal, w, cost, gd);
-            self.record_goal(g);
-        }
-    }
-
-    pub(crate) fn record_goal(&mut self, g: usize) {
-        self.goal_nodes.push(g);
-        let steps = self.tree.path_to(g);
-        let pl = self.planner;
-        let steps = if pl.settings.shortcut && pl.propagator.straight_pushes() {
-            shortcut(&pl.space, &steps, &mut self.watch)
-        } else {
-            steps
-        };
-        // A box plan's transfers must be carried at the box's worst
-        // (rewiring can move a switch to where they cannot).
-        if !pl.space.transfers_carried(&steps) {
-            return;
-        }
-        self.offer(steps);
-    }
-
-    /// Keeps `steps` if it beats the best plan. Under the switches
-    /// objective: fewer pusher switches, or as many and a lower cost
-    /// (switches first, so the best plan's switch count never rises during
-    /// a run: docs/design.md §6, "anytime"). Under the robot-time
-    /// objective: fewer seconds of robot motion
-    /// ([`Space::robot_time`](super::space::Space::robot_time)).
-    fn offer(&mut self, steps: Vec<PlanStep>) {
-        let cost = plan_cost(steps.iter().map(|s| s.pusher));
-        let better = match self.planner.settings.objective {
-            Objective::Switches => {
-                let switches = pusher_switches(steps.iter().map(|s| s.pusher));
-                self.best.as_ref().is_none_or(|(b, c)| {
-                    let bs = pusher_switches(b.iter().map(|s| s.pusher));
-                    switches < bs || (switches == bs && cost < *c)
-                })
-            }
-            Objective::RobotTime => {
-                let pl = self.planner;
-                let t = pl.space.robot_time(&steps, pl.plan_record());
-                let better = self.best.is_none() || t < self.best_time;
-                if better {
-                    self.best_time = t;
-                }
-                better
-            }
-        };
-        if better {
-            self.best = Some((steps, cost));
-        }
-    }
-
-    /// The best plan's robot time, s, under the robot-time objective
-    /// (infinite before a plan, and under the switches objective).
-    pub fn best_time(&self) -> f64 {
-        self.best_time
-    }
-
-    /// The best plan's pusher switches.
-    pub fn best_switches(&self) -> Option<usize> {
-        self.best
-            .as_ref()
-            .map(|(b, _)| pusher_switches(b.iter().map(|s| s.pusher)))
-    }
-
-    /// Rewiring may have lowered goal nodes' costs since they were recorded.
-    pub fn refresh_best(&mut self) {
-        for k in 0..self.goal_nodes.len() {
-            let g = self.goal_nodes[k];
-            if let Some((_, c)) = &self.best {
-                if self.tree.node(g).cost >= *c {
-                    continue;
-                }
-            }
-            let steps = self.tree.path_to(g);
-            self.offer(steps);
-        }
-    }
-
-    /// The outcome: the best plan when solved, else the pushes to the node
-    /// nearest the goal.
-    pub fn outcome(
-        mut self,
-        status: PlannerStatus,
-        iterations: u64,
-        started: Instant,
-    ) -> PlannerOutcome {
-        let pl = self.planner;
-        let space = &pl.space;
-        let closest = self.tree.closest_to_goal();
-        let (steps, cost) = match self.best.take() {
-            Some(b) if status.is_solved() => b,
-            _ => {
-                let s = self.tree.path_to(closest);
-                let c = plan_cost(s.iter().map(|x| x.pusher));
-                (s, c)
-            }
-        };
-        let closest_q = if status.is_solved() {
-            steps.last().map(|s| s.to).unwrap_or(space.task.start)
-        } else {
-            self.tree.node(closest).q
-        };
-        PlannerOutcome {
-            status,
-            plan: Plan {
-                solved: status.is_solved(),
-                steps,
-                ..pl.plan_record()
-            },
-            cost,
-            switch_lower_bound: space.min_switches,
-            cone_margin: pl.settings.cone_margin,
-            closest_distance: space.goal.distance(&space.metric, closest_q),
-            closest: closest_q,
-            iterations,
-            nodes: self.tree.len(),
-            plan_time_s: started.elapsed().as_secs_f64(),
-            tree: self.tree.export(),
-        }
     }
 }

@@ -26,8 +26,10 @@
 //! 'static`: hold it in a Python object, share it across threads, plan many
 //! seeds from one instance.
 
+use super::long_pushes::SegmentSearch;
 use super::nearest::LinearNearest;
 use super::propagation::{self, Propagator};
+use super::roadmap::Roadmap;
 use super::sampler::Sampler;
 use super::search::Search;
 use super::settings::{PlannerSettings, Propagation, Stop};
@@ -282,7 +284,10 @@ impl TrrtStar {
             space.metric.distance(start, goal),
             Box::new(LinearNearest::new(space.metric)),
         );
-        let mut search = Search::new(self, tree, Watch::new(termination, started));
+        // The fewest-switch search grows the roadmap first; T-RRT* takes
+        // it and goes on from it.
+        let mut segments =
+            SegmentSearch::new(self, Roadmap::new(tree), Watch::new(termination, started));
         let early = if !space.validator.state_valid(start) {
             Some(PlannerStatus::InvalidStart)
         } else if !space.validator.state_valid(goal) {
@@ -297,25 +302,30 @@ impl TrrtStar {
             None
         };
         if let Some(status) = early {
-            return search.outcome(status, 0, started);
+            return segments.map.outcome(self, status, 0, started);
         }
         if space.goal.reached(start) {
-            search.solved_at_root();
-            return search.outcome(PlannerStatus::Solved, 0, started);
+            segments.map.solved_at_root();
+            return segments
+                .map
+                .outcome(self, PlannerStatus::Solved, 0, started);
         }
         if self.direct() || self.segments() {
-            search.connect_goal(0);
+            segments.connect_goal(0);
         }
         let s = &self.settings;
-        if self.segments() && s.long_pushes && search.best.is_none() {
-            if let Some(status) = self.fewest_switches(&mut search, rng, termination, usize::MAX) {
-                let fans = search.fans;
-                return search.outcome(status, fans, started);
+        if self.segments() && s.long_pushes && segments.map.best.is_none() {
+            if let Some(status) = self.fewest_switches(&mut segments, rng, termination, usize::MAX)
+            {
+                let fans = segments.map.fans;
+                return segments.map.outcome(self, status, fans, started);
             }
         }
+        let (map, watch) = segments.into_parts();
+        let mut search = Search::new(self, map, watch);
         let (iterations, status) = self.run(&mut search, rng, termination, started);
-        search.refresh_best();
-        let status = if search.best.is_some() {
+        search.map.refresh_best(self);
+        let status = if search.map.best.is_some() {
             PlannerStatus::Solved
         } else {
             status
@@ -338,12 +348,12 @@ impl TrrtStar {
         // cannot be beaten by more than a few 0.1s: accept it at once.
         let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
         // The long-push search's fans count against the budget.
-        let mut iterations = search.fans;
-        let seeded = search.best.is_some() && search.fans > 0;
+        let mut iterations = search.map.fans;
+        let seeded = search.map.best.is_some() && search.map.fans > 0;
         // (iteration of the first solution, of the last improvement, cost)
-        let mut progress: Option<(u64, u64, f64)> = search.best.as_ref().map(|b| (0, 0, b.1));
+        let mut progress: Option<(u64, u64, f64)> = search.map.best.as_ref().map(|b| (0, 0, b.1));
         while iterations < termination.max_iterations {
-            if let Some((steps, c)) = &search.best {
+            if let Some((steps, c)) = &search.map.best {
                 let c = *c;
                 if c <= threshold || s.stop == Stop::First {
                     break;

@@ -2,11 +2,11 @@
 //! straight push to the goal, or one to a pose of the backward fan and that
 //! pose's own push into the goal.
 
-use super::super::search::Search;
+use super::SegmentSearch;
 use super::{Backward, Kept, BACKWARD_TRIES};
 use crate::model::edge_cost;
 
-impl Search<'_, '_> {
+impl SegmentSearch<'_, '_> {
     /// Straight pushes from `k` to the goal and to its nearest backward
     /// poses; keeps the plan with the fewest pushes in `found`.
     pub(super) fn try_goal(
@@ -16,7 +16,7 @@ impl Search<'_, '_> {
         found: &mut Option<(usize, usize)>,
     ) {
         let space = &self.planner.space;
-        let node = self.tree.node(k.node);
+        let node = self.map.tree.node(k.node);
         let (q, p) = (node.q, node.pusher);
         let better =
             |pushes: usize, found: &Option<(usize, usize)>| found.is_none_or(|(f, _)| pushes < f);
@@ -33,7 +33,7 @@ impl Search<'_, '_> {
             let pushes = k.pushes + usize::from(Some(j) != p);
             if better(pushes, found) {
                 let gd = 0.0;
-                let g = self.tree.add(k.node, j, goal, w, node.cost + c, gd);
+                let g = self.map.tree.add(k.node, j, goal, w, node.cost + c, gd);
                 *found = Some((pushes, g));
                 if Some(j) == p {
                     return;
@@ -62,13 +62,13 @@ impl Search<'_, '_> {
             if let Some((j, w, c)) = space.connect(q, p, b.q) {
                 let pushes = k.pushes + usize::from(Some(j) != p) + usize::from(j != b.pusher);
                 if better(pushes, found) {
-                    let cost = self.tree.node(k.node).cost + c;
+                    let cost = self.map.tree.node(k.node).cost + c;
                     // Backward pushes end at the goal pose.
                     let goal = space.goal.pose;
                     let gd = space.metric.distance(b.q, goal);
-                    let m = self.tree.add(k.node, j, b.q, w, cost, gd);
+                    let m = self.map.tree.add(k.node, j, b.q, w, cost, gd);
                     let cost = cost + edge_cost(Some(j), b.pusher);
-                    let g = self.tree.add(m, b.pusher, goal, b.twist, cost, 0.0);
+                    let g = self.map.tree.add(m, b.pusher, goal, b.twist, cost, 0.0);
                     *found = Some((pushes, g));
                 }
             }

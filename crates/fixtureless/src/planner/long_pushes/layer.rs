@@ -2,9 +2,9 @@
 //! layer's fans, the beam that keeps one per unvisited cell, and the
 //! layer's best poses for the next.
 
-use super::super::search::Search;
 use super::super::space::Space;
 use super::to_go::{Heuristic, ToGo, TURN_WEIGHTS};
+use super::SegmentSearch;
 use super::{Backward, Kept, STOPS};
 use crate::model::edge_cost;
 use crate::se2::{wrap_angle, Pose, Twist};
@@ -74,7 +74,7 @@ pub(super) fn best_of(mut layer: Vec<Kept>, beam: usize) -> Vec<Kept> {
     layer
 }
 
-impl Search<'_, '_> {
+impl SegmentSearch<'_, '_> {
     /// Candidate children of the fans' pushes `raw`: each push's end and
     /// its best stops along the way under each ranking. `same`: the pushes
     /// continue their parent's segment.
@@ -86,7 +86,7 @@ impl Search<'_, '_> {
     ) -> Vec<Child> {
         let mut children = Vec::new();
         for &(k, j, d, s) in raw {
-            let q = self.tree.node(k.node).q;
+            let q = self.map.tree.node(k.node).q;
             let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
             let along: Vec<(f64, ToGo)> = (1..STOPS)
                 .map(|m| {
@@ -169,10 +169,13 @@ impl Search<'_, '_> {
                     if visited.contains(&key) || !seen.insert(key) {
                         continue;
                     }
-                    let parent = self.tree.node(c.parent);
+                    let parent = self.map.tree.node(c.parent);
                     let cost = parent.cost + edge_cost(parent.pusher, c.pusher);
                     let gd = space.goal.distance(&space.metric, c.q);
-                    let node = self.tree.add(c.parent, c.pusher, c.q, c.twist, cost, gd);
+                    let node = self
+                        .map
+                        .tree
+                        .add(c.parent, c.pusher, c.q, c.twist, cost, gd);
                     let kept = Kept {
                         node,
                         pushes: c.pushes,

@@ -21,8 +21,9 @@
 //! there with fewer pushes) and ranked by the pad's geodesic distance to its
 //! goal position ([`super::pad_distance`]) plus `L · |Δθ|`. The first
 //! layer that reaches the goal ends the search, after the rest of the layer
-//! has had its chance at fewer switches. Every kept pose joins the T-RRT*
-//! tree: a plan more than one switch above the proven bound is T-RRT*'s to
+//! has had its chance at fewer switches. Every kept pose joins the
+//! search's [`Roadmap`], which T-RRT* takes when the search is done
+//! ([`SegmentSearch::into_parts`]): a plan more than one switch above the proven bound is T-RRT*'s to
 //! improve ([`super::TrrtStar`]), and when the search fails (the beam dies
 //! out, or its layers or the budget run out) T-RRT* starts from a roadmap
 //! of long pushes.
@@ -38,7 +39,9 @@ mod layer;
 mod to_go;
 mod two_pushes;
 
-use super::search::Search;
+use super::roadmap::Roadmap;
+use super::termination::Watch;
+use super::TrrtStar;
 use crate::se2::{Pose, Twist};
 use fan::{backward_fan, fan, longest, reach};
 use layer::{best_of, cell};
@@ -89,7 +92,42 @@ pub(crate) struct LongPushSettings {
     pub max_fans: u64,
 }
 
-impl Search<'_, '_> {
+/// The fewest-switch search's run (module docs): the roadmap it grows
+/// and hands to T-RRT* ([`Roadmap`]), under the run's termination watch.
+pub(crate) struct SegmentSearch<'p, 'w> {
+    pub planner: &'p TrrtStar,
+    /// The tree of kept poses and the best plan.
+    pub map: Roadmap,
+    pub watch: Watch<'w>,
+}
+
+impl<'p, 'w> SegmentSearch<'p, 'w> {
+    /// A search growing `map`.
+    pub fn new(planner: &'p TrrtStar, map: Roadmap, watch: Watch<'w>) -> Self {
+        SegmentSearch {
+            planner,
+            map,
+            watch,
+        }
+    }
+
+    /// The roadmap and the watch, for the next stage.
+    pub fn into_parts(self) -> (Roadmap, Watch<'w>) {
+        (self.map, self.watch)
+    }
+
+    /// Node `g` reaches the goal ([`Roadmap::record_goal`]).
+    pub fn record_goal(&mut self, g: usize) {
+        self.map.record_goal(self.planner, g, &mut self.watch);
+    }
+
+    /// A straight push from node `i` to the goal ([`Roadmap::connect_goal`]).
+    pub fn connect_goal(&mut self, i: usize) {
+        self.map.connect_goal(self.planner, i, &mut self.watch);
+    }
+}
+
+impl SegmentSearch<'_, '_> {
     /// The long-push search (module docs). Returns whether it found a plan
     /// (then recorded as the search's best).
     pub(crate) fn long_pushes(
@@ -100,9 +138,9 @@ impl Search<'_, '_> {
         let space = &self.planner.space;
         let backward = backward_fan(space, settings, rng);
         // Each backward fan (one per usable pusher) counts too.
-        self.fans += space.usable.len() as u64;
-        if self.fans >= settings.max_fans {
-            self.fans = settings.max_fans;
+        self.map.fans += space.usable.len() as u64;
+        if self.map.fans >= settings.max_fans {
+            self.map.fans = settings.max_fans;
             return false;
         }
         let mut visited: HashSet<(i64, i64, i64)> = HashSet::new();
@@ -130,7 +168,7 @@ impl Search<'_, '_> {
             if found.is_some_and(|(k, _)| k <= layer.max(least)) || frontier.is_empty() {
                 break;
             }
-            if self.fans >= settings.max_fans || self.watch.stop_now() {
+            if self.map.fans >= settings.max_fans || self.watch.stop_now() {
                 break;
             }
             // The first layer of a task that needs one switch first tries
@@ -153,9 +191,9 @@ impl Search<'_, '_> {
                 'pre: for f in [1.0, 0.5] {
                     for &(k, j, d, s) in &raw {
                         let w = d.scale(f * s);
-                        let q = self.tree.node(k.node).q.step(w);
+                        let q = self.map.tree.node(k.node).q.step(w);
                         let gd = space.goal.distance(&space.metric, q);
-                        let node = self.tree.add(k.node, j, q, w, 1.0, gd);
+                        let node = self.map.tree.add(k.node, j, q, w, 1.0, gd);
                         self.try_goal(
                             Kept {
                                 node,
@@ -225,7 +263,7 @@ impl Search<'_, '_> {
             for _ in 0..SEGMENT_ROUNDS {
                 if grown.is_empty()
                     || found.is_some_and(|(k, _)| k <= layer.max(least))
-                    || self.fans >= settings.max_fans
+                    || self.map.fans >= settings.max_fans
                     || self.watch.stop_now()
                 {
                     break;
@@ -279,7 +317,7 @@ impl Search<'_, '_> {
         let reach = reach(space);
         let mut raw = Vec::new();
         for k in frontier {
-            let node = self.tree.node(k.node);
+            let node = self.map.tree.node(k.node);
             let (q, parent_pusher) = (node.q, node.pusher);
             let aim = match heuristic {
                 Some(h) => h.aim(q),
@@ -297,10 +335,10 @@ impl Search<'_, '_> {
                 (false, _) => self.fan_pushers(q, parent_pusher, aim, pushers),
             }
             for &(_, j) in pushers.iter() {
-                if self.fans >= settings.max_fans || self.watch.stop() {
+                if self.map.fans >= settings.max_fans || self.watch.stop() {
                     break;
                 }
-                self.fans += 1;
+                self.map.fans += 1;
                 for d in fan(space, q, j, aim, settings.random_directions, rng) {
                     let s = longest(space, q, d, j, reach, false);
                     if s >= 1e-6 * reach {

@@ -14,8 +14,8 @@
 //! random `λ`, then a shrinking random local search. A positive score is
 //! necessary for both pushes to hold; the exact validator decides.
 
-use super::super::search::Search;
 use super::super::space::{pad_can_reach, Space};
+use super::SegmentSearch;
 use crate::model::edge_cost;
 use crate::model::PushModel;
 use crate::se2::{Pose, Twist};
@@ -197,12 +197,12 @@ pub(super) fn two_pushes(
         .find_map(|&(a, b)| pair(space, a, b, rng))
 }
 
-impl Search<'_, '_> {
+impl SegmentSearch<'_, '_> {
     /// A one-switch plan by [`two_pushes`], recorded as the search's best;
     /// each pusher pair tried counts as one fan of the budget.
     pub(super) fn one_switch(&mut self, rng: &mut dyn RngCore) -> bool {
         let pairs = self.first_and_last_pushers();
-        self.fans += pairs.len() as u64;
+        self.map.fans += pairs.len() as u64;
         let space = &self.planner.space;
         let Some([(a, v1), (b, w2)]) = two_pushes(space, &pairs, rng) else {
             return false;
@@ -210,9 +210,9 @@ impl Search<'_, '_> {
         let q_m = space.task.start.step(v1);
         let c1 = edge_cost(None, a);
         let gd = space.metric.distance(q_m, space.goal.pose);
-        let m = self.tree.add(0, a, q_m, v1, c1, gd);
+        let m = self.map.tree.add(0, a, q_m, v1, c1, gd);
         let c2 = c1 + edge_cost(Some(a), b);
-        let g = self.tree.add(m, b, space.goal.pose, w2, c2, 0.0);
+        let g = self.map.tree.add(m, b, space.goal.pose, w2, c2, 0.0);
         self.record_goal(g);
         true
     }

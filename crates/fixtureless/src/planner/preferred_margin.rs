@@ -24,6 +24,7 @@ use super::termination::{Termination, Watch};
 use super::tree::Tree;
 use super::{nearest::LinearNearest, TrrtStar};
 use crate::error::Error;
+use crate::model::Task;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::sync::Arc;
@@ -37,43 +38,28 @@ const PREFERRED_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 const MIN_PREFERRED: f64 = 0.01;
 
 impl TrrtStar {
-    /// The preferred margins, smallest first (the largest, last, is tried
-    /// first: see the module docs): the halvings of
-    /// `preferred_cone_margin` that are above `cone_margin` (at least
-    /// [`MIN_PREFERRED`]). Their settings are checked here; the planners
-    /// are made when tried ([`TrrtStar::at_margin`]).
-    pub(super) fn preferred_margins(settings: &PlannerSettings) -> Result<Vec<f64>, Error> {
-        let mut margins = Vec::new();
+    /// The planners held to the preferred margins, smallest first (the
+    /// largest, last, is tried first: see the module docs): the
+    /// halvings of `preferred_cone_margin` that are above `cone_margin`
+    /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
+    pub(super) fn preferred_planners(
+        task: &Arc<Task>,
+        settings: &PlannerSettings,
+    ) -> Result<Vec<TrrtStar>, Error> {
+        let mut planners = Vec::new();
         let mut m = settings.preferred_cone_margin;
         while m > settings.cone_margin && m >= MIN_PREFERRED {
-            Self::settings_at_margin(settings, m).validate()?;
-            margins.push(m);
+            let s = PlannerSettings {
+                cone_margin: m,
+                preferred_cone_margin: m,
+                stop: Stop::First,
+                ..settings.clone()
+            };
+            planners.push(TrrtStar::new(task.clone(), s)?);
             m *= 0.5;
         }
-        margins.reverse();
-        Ok(margins)
-    }
-
-    /// The settings of the attempt held to margin `m`: its first plan.
-    fn settings_at_margin(settings: &PlannerSettings, m: f64) -> PlannerSettings {
-        PlannerSettings {
-            cone_margin: m,
-            preferred_cone_margin: m,
-            stop: Stop::First,
-            ..settings.clone()
-        }
-    }
-
-    /// This planner held to margin `m` (its goal, bound and sampler
-    /// included); `None` if its settings were refused (they were checked by
-    /// [`TrrtStar::preferred_margins`]).
-    fn at_margin(&self, m: f64) -> Option<TrrtStar> {
-        let s = Self::settings_at_margin(&self.settings, m);
-        let mut p = TrrtStar::new(Arc::clone(&self.space.task), s).ok()?;
-        p.space.goal = self.space.goal;
-        p.space.min_switches = self.space.min_switches;
-        p.sampler = Self::sampler(&p.space, &p.settings);
-        Some(p)
+        planners.reverse();
+        Ok(planners)
     }
 
     /// See the module docs.
@@ -98,18 +84,14 @@ impl TrrtStar {
         // the rectangle) one attempt is all. Otherwise the others climb
         // smallest first and stop at the first that fails, as a failed
         // attempt costs the most (its layers searched in vain).
-        let (&largest, rest) = self
+        let (largest, rest) = self
             .preferred
             .split_last()
             .expect("checked non-empty above");
-        let attempt = |m: f64, own: &mut ChaCha8Rng| {
-            self.at_margin(m)?
-                .first_segments_plan(own, termination, bound + 1)
-        };
-        let mut first = attempt(largest, &mut own);
+        let mut first = largest.first_segments_plan(&mut own, termination, bound + 1);
         if first.is_none() {
-            for &m in rest {
-                match attempt(m, &mut own) {
+            for p in rest {
+                match p.first_segments_plan(&mut own, termination, bound + 1) {
                     Some(f) => first = Some(f),
                     None => break,
                 }

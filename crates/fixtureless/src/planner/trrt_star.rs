@@ -57,10 +57,10 @@ pub struct TrrtStar {
     pub(crate) settings: PlannerSettings,
     pub(crate) sampler: Sampler,
     pub(crate) propagator: Box<dyn Propagator>,
-    /// The preferred margins, smallest first, at which the same planner is
+    /// The same planner held to the preferred margins, smallest first,
     /// tried before the settings' `cone_margin`
     /// (`planner/preferred_margin.rs`).
-    pub(crate) preferred: Vec<f64>,
+    pub(crate) preferred: Vec<TrrtStar>,
 }
 
 impl TrrtStar {
@@ -123,7 +123,7 @@ impl TrrtStar {
             model,
             task,
         };
-        let preferred = Self::preferred_margins(&settings)?;
+        let preferred = Self::preferred_planners(&space.task, &settings)?;
         Ok(TrrtStar {
             sampler: Self::sampler(&space, &settings),
             propagator: propagation::for_settings(&settings),
@@ -133,7 +133,7 @@ impl TrrtStar {
         })
     }
 
-    pub(super) fn sampler(space: &Space, settings: &PlannerSettings) -> Sampler {
+    fn sampler(space: &Space, settings: &PlannerSettings) -> Sampler {
         let t = &space.task;
         Sampler::new(
             &t.object.polygon,
@@ -171,6 +171,10 @@ impl TrrtStar {
                 super::space::switch_lower_bound(&self.space.task, &region, &self.space.usable);
         }
         self.sampler = Self::sampler(&self.space, &self.settings);
+        self.preferred = std::mem::take(&mut self.preferred)
+            .into_iter()
+            .map(|p| p.with_goal_of(region))
+            .collect();
         self
     }
 

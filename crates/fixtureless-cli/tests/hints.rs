@@ -85,6 +85,58 @@ fn the_many_switches_hint_after_a_spent_budget_a_larger_one_gives_fewer_switches
 }
 
 #[test]
+fn the_more_pushers_hint_is_printed_where_more_faces_give_fewer_switches() {
+    let dir = tempfile::tempdir().unwrap();
+    // A U section with only two of its faces as pushers (its outer sides):
+    // the hint says that `[auto_pushers]` would add usable faces, and
+    // with every face a pusher the plan has fewer switches.
+    let text = fixtureless::examples::family_task(1, 30, None).unwrap();
+    let all = fixtureless::io::LoadedTask::from_toml_str(&text, "u.toml").unwrap();
+    let mut few = text.replace("[auto_pushers]\nedges = true\nfriction = 0.7\n", "");
+    assert_ne!(few, text, "the family's [auto_pushers] table changed");
+    for name in ["face-1", "face-7"] {
+        let j = all.task.pusher_index(name).unwrap();
+        let c = all.task.pushers[j].contacts();
+        few.push_str(&format!(
+            "\n[[pusher]]\nname = \"{name}\"\na = [{}, {}]\nb = [{}, {}]\nfriction = 0.7\n",
+            c[0][0], c[0][1], c[1][0], c[1][1]
+        ));
+    }
+    let few_path = dir.path().join("few.toml");
+    std::fs::write(&few_path, few).unwrap();
+    let all_path = dir.path().join("all.toml");
+    std::fs::write(&all_path, &text).unwrap();
+    let budget = ["--time-limit", "600", "--max-iterations", "20000"];
+    let with = |p: &std::path::Path| {
+        let mut a = vec!["plan", p.to_str().unwrap()];
+        a.extend(budget);
+        switches(&a)
+    };
+    let (k, err) = with(&few_path);
+    assert!(
+        err.contains("more pushers (`[auto_pushers] edges = true` makes every face one: 1 more would be usable)"),
+        "{k} switches: {err}"
+    );
+    let (k_followed, _) = with(&all_path);
+    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+}
+
+#[test]
+fn no_more_pushers_hint_where_no_other_face_could_be_used() {
+    // The T's other faces cannot rest on the ledge: more pushers would not
+    // help, so the unsolved note does not offer them.
+    let o = run(&[
+        "plan",
+        "examples/tasks/t-shape.toml",
+        "--max-iterations",
+        "3",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("What may help: a larger budget"), "{err}");
+    assert!(!err.contains("more pushers"), "{err}");
+}
+
+#[test]
 fn the_unsolved_hint_a_larger_budget_solves_it() {
     let t = "examples/tasks/t-shape.toml";
     let o = run(&["plan", t, "--max-iterations", "3"]);

@@ -65,11 +65,13 @@ const MANY_SWITCHES: usize = 3;
 /// outcome was planned with (its budgets and stopping rule).
 pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Vec<String> {
     use fixtureless::planner::PlannerStatus as S;
-    let faces = fixtureless::io::task_file::auto::faces(&task.object.polygon).len();
-    let more_pushers = if task.pushers.len() < faces {
-        ", more pushers (`[auto_pushers] edges = true` makes every face one)"
+    let new_faces = usable_new_faces(task);
+    let more_pushers = if new_faces > 0 {
+        format!(
+            ", more pushers (`[auto_pushers] edges = true` makes every face one: {new_faces} more would be usable)"
+        )
     } else {
-        ""
+        String::new()
     };
     let left_out = task.pushers.len() - task.usable_pushers().len();
     let feature = if left_out > 0 {
@@ -153,6 +155,45 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
         ));
     }
     notes
+}
+
+/// How many faces of the object are no pusher of `task` but would be
+/// usable ones (provided by the feature, gravity-balanced, tolerating the
+/// orientation error) at the largest friction of its pushers: the
+/// "more pushers" hint is printed only when there are some.
+fn usable_new_faces(task: &Task) -> usize {
+    let polygon = &task.object.polygon;
+    let tol = 1e-6 * polygon.diameter();
+    let near = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]) <= tol;
+    let is_pusher = |a: [f64; 2], b: [f64; 2]| {
+        task.pushers.iter().any(|p| match p.contacts()[..] {
+            [c0, c1] => (near(c0, a) && near(c1, b)) || (near(c0, b) && near(c1, a)),
+            _ => false,
+        })
+    };
+    let mu = task
+        .pushers
+        .iter()
+        .map(|p| p.friction())
+        .fold(0.0, f64::max);
+    let scale = task.metric().length;
+    let mut with = task.clone();
+    let before = with.pushers.len();
+    for (k, (a, b)) in fixtureless::io::task_file::auto::faces(polygon)
+        .into_iter()
+        .enumerate()
+    {
+        if is_pusher(a, b) || mu <= 0.0 {
+            continue;
+        }
+        if let Ok(p) = fixtureless::contact::Pusher::line(format!("face-{k}"), a, b, mu, scale) {
+            with.pushers.push(p);
+        }
+    }
+    with.usable_pushers()
+        .into_iter()
+        .filter(|&j| j >= before)
+        .count()
 }
 
 /// A plan's switch count and its proven lower bound: `1 pusher switch

@@ -87,6 +87,29 @@ pub fn upright_gravity_direction(theta: f64) -> [f64; 2] {
     [s, -c]
 }
 
+/// Eq. (7)'s pusher wrench from its parameter-free parts: `h = H(p) v`,
+/// its normaliser `sqrt(|u|² + (r c ω)²)`, the gravity direction `ĝ` and
+/// its moment `c × ĝ`, scaled by `2 μ_c N` and `m g`.
+fn pusher_wrench(
+    h: [f64; 3],
+    norm: f64,
+    gravity_dir: [f64; 2],
+    gm: f64,
+    p: PhysicalParameters,
+) -> [f64; 3] {
+    let k = if norm > 0.0 {
+        2.0 * p.finger_friction * p.grasp_force / norm
+    } else {
+        0.0
+    };
+    let weight = p.mass * GRAVITY;
+    [
+        k * h[0] - weight * gravity_dir[0],
+        k * h[1] - weight * gravity_dir[1],
+        k * h[2] - weight * gm,
+    ]
+}
+
 /// Eq. (7): is `v` a stable prehensile push for `pusher` with the pads at
 /// `finger_center`, centre of mass `com`, unit gravity direction
 /// `gravity_dir` (in O) and the given parameters?
@@ -108,18 +131,8 @@ pub fn stable_push_check(
 ) -> PushCheck {
     let h = fingers.h(finger_center, v);
     let norm = fingers.friction_normaliser(finger_center, v);
-    let k = if norm > 0.0 {
-        2.0 * params.finger_friction * params.grasp_force / norm
-    } else {
-        0.0
-    };
-    let weight = params.mass * GRAVITY;
     let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
-    let w = [
-        k * h[0] - weight * gravity_dir[0],
-        k * h[1] - weight * gravity_dir[1],
-        k * h[2] - weight * gm,
-    ];
+    let w = pusher_wrench(h, norm, gravity_dir, gm, params);
     let margin = pusher.wrench_margin(w);
     PushCheck {
         pusher_wrench: w,
@@ -151,18 +164,8 @@ pub fn least_stable_push_margin(
     let norm = fingers.friction_normaliser(finger_center, v);
     let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
     let mut least = f64::INFINITY;
-    for p in params {
-        let k = if norm > 0.0 {
-            2.0 * p.finger_friction * p.grasp_force / norm
-        } else {
-            0.0
-        };
-        let weight = p.mass * GRAVITY;
-        let m = pusher.wrench_margin([
-            k * h[0] - weight * gravity_dir[0],
-            k * h[1] - weight * gravity_dir[1],
-            k * h[2] - weight * gm,
-        ]);
+    for &p in params {
+        let m = pusher.wrench_margin(pusher_wrench(h, norm, gravity_dir, gm, p));
         least = least.min(m);
         if least < stop_below {
             break;

@@ -57,9 +57,10 @@ def _factors(text, name):
     return vals
 
 
-def plan_is_sampled(path):
+def plan_is_sampled(path, task_name=None):
     """Whether a plan file records the sampled-dynamics propagation (read
-    by the ``fixtureless`` bindings)."""
+    by the ``fixtureless`` bindings). With ``task_name``, a plan made for
+    another task is refused, as the motion of another task is."""
     try:
         import fixtureless
     except ImportError:
@@ -68,9 +69,12 @@ def plan_is_sampled(path):
     try:
         with open(path) as f:
             text = f.read()
-        return fixtureless.Plan.from_json(text).propagation == "sampled-dynamics"
+        plan = fixtureless.Plan.from_json(text)
     except (OSError, ValueError) as e:
         raise UsageError(f"{path}: not a plan file: {e}") from None
+    if task_name is not None and plan.task_name != task_name:
+        raise UsageError(f"{path}: task: is \"{plan.task_name}\", not \"{task_name}\"")
+    return plan.propagation == "sampled-dynamics"
 
 
 def table(results):
@@ -259,7 +263,7 @@ def run(argv=None):
 
     task = tk.load(args.task)
     motion = rp.load_motion(args.motion)
-    if args.plan and plan_is_sampled(args.plan):
+    if args.plan and plan_is_sampled(args.plan, task.name):
         args.upright_gripper = True
     if motion.get("task") != task.name:
         raise UsageError(f"{args.motion}: task: is \"{motion.get('task')}\", not \"{task.name}\"")

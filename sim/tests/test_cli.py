@@ -20,6 +20,15 @@ def test_sampled_plans_are_recognised(tmp_path, bindings):
         plan_is_sampled(p)
 
 
+def test_a_plan_for_another_task_is_refused(tmp_path, bindings):
+    t = bindings.Task.load(ROOT / "examples" / "tasks" / "t-shape.toml")
+    p = tmp_path / "p.json"
+    p.write_text(bindings.plan(t, seed=1).to_json())
+    assert not plan_is_sampled(p, t.name)
+    with pytest.raises(UsageError, match='task: is "t-shape", not "square"'):
+        plan_is_sampled(p, "square")
+
+
 def test_factor_lists_are_checked():
     assert _factors("0.5,1,2", "mass") == (0.5, 1.0, 2.0)
     with pytest.raises(UsageError, match="--mass"):

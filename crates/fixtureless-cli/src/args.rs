@@ -10,25 +10,15 @@ pub fn parse_configuration(s: &str) -> Result<[f64; 3], String> {
     }
     let mut q = [0.0; 3];
     for (i, (p, name)) in parts.iter().zip(["X", "Z", "THETA"]).enumerate() {
-        let v: f64 = p
+        q[i] = p
             .parse()
             .map_err(|_| format!("{name} is not a number: '{p}' (in '{s}')"))?;
-        if !v.is_finite() {
-            return Err(format!("{name} is not a finite number: '{p}'"));
-        }
-        let limit = if i < 2 {
-            fixtureless::limits::MAX_COORDINATE
-        } else {
-            fixtureless::limits::MAX_ANGLE_DEG
-        };
-        if v.abs() > limit {
-            return Err(format!(
-                "{name} = {v} is outside ±{limit} (mm for X and Z, degrees for THETA)"
-            ));
-        }
-        q[i] = v;
     }
-    Ok(q)
+    // The library's check, the same as a task file's.
+    match fixtureless::limits::configuration_fault(q) {
+        Some(why) => Err(why),
+        None => Ok(q),
+    }
 }
 
 /// Parses `MIN:MAX:N`: two finite numbers and a count of at least 1.
@@ -43,11 +33,10 @@ pub fn parse_range(s: &str) -> Result<(f64, f64, usize), String> {
         let v: f64 = p
             .parse()
             .map_err(|_| format!("{name} is not a number: '{p}' (in '{s}')"))?;
-        if !v.is_finite() || v.abs() > fixtureless::limits::MAX_COORDINATE {
-            return Err(format!(
-                "{name} must be a finite number within ±{}, got '{p}'",
-                fixtureless::limits::MAX_COORDINATE
-            ));
+        // The range is held to the axis's limit (mm or degrees) by the
+        // library's `Axis`; here only the number.
+        if !v.is_finite() {
+            return Err(format!("{name} must be a finite number, got '{p}'"));
         }
         Ok(v)
     };

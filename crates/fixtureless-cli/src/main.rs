@@ -15,10 +15,19 @@ use std::process::ExitCode;
 /// against fixed features ("fixtureless fixturing", Chavan-Dafle & Rodriguez
 /// 2018). Lengths in mm, angles in degrees about +Y (clockwise as drawn).
 #[derive(Debug, Parser)]
-#[command(name = "fixtureless", version, about, long_about = None)]
+#[command(
+    name = "fixtureless",
+    version,
+    about,
+    long_about = None,
+    after_help = commands::bench::DEFAULT_JOB_HELP
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Print no warnings or notes on stderr (errors still print).
+    #[arg(long, short = 'q', global = true)]
+    quiet: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -57,13 +66,17 @@ enum Command {
         /// The picture to write: .svg or .html.
         #[arg(short = 'o', long = "output", value_name = "FILE")]
         output: PathBuf,
+        /// The goal the plan was made for, when `plan --goal` (or an atlas
+        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
+        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
+        goal: Option<[f64; 3]>,
     },
     /// Plan a regrasp (T-RRT* over robust motion cones).
     Plan {
         /// The task file (TOML).
         task: PathBuf,
         /// Random seed (default: the task's `[planner] seed`, else 1).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         seed: Option<u64>,
         /// Write the plan as JSON to this file.
         #[arg(short = 'o', long = "output", value_name = "PLAN.json")]
@@ -93,23 +106,23 @@ enum Command {
         /// Task files (default: the paper's three regrasps, built in).
         tasks: Vec<PathBuf>,
         /// Seeds 1..=N per task.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
         seeds: u64,
         /// Plan with both propagations (robust cones, sampled dynamics) over
         /// the same seeds and compare.
         #[arg(long)]
         compare: bool,
         /// Worker threads (default: all cores).
-        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024), allow_negative_numbers = true)]
         threads: Option<u64>,
         /// Also bench N random parts of the families users bring (nuts,
         /// gears, plates, keys, L/Z/U/I/T sections, notched and slotted
         /// blocks, regular polygons; every face a pusher; drawn goals),
         /// seeded by --random-seed.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10000))]
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10000), allow_negative_numbers = true)]
         random: Option<u64>,
         /// Seed of the random tasks.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
         random_seed: u64,
         /// Also write each random task to DIR/FAMILY-SEED-K.toml (to rerun
         /// or keep one).
@@ -152,7 +165,7 @@ enum Command {
         #[arg(long, value_name = "MIN:MAX:N", value_parser = args::parse_range, allow_hyphen_values = true)]
         theta: Option<(f64, f64, usize)>,
         /// Seeds 1..=K per cell; the best plan is kept.
-        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000), allow_negative_numbers = true)]
         seeds: u64,
         /// Plan to each cell's goal region (half a grid step on each side
         /// of its goal, along each axis of more than one value) instead of
@@ -160,7 +173,7 @@ enum Command {
         #[arg(long)]
         regions: bool,
         /// Worker threads (default: all cores).
-        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024), allow_negative_numbers = true)]
         threads: Option<u64>,
         /// Where to write the atlas (JSON).
         #[arg(short = 'o', long = "output", value_name = "ATLAS.json")]
@@ -184,6 +197,10 @@ enum Command {
         /// Where to write the motion (JSON).
         #[arg(short = 'o', long = "output", value_name = "MOTION.json")]
         output: PathBuf,
+        /// The goal the plan was made for, when `plan --goal` (or an atlas
+        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
+        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
+        goal: Option<[f64; 3]>,
         #[command(flatten)]
         args: commands::execute::ExecuteArgs,
     },
@@ -215,6 +232,10 @@ enum Command {
         /// Print JSON for scripts.
         #[arg(long)]
         json: bool,
+        /// The goal the plan was made for, when `plan --goal` (or an atlas
+        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
+        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
+        goal: Option<[f64; 3]>,
     },
 }
 
@@ -241,6 +262,7 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    let chatter = commands::Chatter { quiet: cli.quiet };
     let result = match cli.command {
         Some(Command::Completions { shell }) => {
             use clap::CommandFactory;
@@ -248,16 +270,19 @@ fn main() -> ExitCode {
             clap_complete::generate(shell, &mut cmd, "fixtureless", &mut std::io::stdout());
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Check { task, json }) => commands::check::run(&task, json),
+        Some(Command::Check { task, json }) => commands::check::run(&task, json, chatter),
         Some(Command::Cone {
             task,
             at,
             json,
             output,
-        }) => commands::cone::run(&task, at, json, output.as_deref()),
-        Some(Command::Render { task, plan, output }) => {
-            commands::render::run(&task, &plan, &output)
-        }
+        }) => commands::cone::run(&task, at, json, output.as_deref(), chatter),
+        Some(Command::Render {
+            task,
+            plan,
+            output,
+            goal,
+        }) => commands::render::run(&task, &plan, &output, goal),
         Some(Command::Plan {
             task,
             seed,
@@ -265,7 +290,7 @@ fn main() -> ExitCode {
             json,
             goal,
             planner,
-        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner),
+        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner, chatter),
         Some(Command::Map {
             task,
             x,
@@ -290,6 +315,7 @@ fn main() -> ExitCode {
             svg,
             html,
             planner,
+            chatter,
         }),
         Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),
         Some(Command::Bench {
@@ -335,8 +361,9 @@ fn main() -> ExitCode {
             task,
             plan,
             output,
+            goal,
             args,
-        }) => commands::execute::run(&task, &plan, &output, &args),
+        }) => commands::execute::run(&task, &plan, &output, goal, &args),
         Some(Command::Sweep {
             task,
             plan,
@@ -345,6 +372,7 @@ fn main() -> ExitCode {
             finger_friction,
             tilt,
             json,
+            goal,
         }) => commands::sweep::run(
             &task,
             &plan,
@@ -355,6 +383,7 @@ fn main() -> ExitCode {
             },
             tilt,
             json,
+            goal,
         ),
         None => commands::bench::default_job(),
     };

@@ -282,7 +282,8 @@ fn plan_goal_overrides_the_task_goal() {
         plan.to_str().unwrap(),
     ]);
     assert_eq!(bad.status.code(), Some(2));
-    // A goal where the pad does not fit is a status, exit 2.
+    // A goal where the pad does not fit is invalid input, exit 1, as from
+    // the task file (issue 21).
     let off = run(&[
         "plan",
         "examples/tasks/t-shape.toml",
@@ -290,9 +291,10 @@ fn plan_goal_overrides_the_task_goal() {
         "45,30,0",
         "--json",
     ]);
-    assert_eq!(off.status.code(), Some(2));
-    let v: Value = serde_json::from_slice(&off.stdout).unwrap();
-    assert_eq!(v["status"], "invalid_goal");
+    assert_eq!(off.status.code(), Some(1));
+    assert!(off.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&off.stderr)
+        .contains("--goal [45.000, 30.000, 0.000°]: the finger pad"));
     let bad_flag = run(&["plan", "examples/tasks/t-shape.toml", "--goal", "1,2"]);
     assert_eq!(bad_flag.status.code(), Some(1));
 }

@@ -3,10 +3,13 @@
 //! `PlanError`. The pure-Python package `fixtureless` re-exports them;
 //! `python/fixtureless/_fixtureless.pyi` types them.
 
+mod cancel;
 mod errors;
 mod json;
+mod motion;
 mod plan;
 mod planning;
+mod settings;
 mod task;
 
 use pyo3::prelude::*;
@@ -20,7 +23,7 @@ fn _fixtureless(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
     m.add_function(wrap_pyfunction!(planning::plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(planning::verify, m)?)?;
-    m.add_function(wrap_pyfunction!(planning::execute, m)?)?;
+    m.add_function(wrap_pyfunction!(motion::execute, m)?)?;
     m.add_function(wrap_pyfunction!(planning::_atlas, m)?)?;
     m.add("TaskError", py.get_type::<errors::TaskError>())?;
     m.add("PlanError", py.get_type::<errors::PlanError>())?;

@@ -14,8 +14,12 @@ use pyo3::types::PyTuple;
 pub struct Plan {
     pub file: PlanFile,
     /// The task it was planned for (planning, or `Plan.from_json(text,
-    /// task)`).
+    /// task)`), shared by every plan of a batch.
     pub task: Option<Py<Task>>,
+    /// The goal it was planned to when a call gave one (`goal=`,
+    /// `plan_many`'s goals): the task is aimed at it only when the figure
+    /// is drawn, so a batch of many goals holds one task, not one per goal.
+    pub goal: Option<[f64; 3]>,
 }
 
 impl Plan {
@@ -39,7 +43,27 @@ impl Plan {
     #[pyo3(signature = (text, task = None))]
     fn from_json(text: &str, task: Option<Py<Task>>) -> PyResult<Self> {
         let file = PlanFile::from_json(text, "<string>").py()?;
-        Ok(Plan { file, task })
+        Ok(Plan {
+            file,
+            task,
+            goal: None,
+        })
+    }
+
+    /// Rebuilds a pickled plan: its JSON, task and goal.
+    #[staticmethod]
+    #[pyo3(signature = (text, task = None, goal = None))]
+    fn _restore(
+        py: Python<'_>,
+        text: &str,
+        task: Option<Py<Task>>,
+        goal: Option<[f64; 3]>,
+    ) -> PyResult<Self> {
+        let file = PlanFile::from_json(text, "<string>").py()?;
+        if let (Some(t), Some(g)) = (&task, goal) {
+            t.bind(py).get().checked_goal(g)?;
+        }
+        Ok(Plan { file, task, goal })
     }
 
     /// The JSON `fixtureless plan --json` prints for this plan, byte for
@@ -173,6 +197,14 @@ impl Plan {
     /// when the plan's task is unknown or the plan has no pushes.
     fn _repr_svg_(&self, py: Python<'_>) -> Option<String> {
         let task = self.task.as_ref()?.bind(py).get();
+        let aimed;
+        let task = match self.goal {
+            Some(g) => {
+                aimed = task.aimed(g).ok()?;
+                &aimed
+            }
+            None => task,
+        };
         let plan = self.file.resolve(&task.task, "<plan>").ok()?;
         fixtureless::render::plan_svg(&task.task, &plan).ok()
     }
@@ -197,16 +229,13 @@ impl Plan {
             .unwrap_or(false)
     }
 
-    /// Pickles as its JSON and its task.
+    /// Pickles as its JSON, its task and its goal.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let py = slf.py();
-        let ctor = slf.get_type().getattr("from_json")?;
+        let ctor = slf.get_type().getattr("_restore")?;
         let me = slf.get();
-        let task = match &me.task {
-            Some(t) => t.clone_ref(py).into_bound(py).into_any(),
-            None => py.None().into_bound(py),
-        };
-        let args = PyTuple::new(py, [me.file.to_json().into_pyobject(py)?.into_any(), task])?;
+        let task = me.task.as_ref().map(|t| t.clone_ref(py));
+        let args = (me.file.to_json(), task, me.goal).into_pyobject(py)?;
         PyTuple::new(py, [ctor, args.into_any()])
     }
 }

@@ -1,157 +1,28 @@
-//! `plan`, `plan_many`, `verify` and `execute`.
+//! `plan`, `plan_many`, `_atlas` and `verify`.
 //!
 //! Planning runs with the GIL released, on a worker (a rayon thread for
 //! `plan`, a scoped thread driving the rayon pool for `plan_many`), while
-//! the calling thread checks for signals every [`POLL`]: a Ctrl-C raises
-//! the cancel flag of the run (docs/design.md §6, "termination") and then
-//! `KeyboardInterrupt`.
+//! the calling thread waits for it and for Ctrl-C ([`crate::cancel`]).
 
+use crate::cancel::{wait, Slot};
 use crate::errors::{to_py, IntoPy};
 use crate::plan::Plan;
+use crate::settings::settings;
 use crate::task::Task;
 use fixtureless::error::Error;
-use fixtureless::execute::{execute as core_execute, ExecuteSettings};
-use fixtureless::io::{MotionFile, PlanFile};
+use fixtureless::io::PlanFile;
 use fixtureless::planner::{
-    plan_many as core_plan_many, BatchOptions, CancelToken, PlannerOutcome, PlannerSettings, Query,
-    Termination, TrrtStar,
+    plan_many_with, BatchOptions, CancelToken, Query, Termination, TrrtStar,
 };
-use fixtureless::se2::Pose;
-use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::sync::{Arc, Condvar, Mutex};
-use std::time::Duration;
-
-/// How often a waiting call checks for Ctrl-C.
-const POLL: Duration = Duration::from_millis(20);
-
-/// The task's settings with `overrides` (a dict of `[planner]` keys), the
-/// seed and the time limit; every value is validated (a `TaskError` names
-/// `planner.<key>`).
-fn settings(
-    task: &Task,
-    seed: u64,
-    time_limit: Option<f64>,
-    overrides: Option<&Bound<'_, PyDict>>,
-) -> PyResult<PlannerSettings> {
-    let mut s = task.settings.clone();
-    if let Some(d) = overrides.filter(|d| !d.is_empty()) {
-        let text = crate::json::dumps(d.as_any())?;
-        let extra: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| to_py(Error::setting("planner", e.to_string())))?;
-        let mut base = serde_json::to_value(&s).expect("settings serialise");
-        if let (Some(b), Some(x)) = (base.as_object_mut(), extra.as_object()) {
-            for (k, v) in x {
-                if !b.contains_key(k) {
-                    return Err(to_py(Error::setting(
-                        format!("planner.{k}"),
-                        "is not a planner setting (see the README's [planner] table)",
-                    )));
-                }
-                b.insert(k.clone(), v.clone());
-            }
-        }
-        s = serde_json::from_value(base).map_err(|e| {
-            to_py(Error::setting(
-                "planner",
-                format!("a keyword argument has the wrong type: {e}"),
-            ))
-        })?;
-    }
-    s.seed = seed;
-    if let Some(t) = time_limit {
-        s.time_limit = t;
-    }
-    s.validate().py()?;
-    Ok(s)
-}
-
-fn goal_pose(goal: [f64; 3]) -> PyResult<Pose> {
-    if goal.iter().any(|x| !x.is_finite()) {
-        return Err(pyo3::exceptions::PyValueError::new_err(format!(
-            "goal: the pose must be finite, got {goal:?}"
-        )));
-    }
-    Ok(Pose::from_mm_deg(goal))
-}
-
-/// A result a worker hands to the waiting caller (`Sync`, unlike a
-/// channel's receiver, so the wait can run with the GIL released).
-pub struct Slot<T> {
-    value: Mutex<Option<T>>,
-    ready: Condvar,
-}
-
-impl<T> Slot<T> {
-    fn new() -> Arc<Self> {
-        Arc::new(Slot {
-            value: Mutex::new(None),
-            ready: Condvar::new(),
-        })
-    }
-
-    fn put(&self, v: T) {
-        *self.value.lock().unwrap_or_else(|e| e.into_inner()) = Some(v);
-        self.ready.notify_all();
-    }
-
-    /// The value, if it arrives within `timeout`.
-    fn take(&self, timeout: Option<Duration>) -> Option<T> {
-        let mut g = self.value.lock().unwrap_or_else(|e| e.into_inner());
-        loop {
-            if let Some(v) = g.take() {
-                return Some(v);
-            }
-            g = match timeout {
-                None => self.ready.wait(g).unwrap_or_else(|e| e.into_inner()),
-                Some(t) => {
-                    let (g, r) = self
-                        .ready
-                        .wait_timeout(g, t)
-                        .unwrap_or_else(|e| e.into_inner());
-                    if r.timed_out() {
-                        let mut g = g;
-                        return g.take();
-                    }
-                    g
-                }
-            };
-        }
-    }
-}
-
-/// Waits for `slot` with the GIL released, checking for signals; on one,
-/// raises `cancel`, waits for the run to stop, and returns the signal's
-/// exception.
-fn wait<T: Send>(py: Python<'_>, slot: &Slot<T>, cancel: &CancelToken) -> PyResult<T> {
-    loop {
-        if let Some(v) = py.detach(|| slot.take(Some(POLL))) {
-            return Ok(v);
-        }
-        if let Err(e) = py.check_signals() {
-            cancel.cancel();
-            // The run stops within an iteration; wait for it so no work
-            // outlives the call.
-            let _ = py.detach(|| slot.take(None));
-            return Err(e);
-        }
-    }
-}
-
-/// `task` aimed at `goal` when the call gave one (so `verify` and the
-/// figure of its plans use that goal), else `task`.
-fn task_for(py: Python<'_>, task: &Bound<'_, Task>, goal: Option<[f64; 3]>) -> PyResult<Py<Task>> {
-    Ok(match goal {
-        None => task.clone().unbind(),
-        Some(g) => Py::new(py, task.get().aimed(g))?,
-    })
-}
+use std::sync::Arc;
 
 /// Plans a regrasp of `task`.
 ///
-/// `seed` seeds the planner (the same task, settings and seed give the same
-/// plan, byte for byte); `goal` (`[x mm, z mm, θ deg]`) replaces the task's
+/// `seed` seeds the planner (default: the task file's `[planner] seed`, as
+/// the CLI's; the same task, settings and seed give the same plan, byte for
+/// byte); `goal` (`[x mm, z mm, θ deg]`) replaces the task's
 /// goal, or `goal_region` (`{"x": (min, max), "z": ..., "theta": ...}`, mm,
 /// mm, deg) with a box any pose of which will do; `time_limit` (seconds) and any `[planner]` key given as a keyword
 /// (`max_iterations=...`, `long_pushes=...`) override the task file's
@@ -159,11 +30,11 @@ fn task_for(py: Python<'_>, task: &Bound<'_, Task>, goal: Option<[f64; 3]>) -> P
 /// an exception; invalid settings raise `TaskError`. Ctrl-C stops the run
 /// and raises `KeyboardInterrupt`.
 #[pyfunction]
-#[pyo3(signature = (task, seed = 1, goal = None, time_limit = None, goal_region = None, **settings_kwargs))]
+#[pyo3(signature = (task, seed = None, goal = None, time_limit = None, goal_region = None, **settings_kwargs))]
 pub fn plan(
     py: Python<'_>,
     task: &Bound<'_, Task>,
-    seed: u64,
+    seed: Option<u64>,
     goal: Option<[f64; 3]>,
     time_limit: Option<f64>,
     goal_region: Option<&Bound<'_, PyDict>>,
@@ -179,10 +50,11 @@ pub fn plan(
         return plan(py, &regioned, seed, None, time_limit, None, settings_kwargs);
     }
     let t = task.get();
+    let seed = seed.unwrap_or(t.settings.seed);
     let s = settings(t, seed, time_limit, settings_kwargs)?;
     let mut planner = TrrtStar::new(Arc::clone(&t.task), s).py()?;
     if let Some(g) = goal {
-        planner = planner.with_goal(goal_pose(g)?);
+        planner = planner.with_goal(t.checked_goal(g)?);
     }
     let cancel = CancelToken::new();
     let termination = Termination::from_settings(planner.settings()).with_cancel(cancel.clone());
@@ -192,41 +64,61 @@ pub fn plan(
     let out = wait(py, &slot, &cancel)?;
     Ok(Plan {
         file: PlanFile::from_outcome(&t.task, seed, &out),
-        task: Some(task_for(py, task, goal)?),
+        task: Some(task.clone().unbind()),
+        goal,
     })
 }
 
 /// Plans every (goal, seed) pair in parallel, with the GIL released:
 /// `goals` is an array `(g, 3)` of `[x mm, z mm, θ deg]` (`None`: the
-/// task's goal), `seeds` a list of seeds, `threads` the worker count
-/// (`None`: all cores). Returns `plans[goal][seed]`, each equal to the
-/// `plan` call with that goal and seed. Ctrl-C cancels the whole batch.
+/// task's goal), `seeds` a list of seeds (`None`: the task file's
+/// `[planner] seed`), `threads` the worker count (`None`: all cores; at
+/// most 1024). Returns `plans[goal][seed]`, each equal to the `plan` call
+/// with that goal and seed; every plan shares the one task. Ctrl-C cancels
+/// the whole batch.
 #[pyfunction]
 #[pyo3(signature = (task, goals = None, seeds = None, threads = None, time_limit = None, **settings_kwargs))]
 pub fn plan_many(
     py: Python<'_>,
     task: &Bound<'_, Task>,
-    goals: Option<Vec<[f64; 3]>>,
+    goals: Option<&Bound<'_, PyAny>>,
     seeds: Option<Vec<u64>>,
     threads: Option<usize>,
     time_limit: Option<f64>,
     settings_kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Vec<Vec<Plan>>> {
     let t = task.get();
-    let seeds = seeds.unwrap_or_else(|| vec![1]);
+    let seeds = seeds.unwrap_or_else(|| vec![t.settings.seed]);
     if seeds.is_empty() {
         return Err(pyo3::exceptions::PyValueError::new_err(
             "seeds: give at least one seed",
         ));
     }
+    if let Some(n) = threads.filter(|&n| n > fixtureless::limits::MAX_THREADS) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "threads: must be from 1 to {} (None: all cores), got {n}",
+            fixtureless::limits::MAX_THREADS
+        )));
+    }
     let s = settings(t, seeds[0], time_limit, settings_kwargs)?;
     let goals: Vec<Option<[f64; 3]>> = match goals {
         None => vec![None],
-        Some(g) => g.into_iter().map(Some).collect(),
+        Some(g) => goal_rows(g)?.into_iter().map(Some).collect(),
     };
     let mut queries: Vec<Query> = Vec::with_capacity(goals.len() * seeds.len());
-    for g in &goals {
-        let goal = g.map(goal_pose).transpose()?;
+    for (i, g) in goals.iter().enumerate() {
+        // Outside the limits is an error for the batch; a goal where the
+        // pad does not fit is a status in its slot (`invalid_goal`), as an
+        // atlas cell's is, so one bad goal does not void a thousand.
+        let goal = match g {
+            Some(g) => {
+                if let Some(why) = fixtureless::limits::configuration_fault(*g) {
+                    return Err(to_py(Error::task(&t.source, format!("goals[{i}]"), why)));
+                }
+                Some(fixtureless::se2::Pose::from_mm_deg(*g))
+            }
+            None => None,
+        };
         queries.extend(seeds.iter().map(|&seed| Query { goal, seed }));
     }
     let cancel = CancelToken::new();
@@ -236,43 +128,51 @@ pub fn plan_many(
     };
     let arc = Arc::clone(&t.task);
     let slot = Slot::new();
-    // The plan files are made (and the outcomes dropped) on the workers too.
-    let sequential = threads == Some(1);
+    // Each outcome becomes its plan file on the worker that planned it, and
+    // its tree is dropped there.
     let files = std::thread::scope(|scope| {
         scope.spawn(|| {
-            let files = core_plan_many(&arc, &s, &queries, &options).map(|outs| {
-                let file =
-                    |(o, q): (PlannerOutcome, &Query)| PlanFile::from_outcome(&arc, q.seed, &o);
-                if sequential {
-                    outs.into_iter().zip(&queries).map(file).collect::<Vec<_>>()
-                } else {
-                    use rayon::prelude::*;
-                    outs.into_par_iter()
-                        .zip(queries.par_iter())
-                        .map(file)
-                        .collect()
-                }
+            let files = plan_many_with(&arc, &s, &queries, &options, |o, q| {
+                PlanFile::from_outcome(&arc, q.seed, &o)
             });
             slot.put(files)
         });
         wait(py, &slot, &cancel)
     })?
     .py()?;
+    let shared = task.clone().unbind();
     let mut rows = Vec::with_capacity(goals.len());
     let mut it = files.into_iter();
     for g in &goals {
-        let owner = task_for(py, task, *g)?;
         let mut row = Vec::with_capacity(seeds.len());
         for _ in 0..seeds.len() {
             let file = it.next().expect("one plan per query");
             row.push(Plan {
                 file,
-                task: Some(owner.clone_ref(py)),
+                task: Some(shared.clone_ref(py)),
+                goal: *g,
             });
         }
         rows.push(row);
     }
     Ok(rows)
+}
+
+/// `goals` as rows `[x, z, θ]`: a sequence of triples or an `(n, 3)` array;
+/// anything else is a `ValueError` that says what was given.
+fn goal_rows(goals: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]>> {
+    if let Ok(rows) = goals.extract::<Vec<[f64; 3]>>() {
+        return Ok(rows);
+    }
+    let one = goals.extract::<[f64; 3]>().is_ok();
+    Err(pyo3::exceptions::PyValueError::new_err(if one {
+        "goals: expected several goals, an (n, 3) array or a list of [x, z, theta]; got one goal: pass goals=[goal] (or plan(task, goal=goal))".to_string()
+    } else {
+        format!(
+            "goals: expected an (n, 3) array or a list of [x, z, theta] (mm, mm, deg), got {}",
+            goals.repr().map(|r| r.to_string()).unwrap_or_default()
+        )
+    }))
 }
 
 /// The regrasp atlas as `fixtureless map` writes it (a dict of the
@@ -301,11 +201,11 @@ pub fn _atlas<'py>(
     let t = task.get();
     let s = settings(t, 1, time_limit, settings_kwargs)?;
     let g = t.task.goal.to_mm_deg()[2];
-    let axis = |(min, max, n): (f64, f64, usize), name: &str| Axis::new(min, max, n, name).py();
+    let (tmin, tmax, tn) = theta.unwrap_or((g, g, 1));
     let grid = Grid {
-        x: axis(x, "x")?,
-        z: axis(z, "z")?,
-        theta: axis(theta.unwrap_or((g, g, 1)), "theta")?,
+        x: Axis::new(x.0, x.1, x.2, "x").py()?,
+        z: Axis::new(z.0, z.1, z.2, "z").py()?,
+        theta: Axis::angle(tmin, tmax, tn, "theta").py()?,
     };
     let cancel = CancelToken::new();
     let options = AtlasOptions {
@@ -335,53 +235,4 @@ pub fn _atlas<'py>(
 #[pyfunction]
 pub fn verify(task: &Bound<'_, Task>, plan: &Bound<'_, Plan>) -> Vec<String> {
     plan.get().file.verify(&task.get().task).faults
-}
-
-/// The plan run in the world against the task's ledge, as `fixtureless
-/// execute` does: a dict of `"t"` (`np.ndarray (m,)`, s), `"gripper"` and
-/// `"object"` (`np.ndarray (m, 3)`, world poses x mm, z mm, θ deg),
-/// `"phase"` and `"pusher"` (lists of `m` str), `"task"` and `"feature"`:
-/// the data of `motion.json`. A plan that does not verify raises
-/// `PlanError`.
-#[pyfunction]
-pub fn execute<'py>(
-    py: Python<'py>,
-    task: &Bound<'py, Task>,
-    plan: &Bound<'py, Plan>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let t = &task.get().task;
-    let core_plan = plan.get().file.resolve(t, "<plan>").py()?;
-    let motion = core_execute(t, &core_plan, t.feature(), &ExecuteSettings::default()).py()?;
-    let file = MotionFile::new(t, &motion);
-    let m = file.waypoints.len();
-    let out = PyDict::new(py);
-    out.set_item("task", &file.task)?;
-    let feature = serde_json::to_string(&file.feature).expect("features serialise");
-    out.set_item("feature", crate::json::loads(py, &feature)?)?;
-    let ts: Vec<f64> = file.waypoints.iter().map(|w| w.t).collect();
-    out.set_item("t", PyArray1::from_vec(py, ts))?;
-    for (key, pick) in [
-        (
-            "gripper",
-            (|w| w.gripper) as fn(&fixtureless::io::WaypointRecord) -> [f64; 3],
-        ),
-        ("object", |w| w.object),
-    ] {
-        let flat: Vec<f64> = file.waypoints.iter().flat_map(pick).collect();
-        out.set_item(key, PyArray1::from_vec(py, flat).reshape([m, 3])?)?;
-    }
-    let phases: Vec<String> = file
-        .waypoints
-        .iter()
-        .map(|w| {
-            serde_json::to_value(w.phase)
-                .ok()
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default()
-        })
-        .collect();
-    out.set_item("phase", phases)?;
-    let pushers: Vec<String> = file.waypoints.iter().map(|w| w.pusher.clone()).collect();
-    out.set_item("pusher", pushers)?;
-    Ok(out)
 }

@@ -45,15 +45,30 @@ impl Task {
         })
     }
 
-    /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`, finite).
-    pub fn aimed(&self, goal: [f64; 3]) -> Task {
-        Task {
-            task: Arc::new(self.task.with_goal(Pose::from_mm_deg(goal))),
+    /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`), checked as a
+    /// task file's goal is (the limits, the pad fitting there): a
+    /// `TaskError` naming `goal` otherwise.
+    pub fn aimed(&self, goal: [f64; 3]) -> PyResult<Task> {
+        let task = self
+            .task
+            .aimed_at(goal)
+            .map_err(|why| to_py(Error::task(&self.source, "goal", why)))?;
+        Ok(Task {
+            task: Arc::new(task),
             settings: self.settings.clone(),
             text: self.text.clone(),
             source: self.source.clone(),
             goal: Some(goal),
             region: None,
+        })
+    }
+
+    /// `goal` checked as [`Task::aimed`] checks it, without making the
+    /// task: the pose to plan to.
+    pub fn checked_goal(&self, goal: [f64; 3]) -> PyResult<Pose> {
+        match self.task.goal_fault(goal) {
+            Some(why) => Err(to_py(Error::task(&self.source, "goal", why))),
+            None => Ok(Pose::from_mm_deg(goal)),
         }
     }
 
@@ -97,11 +112,22 @@ pub fn pose_array<'py>(py: Python<'py>, q: [f64; 3]) -> Bound<'py, PyArray1<f64>
 
 #[pymethods]
 impl Task {
-    /// Reads and validates a task file (TOML). Raises `TaskError` naming
-    /// the file, the field and the problem.
+    /// Reads and validates a task file (TOML), or a built-in task by name
+    /// (`"t-shape"`, `"u-channel"`, …) when no such file exists. Raises
+    /// `TaskError` naming the file, the field and the problem.
     #[staticmethod]
     fn load(path: std::path::PathBuf) -> PyResult<Self> {
         let source = path.display().to_string();
+        if !path.exists() {
+            if let Some(toml) = path.to_str().and_then(fixtureless::examples::built_in) {
+                return Task::from_text(toml.to_string(), source);
+            }
+            // The library's message: no such file, no built-in of that
+            // name (and which there are).
+            if let Err(e) = fixtureless::examples::load_or_built_in(&path) {
+                return Err(to_py(e));
+            }
+        }
         let text = fixtureless::io::read_text(Path::new(&path)).map_err(|problem| {
             crate::errors::to_py(fixtureless::error::Error::task(&source, "", problem))
         })?;
@@ -119,12 +145,7 @@ impl Task {
     /// The same task with another goal (`[x mm, z mm, θ deg]`), the file's
     /// tolerances.
     fn with_goal(&self, goal: [f64; 3]) -> PyResult<Task> {
-        if goal.iter().any(|x| !x.is_finite()) {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "goal: the pose must be finite, got {goal:?}"
-            )));
-        }
-        Ok(self.aimed(goal))
+        self.aimed(goal)
     }
 
     /// The same task with a goal region instead of its goal: `x`, `z` and
@@ -144,7 +165,7 @@ impl Task {
     ) -> PyResult<Task> {
         let t = Task::from_text(text, source)?;
         match (goal, region) {
-            (Some(g), _) => Ok(t.aimed(g)),
+            (Some(g), _) => t.aimed(g),
             (None, Some(r)) => t.regioned(r),
             (None, None) => Ok(t),
         }
@@ -229,9 +250,9 @@ impl Task {
     /// `"pushers"`: `{name: {"balanced": bool, "generators": np.ndarray
     /// (k, 3)}}`, unit generators `[v_x, v_z, ω rad]` (docs/design.md §4).
     fn cone<'py>(&self, py: Python<'py>, at: [f64; 3]) -> PyResult<Bound<'py, PyDict>> {
-        if at.iter().any(|x| !x.is_finite()) {
+        if let Some(why) = fixtureless::limits::configuration_fault(at) {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "at: the pose must be finite, got {at:?}"
+                "at: {why}"
             )));
         }
         let p = Pose::from_mm_deg(at).finger_center();

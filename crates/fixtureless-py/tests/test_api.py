@@ -174,12 +174,16 @@ def test_plan_many_equals_separate_plan_calls(tasks):
     goals = np.array([[25.0, 17.5, 0.0], [20.0, 15.0, 0.0], [45.0, 30.0, 0.0]])
     plans = fx.plan_many(task, goals=goals, seeds=[1, 2], threads=2)
     assert len(plans) == 3 and all(len(row) == 2 for row in plans)
-    for g, row in zip(goals, plans):
+    for g, row in zip(goals[:2], plans[:2]):
         for seed, p in zip([1, 2], row):
             one = fx.plan(task, seed=seed, goal=g)
             assert without_timing(p.to_json()) == without_timing(one.to_json())
-    # The third goal puts the pad off the T: a status in its slot.
+    # The third goal puts the pad off the T: a status in its slot of the
+    # batch (one bad goal does not void the others), an error from `plan`
+    # (as from the CLI's --goal).
     assert plans[2][0].status == "invalid_goal"
+    with pytest.raises(fx.TaskError, match="does not fit inside the object"):
+        fx.plan(task, seed=1, goal=goals[2])
     assert fx.plan_many(task)[0][0].solved
 
 
@@ -215,7 +219,13 @@ def test_any_goal_gives_a_status_and_solved_plans_are_certified(x, z, theta, see
     from pathlib import Path
 
     task = fx.Task.load(Path(__file__).resolve().parents[2] / "fixtureless" / "tasks" / "t-shape.toml")
-    plan = fx.plan(task, seed=seed, goal=[x, z, theta], max_iterations=2000)
+    try:
+        plan = fx.plan(task, seed=seed, goal=[x, z, theta], max_iterations=2000)
+    except fx.TaskError as e:
+        # A goal where the pad does not fit is invalid input, as from the
+        # task file and the CLI's --goal.
+        assert e.field == "goal" and "does not fit inside the object" in e.problem
+        return
     assert plan.status in KNOWN
     if plan.solved:
         assert fx.verify(task.with_goal([x, z, theta]), plan) == []

@@ -68,6 +68,74 @@ pub const EXAMPLES: [Example; 3] = [
     },
 ];
 
+/// The hard suite (`tasks/hard/`): regressions of shapes the paper's three
+/// do not cover, built in like them.
+pub const HARD: [(&str, &str); 7] = [
+    ("l-bracket", include_str!("../tasks/hard/l-bracket.toml")),
+    ("polygon-24", include_str!("../tasks/hard/polygon-24.toml")),
+    (
+        "rectangle-low-friction",
+        include_str!("../tasks/hard/rectangle-low-friction.toml"),
+    ),
+    (
+        "square-turn-180",
+        include_str!("../tasks/hard/square-turn-180.toml"),
+    ),
+    (
+        "trapezoid-all-faces",
+        include_str!("../tasks/hard/trapezoid-all-faces.toml"),
+    ),
+    ("trapezoid", include_str!("../tasks/hard/trapezoid.toml")),
+    ("u-channel", include_str!("../tasks/hard/u-channel.toml")),
+];
+
+/// The TOML text of the built-in task called `name` (its file name
+/// without `.toml`, which is also its `[task] name`: `t-shape`,
+/// `u-channel`, …), if there is one.
+pub fn built_in(name: &str) -> Option<&'static str> {
+    let name = name.strip_suffix(".toml").unwrap_or(name);
+    EXAMPLES
+        .iter()
+        .map(|e| (e.file.trim_end_matches(".toml"), e.toml))
+        .chain(HARD)
+        .find(|(n, _)| *n == name)
+        .map(|(_, toml)| toml)
+}
+
+/// Reads a task file, or, when no file is at `path` and `path` is a
+/// built-in task's name (`t-shape`, `u-channel`, …: [`built_in`]), that
+/// task: wherever a task file is taken (every command, Python's
+/// `Task.load`), a built-in name works. A missing file that is no
+/// built-in's name is an error that lists them.
+pub fn load_or_built_in(path: &std::path::Path) -> Result<LoadedTask, Error> {
+    if !path.exists() {
+        if let Some(toml) = path.to_str().and_then(built_in) {
+            return LoadedTask::from_toml_str(toml, path.to_str().unwrap_or_default());
+        }
+        let name = path.display().to_string();
+        if path.components().count() == 1 && path.extension().is_none() {
+            return Err(Error::task(
+                &name,
+                "",
+                format!(
+                    "no such file, and no built-in task of that name (built in: {})",
+                    built_in_names().join(", ")
+                ),
+            ));
+        }
+    }
+    LoadedTask::load(path)
+}
+
+/// The names of the built-in tasks, in [`EXAMPLES`] then [`HARD`] order.
+pub fn built_in_names() -> Vec<&'static str> {
+    EXAMPLES
+        .iter()
+        .map(|e| e.file.trim_end_matches(".toml"))
+        .chain(HARD.iter().map(|(n, _)| *n))
+        .collect()
+}
+
 /// A random regrasp task, seeded: a star-shaped polygon of 4 to 12
 /// vertices (20–50 mm from its centre), every face a pusher
 /// (`[auto_pushers]`, μ_p 0.3–0.8), pads of radius 5 mm, and a start and a
@@ -163,5 +231,19 @@ mod tests {
         assert!((c[0] + 22.5).abs() < 1e-9);
         // Bar 1750 mm² at z = 0, stem 625 mm² at z = −25.
         assert!((c[1] - (-25.0 * 625.0 / 2375.0)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn every_built_in_task_is_found_by_its_own_name() {
+        // The name is the file's stem and the task's `name`, so a plan made
+        // from the built-in verifies against the file and back.
+        for name in built_in_names() {
+            let toml = built_in(name).unwrap();
+            let t = crate::io::task_from_toml(toml, name).unwrap();
+            assert_eq!(t.name, name);
+            assert_eq!(built_in(&format!("{name}.toml")), Some(toml));
+        }
+        assert_eq!(built_in_names().len(), 10);
+        assert_eq!(built_in("no-such-task"), None);
     }
 }

@@ -18,6 +18,8 @@ pub const MASS: (f64, f64) = (1e-6, 1e4);
 pub const GRASP_FORCE: (f64, f64) = (1e-6, 1e6);
 /// Largest friction coefficient (pusher or finger).
 pub const MAX_FRICTION: f64 = 100.0;
+/// A friction coefficient's domain: `[0, MAX_FRICTION]`.
+pub const FRICTION: (f64, f64) = (0.0, MAX_FRICTION);
 /// `L` relative to the object's diameter.
 pub const CHARACTERISTIC_LENGTH_RATIO: (f64, f64) = (1e-3, 1e3);
 /// Largest task or plan file, bytes (16 MiB).
@@ -34,10 +36,52 @@ pub const MAX_WAYPOINTS: usize = 1_000_000;
 pub const MAX_TIME_LIMIT: f64 = 1e6;
 /// Largest planner iteration counts.
 pub const MAX_ITERATIONS: u64 = 1_000_000_000_000;
+/// Most worker threads of a batch, an atlas or a bench.
+pub const MAX_THREADS: usize = 1024;
 /// Execution speeds: mm/s and deg/s.
 pub const SPEED: (f64, f64) = (1e-3, 1e6);
 /// Largest transfer clearance, mm.
 pub const MAX_CLEARANCE: f64 = 1e4;
+
+/// Why `v` is not a coordinate (finite, within `±MAX_COORDINATE` mm), if
+/// it is not; `name` names it in the sentence (`X`, `goal x`).
+pub fn coordinate_fault(name: &str, v: f64) -> Option<String> {
+    magnitude_fault(name, v, MAX_COORDINATE, " mm")
+}
+
+/// Why `v` is not a configuration angle (finite, within `±MAX_ANGLE_DEG`
+/// degrees), if it is not.
+pub fn angle_fault(name: &str, v: f64) -> Option<String> {
+    magnitude_fault(name, v, MAX_ANGLE_DEG, "°")
+}
+
+fn magnitude_fault(name: &str, v: f64, limit: f64, unit: &str) -> Option<String> {
+    if !v.is_finite() {
+        Some(format!("{name} is not a finite number ({v})"))
+    } else if v.abs() > limit {
+        Some(format!(
+            "{name} = {}{unit} is outside ±{}{unit}, the range in which the arithmetic is exact enough",
+            show(v),
+            show(limit)
+        ))
+    } else {
+        None
+    }
+}
+
+/// Why `q = [x mm, z mm, θ deg]` is not a configuration (a start, goal or
+/// pose argument), if it is not: the one check of every path a pose comes
+/// in by (task files, `--goal`/`--at`, Python's `goal=`/`at=`, pickles).
+pub fn configuration_fault(q: [f64; 3]) -> Option<String> {
+    coordinate_fault("x", q[0])
+        .or_else(|| coordinate_fault("z", q[1]))
+        .or_else(|| angle_fault("theta", q[2]))
+}
+
+/// Whether `v` is a number in `[lo, hi]` (NaN is in no domain).
+pub fn within(v: f64, (lo, hi): (f64, f64)) -> bool {
+    v >= lo && v <= hi
+}
 
 /// A number as a message shows it: plain, or in exponent form when very
 /// large or very small (`1e200`, not two hundred digits).
@@ -66,6 +110,32 @@ mod tests {
         assert_eq!(show(12.5), "12.5");
         assert_eq!(show(0.0), "0");
         assert_eq!(show(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn configurations_are_held_to_millimetres_and_degrees() {
+        assert_eq!(configuration_fault([1.0, -2.0, 90.0]), None);
+        let far = configuration_fault([1e300, 0.0, 0.0]).unwrap();
+        assert!(
+            far.starts_with("x = 1e300 mm is outside ±1000000 mm"),
+            "{far}"
+        );
+        let turned = configuration_fault([0.0, 0.0, 1e5]).unwrap();
+        assert!(
+            turned.starts_with("theta = 100000° is outside ±3600°"),
+            "{turned}"
+        );
+        let nan = configuration_fault([0.0, f64::NAN, 0.0]).unwrap();
+        assert!(nan.starts_with("z is not a finite number"), "{nan}");
+    }
+
+    #[test]
+    fn nan_and_infinity_are_in_no_domain() {
+        assert!(within(20.0, GRASP_FORCE));
+        assert!(!within(f64::NAN, GRASP_FORCE));
+        assert!(!within(1e308, GRASP_FORCE));
+        assert!(within(0.0, FRICTION));
+        assert!(!within(-0.0001, FRICTION));
     }
 
     #[test]

@@ -8,7 +8,6 @@
 //! count) are checked by [`crate::io::PlanFile::verify`], which shares the
 //! step checks here.
 
-use crate::limits;
 use crate::model::{MotionValidator, Plan, PlanStep, Propagation, PushModel, Task};
 use crate::se2::Pose;
 
@@ -211,6 +210,9 @@ pub fn uncertainty_faults(
     let Some(b) = b else {
         return vec!["the plan is a box-cones plan but records no uncertainty box".to_string()];
     };
+    if let Some(why) = b.domain_fault() {
+        return vec![format!("the plan's uncertainty box is not valid: {why}")];
+    }
     match task.uncertainty.parameter_box() {
         Err(field) => vec![format!(
             "the plan holds over a box of parameters, but the task gives no {field}"
@@ -236,13 +238,9 @@ pub fn parameters_fault(plan_propagation: Propagation, has_parameters: bool) -> 
 pub fn parameters_mismatch(task: &Task, p: crate::dynamics::PhysicalParameters) -> Vec<String> {
     let mut faults = Vec::new();
     let (m, n, mu) = (p.mass, p.grasp_force, p.finger_friction);
-    let within = |v: f64, (lo, hi): (f64, f64)| v.is_finite() && v >= lo && v <= hi;
-    if !within(m, limits::MASS)
-        || !within(n, limits::GRASP_FORCE)
-        || !within(mu, (0.0, limits::MAX_FRICTION))
-    {
+    if let Some(why) = p.domain_fault() {
         faults.push(format!(
-            "the plan's parameters (mass {m} kg, grasp force {n} N, finger friction {mu}) are outside the valid ranges"
+            "the plan's parameters (mass {m} kg, grasp force {n} N, finger friction {mu}) are not valid: {why}"
         ));
         return faults;
     }

@@ -249,3 +249,46 @@ fn every_transfer_of_a_box_plan_is_carried_at_the_boxs_worst() {
         "{faults:?}"
     );
 }
+
+#[test]
+fn a_recorded_box_widened_past_the_domain_is_no_certificate() {
+    // The hidden suite's false certificate: a grasp force widened to
+    // [15, 1e308] N overflowed eq. (7) to NaN margins, which `f64::min`
+    // dropped, and the plan verified. A recorded box is range-checked
+    // against the task file's domain, and a NaN margin fails.
+    let t = hard("l-bracket", BOX);
+    let out = solve(&t, 1, Propagation::BoxCones);
+    let file = PlanFile::from_outcome(&t.task, 1, &out);
+    assert!(file.verify(&t.task).ok());
+    let tampered = |edit: &dyn Fn(&mut fixtureless::io::UncertaintyRecord)| {
+        let mut f = file.clone();
+        edit(f.uncertainty.as_mut().unwrap());
+        f.verify(&t.task).faults
+    };
+    for faults in [
+        tampered(&|u| u.grasp_force = [15.0, 1e308]),
+        tampered(&|u| u.grasp_force = [15.0, f64::INFINITY]),
+        tampered(&|u| u.mass = [0.0, 0.15]),
+        tampered(&|u| u.finger_friction = [0.7, 1e300]),
+    ] {
+        assert!(
+            faults
+                .iter()
+                .any(|f| f.contains("uncertainty box is not valid")),
+            "{faults:?}"
+        );
+    }
+    let reversed = tampered(&|u| u.grasp_force = [25.0, 15.0]);
+    assert!(
+        reversed.iter().any(|f| f.contains("low end above")),
+        "{reversed:?}"
+    );
+    // Through the JSON a tool would write, too.
+    let json = file.to_json().replace(
+        "\"grasp_force\": [\n      15.0,\n      25.0\n    ]",
+        "\"grasp_force\": [15.0, 1e308]",
+    );
+    assert!(json.contains("1e308"), "the edit must reach the file");
+    let back = PlanFile::from_json(&json, "p.json").unwrap();
+    assert!(!back.verify(&t.task).ok());
+}

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 
 /// Validates the task and prints it: for people, or with `json` the
 /// resolved task for other tools (warnings are then part of the JSON).
-pub fn run(path: &Path, json: bool) -> Result<ExitCode> {
+pub fn run(path: &Path, json: bool, chatter: super::Chatter) -> Result<ExitCode> {
     let loaded = super::load(path)?;
     if json {
         print!(
@@ -20,7 +20,7 @@ pub fn run(path: &Path, json: bool) -> Result<ExitCode> {
             ResolvedTask::new(&loaded.task, &loaded.settings).to_json()
         );
     } else {
-        super::print_warnings(&loaded.task);
+        chatter.warnings(&loaded.task);
         print!("{}", report(&loaded.task, &loaded.settings));
     }
     Ok(ExitCode::SUCCESS)

@@ -55,7 +55,13 @@ pub fn cone_report(task: &Task, at: [f64; 3]) -> ConeReport {
 }
 
 /// Prints the cones.
-pub fn run(path: &Path, at: [f64; 3], json: bool, output: Option<&Path>) -> Result<ExitCode> {
+pub fn run(
+    path: &Path,
+    at: [f64; 3],
+    json: bool,
+    output: Option<&Path>,
+    chatter: super::Chatter,
+) -> Result<ExitCode> {
     let task = super::load_task(path)?;
     if let Some(out) = output {
         if out.extension().and_then(|e| e.to_str()) != Some("svg") {
@@ -78,17 +84,19 @@ pub fn run(path: &Path, at: [f64; 3], json: bool, output: Option<&Path>) -> Resu
     }
     let fit = task.pad_fit(Pose::from_mm_deg(at));
     if !fit.fits() {
-        eprintln!(
-            "warning: {}: at {} the finger pad does not fit inside the object (it crosses the boundary by {:.3} mm)",
-            task.source,
-            format::config(at),
-            -fit.clearance
+        chatter.warn(
+            &task.source,
+            &format!(
+                "at {} the finger pad does not fit inside the object (it crosses the boundary by {:.3} mm)",
+                format::config(at),
+                -fit.clearance
+            ),
         );
     }
     if json {
         println!("{}", serde_json::to_string(&report)?);
     } else {
-        super::print_warnings(&task);
+        chatter.warnings(&task);
         print!("{}", human(&report));
         if let Some(out) = output {
             println!("cone figure written to {}", out.display());

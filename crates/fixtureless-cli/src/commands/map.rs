@@ -27,6 +27,7 @@ pub struct MapArgs {
     pub svg: Option<PathBuf>,
     pub html: Option<PathBuf>,
     pub planner: PlannerArgs,
+    pub chatter: super::Chatter,
 }
 
 /// A progress bar on stderr when it is a terminal, hidden otherwise (CI,
@@ -50,16 +51,21 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
 pub fn run(args: &MapArgs) -> Result<ExitCode> {
     let loaded = super::load(&args.task)?;
     let task = Arc::new(loaded.task);
-    super::print_warnings(&task);
+    args.chatter.warnings(&task);
     let settings = args.planner.apply(&loaded.settings, &task.source, None)?;
-    let axis = |(min, max, n): (f64, f64, usize), flag: &str| {
-        Axis::new(min, max, n, flag).map_err(|e| anyhow::anyhow!("{flag}: {}", e.problem()))
+    type New = fn(f64, f64, usize, &str) -> Result<Axis, fixtureless::error::Error>;
+    let axis = |(min, max, n): (f64, f64, usize), flag: &str, new: New| {
+        new(min, max, n, flag).map_err(|e| anyhow::anyhow!("{flag}: {}", e.problem()))
     };
     let goal_theta = task.goal.to_mm_deg()[2];
     let grid = Grid {
-        x: axis(args.x, "--x")?,
-        z: axis(args.z, "--z")?,
-        theta: axis(args.theta.unwrap_or((goal_theta, goal_theta, 1)), "--theta")?,
+        x: axis(args.x, "--x", Axis::new)?,
+        z: axis(args.z, "--z", Axis::new)?,
+        theta: axis(
+            args.theta.unwrap_or((goal_theta, goal_theta, 1)),
+            "--theta",
+            Axis::angle,
+        )?,
     };
     if grid.len() > fixtureless::atlas::MAX_CELLS {
         anyhow::bail!(

@@ -19,7 +19,25 @@ use std::path::Path;
 /// Loads and validates a task file with its `[planner]` settings; the error
 /// names file, field and problem.
 pub fn load(path: &Path) -> Result<LoadedTask> {
-    Ok(LoadedTask::load(path)?)
+    Ok(fixtureless::examples::load_or_built_in(path)?)
+}
+
+/// Loads a task (a file or a built-in's name) aimed at `goal` when one is
+/// given (`--goal`, as `plan --goal` made the plan): the goal is held to
+/// the task file's checks (the limits, the pad fitting there), so an
+/// off-part goal is the same error, exit 1, whichever way it is given.
+pub fn load_aimed(path: &Path, goal: Option<[f64; 3]>) -> Result<LoadedTask> {
+    let mut loaded = load(path)?;
+    if let Some(g) = goal {
+        loaded.task = loaded.task.aimed_at(g).map_err(|why| {
+            anyhow::anyhow!(
+                "{}: --goal {}: {why}",
+                loaded.task.source,
+                crate::format::config(g)
+            )
+        })?;
+    }
+    Ok(loaded)
 }
 
 /// Loads and validates a task file.
@@ -32,31 +50,44 @@ pub fn load_plan(path: &Path) -> Result<PlanFile> {
     Ok(PlanFile::load(path)?)
 }
 
-/// The plan file resolved against its task (pusher names to indices);
-/// `context` prefixes the message of a step the task cannot resolve.
-pub fn resolve(plan: &PlanFile, task: &Task, context: &str) -> Result<Plan> {
-    plan.resolve(task, context)
-        .map_err(|e| anyhow::anyhow!("{context}: {}", e.problem()))
-}
-
 /// The plan file, verified against its task, then resolved: commands that
 /// act on a plan (execute, render, sweep) refuse one that `verify` rejects,
 /// with its faults. `shown` names the plan file.
 pub fn verified(plan: &PlanFile, task: &Task, shown: &str) -> Result<Plan> {
-    let report = plan.verify(task);
-    if !report.ok() {
-        anyhow::bail!(
-            "{shown}: the plan does not verify against {} (`fixtureless verify` lists the faults): {}",
-            task.source,
-            report.faults.join("; ")
-        );
-    }
-    resolve(plan, task, shown)
+    Ok(plan.verified(task, shown)?)
 }
 
-/// Prints the task's warnings to stderr.
-pub fn print_warnings(task: &Task) {
-    for w in task.warnings() {
-        eprintln!("warning: {}: {w}", task.source);
+/// What a command prints besides its answer: warnings (pushers left out
+/// of planning) and notes (hints), both on stderr; `--quiet` silences
+/// both (errors always print).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Chatter {
+    /// `--quiet`.
+    pub quiet: bool,
+}
+
+impl Chatter {
+    /// Prints the task's warnings to stderr.
+    pub fn warnings(&self, task: &Task) {
+        if self.quiet {
+            return;
+        }
+        for w in task.warnings() {
+            eprintln!("warning: {}: {w}", task.source);
+        }
+    }
+
+    /// Prints a warning of `source` to stderr.
+    pub fn warn(&self, source: &str, what: &str) {
+        if !self.quiet {
+            eprintln!("warning: {source}: {what}");
+        }
+    }
+
+    /// Prints a note (a hint) to stderr.
+    pub fn note(&self, what: &str) {
+        if !self.quiet {
+            eprintln!("note: {what}");
+        }
     }
 }

@@ -20,16 +20,11 @@ pub fn run(
     json: bool,
     goal: Option<[f64; 3]>,
     args: &PlannerArgs,
+    chatter: super::Chatter,
 ) -> Result<ExitCode> {
-    let loaded = super::load(path)?;
-    let task = match goal {
-        Some(g) => loaded
-            .task
-            .with_goal(fixtureless::se2::Pose::from_mm_deg(g)),
-        None => loaded.task,
-    };
-    let task = Arc::new(task);
-    super::print_warnings(&task);
+    let loaded = super::load_aimed(path, goal)?;
+    let task = Arc::new(loaded.task);
+    chatter.warnings(&task);
     let settings = args.apply(&loaded.settings, &task.source, seed)?;
     let seed = settings.seed;
     let outcome = TrrtStar::new(Arc::clone(&task), settings.clone())?.solve();
@@ -47,7 +42,7 @@ pub fn run(
         }
     }
     for note in advice(&task, &settings, &outcome) {
-        eprintln!("note: {note}");
+        chatter.note(&note);
     }
     Ok(if outcome.status.is_solved() {
         ExitCode::SUCCESS

@@ -15,7 +15,7 @@ pub struct PlannerArgs {
     #[arg(long, value_parser = ["robust-cones", "sampled-dynamics", "box-cones"])]
     pub propagation: Option<String>,
     /// Sampled dynamics: candidate twists per pusher and step.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub samples: Option<usize>,
     /// Unit step length, mm.
     #[arg(long, allow_negative_numbers = true)]
@@ -24,7 +24,7 @@ pub struct PlannerArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub goal_bias: Option<f64>,
     /// Iteration budget.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_iterations: Option<u64>,
     /// Time budget, seconds.
     #[arg(long, allow_negative_numbers = true)]
@@ -39,7 +39,7 @@ pub struct PlannerArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub temperature_factor: Option<f64>,
     /// Rejected uphill moves before the temperature rises.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_failures: Option<u32>,
     /// RRT* neighbourhood radius, mm.
     #[arg(long, allow_negative_numbers = true)]

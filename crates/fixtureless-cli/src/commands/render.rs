@@ -46,8 +46,13 @@ pub fn html(loaded: &LoadedTask, file: &PlanFile, plan: &Plan) -> Result<String>
 }
 
 /// Renders by the output's extension.
-pub fn run(task_path: &Path, plan_path: &Path, output: &Path) -> Result<ExitCode> {
-    let loaded = super::load(task_path)?;
+pub fn run(
+    task_path: &Path,
+    plan_path: &Path,
+    output: &Path,
+    goal: Option<[f64; 3]>,
+) -> Result<ExitCode> {
+    let loaded = super::load_aimed(task_path, goal)?;
     let task = &loaded.task;
     let file = super::load_plan(plan_path)?;
     let shown = plan_path.display().to_string();

@@ -24,6 +24,7 @@ pub fn run(
     given: Grid,
     tilt: f64,
     json: bool,
+    goal: Option<[f64; 3]>,
 ) -> Result<ExitCode> {
     let Grid {
         mass,
@@ -33,7 +34,7 @@ pub fn run(
     if !(tilt.is_finite() && tilt.abs() <= 90.0) {
         anyhow::bail!("--tilt: must be within ±90°, got {tilt}");
     }
-    let task = super::load_task(task_path)?;
+    let task = super::load_aimed(task_path, goal)?.task;
     let file = super::load_plan(plan_path)?;
     // A box plan is swept at its box's corners and just outside them; any
     // other plan around the task's own values.

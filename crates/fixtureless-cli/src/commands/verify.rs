@@ -6,11 +6,7 @@ use std::process::ExitCode;
 
 /// Re-checks every invariant of the plan; exit 0 only when all hold.
 pub fn run(task_path: &Path, plan_path: &Path, goal: Option<[f64; 3]>) -> Result<ExitCode> {
-    let task = super::load_task(task_path)?;
-    let task = match goal {
-        Some(g) => task.with_goal(fixtureless::se2::Pose::from_mm_deg(g)),
-        None => task,
-    };
+    let task = super::load_aimed(task_path, goal)?.task;
     let plan = super::load_plan(plan_path)?;
     let report = plan.verify(&task);
     if report.ok() {

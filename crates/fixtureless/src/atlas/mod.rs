@@ -145,13 +145,10 @@ fn cell(
             ));
         }
     }
-    let fit = task.pad_fit(pose);
-    if region.is_none() && !fit.fits() {
-        let p = fit.finger_center;
-        return invalid(format!(
-            "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",
-            task.fingers.radius, p[0], p[1], -fit.clearance
-        ));
+    if region.is_none() {
+        if let Some(why) = task.pad_fit_fault(pose) {
+            return invalid(why);
+        }
     }
     let mut best: Option<(u64, PlannerOutcome)> = None;
     for seed in 1..=seeds {
@@ -170,11 +167,18 @@ fn cell(
             termination = termination.with_cancel(c.clone());
         }
         let out = planner.solve_with(&termination);
+        // A cancelled run ends the cell: the seeds after it would each be
+        // set up only to stop at once (`seeds = 10⁶` kept Ctrl-C waiting
+        // for minutes).
+        let stop = out.status == crate::planner::PlannerStatus::Cancelled;
         if best
             .as_ref()
             .is_none_or(|(bs, b)| better(&out, seed, b, *bs))
         {
             best = Some((seed, out));
+        }
+        if stop {
+            break;
         }
     }
     let (seed, out) = best.expect("at least one seed");

@@ -203,7 +203,16 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
             limits::MAX_ANGLE_DEG,
         ),
     ] {
-        if !(v.is_finite() && v > 0.0) {
+        if !v.is_finite() {
+            return Err(Error::argument(
+                field,
+                format!(
+                    "the {name} must be a finite number from {lo:e} to {hi:e}, got {}",
+                    limits::show(v)
+                ),
+            ));
+        }
+        if v <= 0.0 {
             return Err(Error::argument(
                 field,
                 format!("the {name} must be > 0, got {}", limits::show(v)),

@@ -206,6 +206,28 @@ impl PlanFile {
         })
     }
 
+    /// The plan, verified against `task` ([`PlanFile::verify`]: the file's
+    /// own fields, the names, every step's mechanics, the joins and the
+    /// goal) and then resolved: what every command that acts on a plan
+    /// (`execute`, `render`, `sweep`, Python's `execute`) takes, so none
+    /// runs a plan that `verify` rejects. `source` names the plan file; the
+    /// error lists every fault.
+    pub fn verified(&self, task: &Task, source: &str) -> Result<Plan, Error> {
+        let report = self.verify(task);
+        if !report.ok() {
+            return Err(Error::plan_file(
+                source,
+                "",
+                format!(
+                    "the plan does not verify against {} (`fixtureless verify` lists the faults): {}",
+                    task.source,
+                    report.faults.join("; ")
+                ),
+            ));
+        }
+        self.resolve(task, source)
+    }
+
     /// Checks the plan file against `task`: the file's own fields (task
     /// name, solved, parameters, pusher names, recorded cost and switch
     /// count), every step's mechanics ([`StepChecker`]), the joins and the

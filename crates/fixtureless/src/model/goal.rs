@@ -2,6 +2,46 @@
 
 use crate::se2::{wrap_angle, Metric, Pose};
 
+/// The goal given some other way than the task file (`--goal`, Python's
+/// `goal=`): the task file's checks.
+impl super::Task {
+    /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`), checked as a
+    /// task file's goal is: within the domain of [`crate::limits`] and a
+    /// valid grasp (the pad fits there, [`Task::pad_fit_fault`]). Every way
+    /// a goal is given (`--goal`, Python's `goal=`, a pickle) comes through
+    /// here, so an off-part goal is the same error from each; the problem
+    /// is returned for the caller to name its field.
+    pub fn aimed_at(&self, goal: [f64; 3]) -> Result<super::Task, String> {
+        match self.goal_fault(goal) {
+            Some(why) => Err(why),
+            None => Ok(self.with_goal(Pose::from_mm_deg(goal))),
+        }
+    }
+
+    /// Why `goal` (`[x mm, z mm, θ deg]`) cannot be this task's goal, if it
+    /// cannot: [`Task::aimed_at`]'s checks without making the task (a batch
+    /// of many goals checks each without copying the task).
+    pub fn goal_fault(&self, goal: [f64; 3]) -> Option<String> {
+        crate::limits::configuration_fault(goal)
+            .or_else(|| self.pad_fit_fault(Pose::from_mm_deg(goal)))
+    }
+
+    /// Why the pad is not a grasp at `q`, if it is not: it does not fit
+    /// inside the object there (by how much it crosses the boundary).
+    pub fn pad_fit_fault(&self, q: Pose) -> Option<String> {
+        let fit = self.pad_fit(q);
+        (!fit.fits()).then(|| {
+            format!(
+                "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",
+                self.fingers.radius,
+                fit.finger_center[0],
+                fit.finger_center[1],
+                -fit.clearance
+            )
+        })
+    }
+}
+
 /// A box of goal poses (`[task] goal_region`, docs/design.md §6, "goal
 /// regions"): any pose with `x ∈ [x₀, x₁]`, `z ∈ [z₀, z₁]` (mm) and `θ`
 /// within `[θ₀, θ₁]` (rad, modulo a turn) will do.

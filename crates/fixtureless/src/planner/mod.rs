@@ -24,7 +24,7 @@ mod transition;
 mod tree;
 pub mod trrt_star;
 
-pub use batch::{plan_many, BatchOptions, Query};
+pub use batch::{plan_many, plan_many_with, BatchOptions, Query};
 pub use nearest::{LinearNearest, NearestNeighbors};
 pub use settings::{Objective, PlannerSettings, Propagation, Stop};
 pub use space::{pad_can_reach, switch_lower_bound};

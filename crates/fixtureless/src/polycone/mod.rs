@@ -285,12 +285,18 @@ impl PolyCone {
     /// Signed margin of `x`: the smallest facet inequality `n_f · x̂`, with
     /// unit normals and `x̂ = x/|x|` (flat cones count the distance from their
     /// plane as a violation). Positive strictly inside, zero on the boundary,
-    /// negative outside; `0` for `x = 0`.
+    /// negative outside; `0` for `x = 0`; NaN for an `x` that is not
+    /// finite (arithmetic that overflowed), which then fails every
+    /// `margin >= -tol` test: the facet slacks would be NaN, and a `min`
+    /// over them would report `+∞`, strictly inside.
     #[inline]
     pub fn margin(&self, x: Vec3) -> f64 {
         let n = norm3(x);
         if n == 0.0 {
             return 0.0;
+        }
+        if !n.is_finite() {
+            return f64::NAN;
         }
         let xs = scale3(x, 1.0 / n);
         let mut m = f64::INFINITY;

@@ -79,3 +79,20 @@ proptest! {
         prop_assert!(dot3(p.point, r).abs() <= 1e-9 * scale * norm3(x).max(1.0));
     }
 }
+
+#[test]
+fn a_vector_that_is_not_finite_is_in_no_cone() {
+    // The facet slacks of a NaN vector are NaN, and a `min` over them said
+    // `+∞`: strictly inside. That certified box plans whose eq. (7)
+    // overflowed.
+    let k = PolyCone::new(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
+    assert!(k.contains([1.0, 1.0, 1.0], 1e-9));
+    for x in [
+        [f64::NAN, 1.0, 1.0],
+        [f64::INFINITY, 1.0, 1.0],
+        [1e308, 1e308, 1.0],
+    ] {
+        assert!(k.margin(x).is_nan(), "{x:?}");
+        assert!(!k.contains(x, 1e-9), "{x:?}");
+    }
+}

@@ -275,6 +275,16 @@ pub fn run(
     })
 }
 
+/// What `fixtureless --help` says of the default job and of task names
+/// (a test checks it names every built-in).
+pub const DEFAULT_JOB_HELP: &str =
+    "With no command, `fixtureless` runs the default job: `bench` on the built-in \
+examples (the paper's Table II, 100 seeds each), then writes the figures of seed 1's plans \
+(12 files: plan, SVG, page and cone figure per regrasp) to ./out/figures/.\n\
+A TASK is a task file (TOML) or a built-in task's name: square-prism-offset, \
+rectangular-prism-general, t-shape, l-bracket, polygon-24, rectangle-low-friction, \
+square-turn-180, trapezoid-all-faces, trapezoid, u-channel.";
+
 /// The default job (`cargo run --release`): Table II on the built-in
 /// examples, then the figures of seed 1's plans in `out/figures/`.
 pub fn default_job() -> Result<ExitCode> {

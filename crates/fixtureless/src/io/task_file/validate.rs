@@ -83,19 +83,8 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         })?;
     }
     for (field, q) in [("task.start", start), ("task.goal", task.goal)] {
-        let fit = task.pad_fit(q);
-        if !fit.fits() {
-            return Err(Error::task(
-                file,
-                field,
-                format!(
-                    "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",
-                    task.fingers.radius,
-                    fit.finger_center[0],
-                    fit.finger_center[1],
-                    -fit.clearance
-                ),
-            ));
+        if let Some(why) = task.pad_fit_fault(q) {
+            return Err(Error::task(file, field, why));
         }
     }
     Ok(LoadedTask { task, settings })

@@ -70,18 +70,13 @@ pub(super) fn coordinates(file: &str, field: &str, v: &[f64]) -> Result<(), Erro
 }
 
 /// A configuration `[x mm, z mm, θ deg]`: finite, the position within the
-/// coordinate limit, the angle within `±limits::MAX_ANGLE_DEG`.
+/// coordinate limit, the angle within `±limits::MAX_ANGLE_DEG`
+/// ([`limits::configuration_fault`], shared with every other way in).
 pub(super) fn configuration(file: &str, field: &str, q: [f64; 3]) -> Result<(), Error> {
-    finite(file, field, &q)?;
-    coordinates(file, field, &q[..2])?;
-    if q[2].abs() > limits::MAX_ANGLE_DEG {
-        return Err(Error::task(
-            file,
-            field,
-            format!("angle {}° is outside ±{}°", q[2], limits::MAX_ANGLE_DEG),
-        ));
+    match limits::configuration_fault(q) {
+        Some(why) => Err(Error::task(file, field, why)),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// A positive value within `(lo, hi)`, inclusive (`lo` may be 0, meaning

@@ -255,7 +255,7 @@ impl MotionValidator {
             [cs * g[0] - sn * g[1], sn * g[0] + cs * g[1]]
         };
         let apex = [g[0] / d.cos(), g[1] / d.cos()];
-        margin(turn(d)).min(margin(turn(-d))).min(margin(apex))
+        nan_min(nan_min(margin(turn(d)), margin(turn(-d))), margin(apex))
     }
 
     /// The eq. (7) margin of `model` at fraction `s` of the motion: the
@@ -316,7 +316,8 @@ impl MotionValidator {
                 0.0,
                 -CONE_TOLERANCE,
             );
-            if margin < -CONE_TOLERANCE {
+            // NaN (parameters outside the domain) is no margin: it slips.
+            if margin.is_nan() || margin < -CONE_TOLERANCE {
                 return Err(MotionFault::Slips { s, margin });
             }
         }
@@ -370,3 +371,13 @@ impl MotionValidator {
 
 #[cfg(test)]
 mod tests;
+
+/// The lesser of two margins, NaN when either is (`f64::min` would drop the
+/// NaN and keep the other margin, certifying a push it never checked).
+fn nan_min(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.min(b)
+    }
+}

@@ -20,6 +20,29 @@ pub struct PhysicalParameters {
     pub finger_friction: f64,
 }
 
+impl PhysicalParameters {
+    /// Why these parameters are outside the domain of [`crate::limits`]
+    /// (mass, grasp force, finger friction), if they are: the same ranges a
+    /// task file's values must keep, so a plan file's recorded parameters
+    /// are held to them too.
+    pub fn domain_fault(&self) -> Option<String> {
+        use crate::limits::{show, within, FRICTION, GRASP_FORCE, MASS};
+        let out = |what: &str, v: f64, (lo, hi): (f64, f64), unit: &str| {
+            (!within(v, (lo, hi))).then(|| {
+                format!(
+                    "{what} {}{unit} is outside [{}, {}]{unit}",
+                    show(v),
+                    show(lo),
+                    show(hi)
+                )
+            })
+        };
+        out("mass", self.mass, MASS, " kg")
+            .or_else(|| out("grasp force", self.grasp_force, GRASP_FORCE, " N"))
+            .or_else(|| out("finger friction", self.finger_friction, FRICTION, ""))
+    }
+}
+
 /// A box of physical parameters a plan must hold over
 /// (`[uncertainty]`): every mass, grasp force and finger friction in the
 /// ranges, each `[low, high]`.
@@ -49,6 +72,38 @@ impl ParameterBox {
             finger_friction: mu,
         };
         [p(lo, m_lo), p(lo, m_hi), p(hi, m_lo), p(hi, m_hi)]
+    }
+
+    /// Why this box is not a box of valid parameters, if it is not: a bound
+    /// outside the domain of [`crate::limits`] (the task file's ranges), or
+    /// a low end above the high end. A recorded box is checked with this
+    /// before any push is checked against its corners, whose arithmetic is
+    /// only trusted inside the domain (`[15, 1e308]` N overflows eq. (7)).
+    pub fn domain_fault(&self) -> Option<String> {
+        let [lo, hi] = self.corners_low_high();
+        lo.domain_fault().or_else(|| hi.domain_fault()).or_else(|| {
+            let ranges = [
+                ("mass", self.mass),
+                ("grasp force", self.grasp_force),
+                ("finger friction", self.finger_friction),
+            ];
+            ranges
+                .into_iter()
+                .find(|(_, [l, h])| l > h)
+                .map(|(what, [l, h])| {
+                    format!("the {what} range [{l}, {h}] has its low end above its high end")
+                })
+        })
+    }
+
+    /// The low and the high end of every range, as parameter sets.
+    fn corners_low_high(&self) -> [PhysicalParameters; 2] {
+        let p = |i: usize| PhysicalParameters {
+            mass: self.mass[i],
+            grasp_force: self.grasp_force[i],
+            finger_friction: self.finger_friction[i],
+        };
+        [p(0), p(1)]
     }
 
     /// Whether every parameter of `other` is in this box.
@@ -148,7 +203,8 @@ pub fn stable_push_check(
 /// (`2 μ_c N` and `m g`), the same arithmetic as [`stable_push_check`].
 /// The sets are tried in order and the first margin below `stop_below` is
 /// returned at once (a check needs no more; `f64::NEG_INFINITY` for the
-/// least of all).
+/// least of all). A NaN margin (arithmetic outside the domain of
+/// [`crate::limits`]) is returned as NaN, which fails every check.
 #[allow(clippy::too_many_arguments)]
 pub fn least_stable_push_margin(
     pusher: &Pusher,
@@ -166,6 +222,12 @@ pub fn least_stable_push_margin(
     let mut least = f64::INFINITY;
     for &p in params {
         let m = pusher.wrench_margin(pusher_wrench(h, norm, gravity_dir, gm, p));
+        // `f64::min` would drop a NaN margin (arithmetic out of its domain)
+        // and call the push stable: a NaN is returned as it is, and fails
+        // every check (`!(margin >= -tol)`).
+        if m.is_nan() {
+            return f64::NAN;
+        }
         least = least.min(m);
         if least < stop_below {
             break;
@@ -175,128 +237,4 @@ pub fn least_stable_push_margin(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::cone::MotionCone;
-    use proptest::prelude::*;
-
-    fn fingers() -> FingerLimitSurface {
-        FingerLimitSurface::new(8.0, 0.6)
-    }
-
-    fn pushers() -> Vec<Pusher> {
-        vec![
-            Pusher::line("left", [-50.0, 12.5], [-50.0, -12.5], 0.2, 30.0).unwrap(),
-            Pusher::line("right", [50.0, -12.5], [50.0, 12.5], 0.5, 30.0).unwrap(),
-            Pusher::line("bottom", [-50.0, -12.5], [50.0, -12.5], 0.3, 30.0).unwrap(),
-            Pusher::line("top", [50.0, 12.5], [-50.0, 12.5], 0.8, 30.0).unwrap(),
-        ]
-    }
-
-    proptest! {
-        #[test]
-        fn the_least_margin_is_the_least_of_the_single_checks(
-            a in params(), b in params(),
-            (vx, vz, w) in (-5.0..5.0f64, -5.0..5.0f64, -0.2..0.2f64),
-            (px, pz) in (-20.0..20.0f64, -10.0..10.0f64),
-            theta in -3.0..3.0f64,
-            j in 0usize..4,
-        ) {
-            let p = &pushers()[j];
-            let v = Twist::new(vx, vz, w);
-            let g = upright_gravity_direction(theta);
-            let (c, com) = ([px, pz], [1.0, -2.0]);
-            let single = |q| stable_push_check(p, fingers(), c, com, g, q, v).margin;
-            let least = least_stable_push_margin(p, fingers(), c, com, g, &[a, b], v, f64::NEG_INFINITY);
-            prop_assert_eq!(least, single(a).min(single(b)));
-            // Stopping early returns the first margin below the threshold.
-            let first = least_stable_push_margin(p, fingers(), c, com, g, &[a, b], v, 1e9);
-            prop_assert_eq!(first, single(a));
-        }
-    }
-
-    #[test]
-    fn upright_gravity_is_minus_z_at_zero() {
-        assert_eq!(upright_gravity_direction(0.0), [0.0, -1.0]);
-    }
-
-    #[test]
-    fn heavy_object_slips_on_a_side_pusher_when_upright() {
-        // Pushing the left face with the gripper upright: gravity pulls along
-        // the face, which friction 0.2 cannot hold once the weight dominates.
-        let p = &pushers()[0];
-        let v = Twist::new(1.0, 0.0, 0.0);
-        let light = PhysicalParameters {
-            mass: 0.01,
-            grasp_force: 20.0,
-            finger_friction: 0.8,
-        };
-        let heavy = PhysicalParameters {
-            mass: 5.0,
-            grasp_force: 20.0,
-            finger_friction: 0.8,
-        };
-        let g = upright_gravity_direction(0.0);
-        assert!(stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, light, v).stable);
-        assert!(!stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], g, heavy, v).stable);
-        // Turned to balance gravity, the heavy one sticks too.
-        let gb = gravity_balancing_direction(p);
-        assert!(stable_push_check(p, fingers(), [0.0, 0.0], [0.0, 0.0], gb, heavy, v).stable);
-    }
-
-    fn params() -> impl Strategy<Value = PhysicalParameters> {
-        (1e-3..50.0f64, 1e-2..500.0f64, 1e-2..3.0f64).prop_map(|(m, n, mu)| PhysicalParameters {
-            mass: m,
-            grasp_force: n,
-            finger_friction: mu,
-        })
-    }
-
-    proptest! {
-        #![proptest_config(crate::testing::proptest_config())]
-
-        /// The paper's invariance (§IV-C): for a gravity-balanced pusher, every
-        /// twist of the robust motion cone is a stable push for any mass,
-        /// grasp force and finger friction.
-        #[test]
-        fn robust_cone_twists_pass_eq7_for_any_parameters(
-            which in 0usize..4, px in -30.0..30.0f64, pz in -4.0..4.0f64,
-            lambda in prop::array::uniform4(0.0..1.0f64), prm in params(),
-            cx in -20.0..20.0f64, cz in -5.0..5.0f64)
-        {
-            let ps = pushers();
-            let p = &ps[which];
-            let com = [cx, cz];
-            prop_assert!(p.gravity_balance(com, 1e-9).balanced);
-            let cone = MotionCone::new(p, fingers(), [px, pz]);
-            let mut v = [0.0; 3];
-            for (g, l) in cone.generators().iter().zip(lambda) {
-                for k in 0..3 { v[k] += l * g[k]; }
-            }
-            let v = Twist::from_array(v);
-            prop_assume!(v.vx.abs() + v.vz.abs() + v.omega.abs() > 1e-6);
-            prop_assert!(cone.contains(v));
-            let chk = stable_push_check(p, fingers(), [px, pz], com,
-                gravity_balancing_direction(p), prm, v);
-            prop_assert!(chk.stable, "margin {}", chk.margin);
-        }
-
-        /// And a twist outside the cone fails eq. (7) for some parameters:
-        /// when gravity is negligible against the finger friction.
-        #[test]
-        fn twists_outside_the_cone_fail_eq7_for_some_parameters(
-            which in 0usize..4, px in -30.0..30.0f64, pz in -4.0..4.0f64,
-            v in prop::array::uniform3(-1.0..1.0f64))
-        {
-            let ps = pushers();
-            let p = &ps[which];
-            let cone = MotionCone::new(p, fingers(), [px, pz]);
-            let v = Twist::from_array(v);
-            prop_assume!(cone.margin(v) < -1e-6);
-            let prm = PhysicalParameters { mass: 1e-6, grasp_force: 100.0, finger_friction: 1.0 };
-            let chk = stable_push_check(p, fingers(), [px, pz], [0.0, 0.0],
-                gravity_balancing_direction(p), prm, v);
-            prop_assert!(!chk.stable, "margin {}", chk.margin);
-        }
-    }
-}
+mod tests;

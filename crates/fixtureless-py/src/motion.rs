@@ -1,0 +1,62 @@
+//! `execute`: a verified plan run in the world, as `motion.json`'s data.
+
+use crate::errors::IntoPy;
+use crate::plan::Plan;
+use crate::task::Task;
+use fixtureless::execute::{execute as core_execute, ExecuteSettings};
+use fixtureless::io::MotionFile;
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// The plan run in the world against the task's ledge, as `fixtureless
+/// execute` does: a dict of `"t"` (`np.ndarray (m,)`, s), `"gripper"` and
+/// `"object"` (`np.ndarray (m, 3)`, world poses x mm, z mm, θ deg),
+/// `"phase"` and `"pusher"` (lists of `m` str), `"task"` and `"feature"`:
+/// the data of `motion.json`. A plan that does not verify raises
+/// `PlanError`.
+#[pyfunction]
+pub fn execute<'py>(
+    py: Python<'py>,
+    task: &Bound<'py, Task>,
+    plan: &Bound<'py, Plan>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let t = &task.get().task;
+    // The same checks as `verify` and the CLI's `execute`: a plan that
+    // `verify` rejects (another task's, a wrong cost or switch count) is
+    // refused with its faults, not run.
+    let core_plan = plan.get().file.verified(t, "<plan>").py()?;
+    let motion = core_execute(t, &core_plan, t.feature(), &ExecuteSettings::default()).py()?;
+    let file = MotionFile::new(t, &motion);
+    let m = file.waypoints.len();
+    let out = PyDict::new(py);
+    out.set_item("task", &file.task)?;
+    let feature = serde_json::to_string(&file.feature).expect("features serialise");
+    out.set_item("feature", crate::json::loads(py, &feature)?)?;
+    let ts: Vec<f64> = file.waypoints.iter().map(|w| w.t).collect();
+    out.set_item("t", PyArray1::from_vec(py, ts))?;
+    for (key, pick) in [
+        (
+            "gripper",
+            (|w| w.gripper) as fn(&fixtureless::io::WaypointRecord) -> [f64; 3],
+        ),
+        ("object", |w| w.object),
+    ] {
+        let flat: Vec<f64> = file.waypoints.iter().flat_map(pick).collect();
+        out.set_item(key, PyArray1::from_vec(py, flat).reshape([m, 3])?)?;
+    }
+    let phases: Vec<String> = file
+        .waypoints
+        .iter()
+        .map(|w| {
+            serde_json::to_value(w.phase)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default()
+        })
+        .collect();
+    out.set_item("phase", phases)?;
+    let pushers: Vec<String> = file.waypoints.iter().map(|w| w.pusher.clone()).collect();
+    out.set_item("pusher", pushers)?;
+    Ok(out)
+}

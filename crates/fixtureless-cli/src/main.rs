@@ -105,8 +105,8 @@ enum Command {
     Bench {
         /// Task files (default: the paper's three regrasps, built in).
         tasks: Vec<PathBuf>,
-        /// Seeds 1..=N per task.
-        #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
+        /// Seeds 1..=N per task (at most 1,000,000).
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=1_000_000), allow_negative_numbers = true)]
         seeds: u64,
         /// Plan with both propagations (robust cones, sampled dynamics) over
         /// the same seeds and compare.
@@ -239,19 +239,8 @@ enum Command {
     },
 }
 
-/// Output piped into `head` and the like ends quietly, as in other Unix
-/// tools, instead of panicking on a closed pipe.
-fn restore_default_sigpipe() {
-    #[cfg(unix)]
-    // SAFETY: setting a signal disposition to its default before any other
-    // thread exists has no memory-safety preconditions.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
-}
-
 fn main() -> ExitCode {
-    restore_default_sigpipe();
+    commands::interrupt::restore_default_sigpipe();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -263,6 +252,10 @@ fn main() -> ExitCode {
         }
     };
     let chatter = commands::Chatter { quiet: cli.quiet };
+    let session = commands::Session {
+        chatter,
+        interrupt: commands::interrupt::Interrupt::install(),
+    };
     let result = match cli.command {
         Some(Command::Completions { shell }) => {
             use clap::CommandFactory;
@@ -290,7 +283,7 @@ fn main() -> ExitCode {
             json,
             goal,
             planner,
-        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner, chatter),
+        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner, &session),
         Some(Command::Map {
             task,
             x,
@@ -316,6 +309,7 @@ fn main() -> ExitCode {
             html,
             planner,
             chatter,
+            interrupt: session.interrupt.clone(),
         }),
         Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),
         Some(Command::Bench {

@@ -24,6 +24,14 @@ pub const FRICTION: (f64, f64) = (0.0, MAX_FRICTION);
 pub const CHARACTERISTIC_LENGTH_RATIO: (f64, f64) = (1e-3, 1e3);
 /// Largest task or plan file, bytes (16 MiB).
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
+/// Most `[` in a task file's text: the TOML parser's memory grows with
+/// the arrays and tables it holds (about 0.8 kB each), so a text with more
+/// is refused before it is parsed. A polygon of `MAX_VERTICES` vertices
+/// and `MAX_PUSHERS` pushers need far fewer.
+pub const MAX_TOML_BRACKETS: usize = 4 * MAX_VERTICES;
+/// Most `,` and `=` in a task file's text (the values it lists), for the
+/// same reason.
+pub const MAX_TOML_SEPARATORS: usize = 8 * MAX_VERTICES;
 /// Most polygon vertices.
 pub const MAX_VERTICES: usize = 100_000;
 /// Most pushers.
@@ -78,6 +86,40 @@ pub fn configuration_fault(q: [f64; 3]) -> Option<String> {
         .or_else(|| angle_fault("theta", q[2]))
 }
 
+/// Why a task file's `text` is too large to parse, if it is: more than
+/// [`MAX_FILE_BYTES`], or more arrays or values than any valid task has
+/// ([`MAX_TOML_BRACKETS`], [`MAX_TOML_SEPARATORS`]). Checked before the
+/// parser runs, so its memory stays a small multiple of the limits, not of
+/// what a hostile file packs into them (7 million `1,` took 1.2 GB; 2.5
+/// million `[[1]]`, 4 GB).
+pub fn toml_size_fault(text: &str) -> Option<String> {
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Some(format!(
+            "is larger than {} MiB, the limit for task and plan files",
+            MAX_FILE_BYTES >> 20
+        ));
+    }
+    let (mut brackets, mut separators) = (0usize, 0usize);
+    for b in text.bytes() {
+        match b {
+            b'[' => brackets += 1,
+            b',' | b'=' => separators += 1,
+            _ => {}
+        }
+    }
+    if brackets > MAX_TOML_BRACKETS {
+        return Some(format!(
+            "has {brackets} arrays and tables (`[`); a task has at most {MAX_TOML_BRACKETS} (at most {MAX_VERTICES} vertices, {MAX_PUSHERS} pushers)"
+        ));
+    }
+    if separators > MAX_TOML_SEPARATORS {
+        return Some(format!(
+            "has {separators} values (`,` and `=`); a task has at most {MAX_TOML_SEPARATORS} (at most {MAX_VERTICES} vertices, {MAX_PUSHERS} pushers)"
+        ));
+    }
+    None
+}
+
 /// Whether `v` is a number in `[lo, hi]` (NaN is in no domain).
 pub fn within(v: f64, (lo, hi): (f64, f64)) -> bool {
     v >= lo && v <= hi
@@ -127,6 +169,22 @@ mod tests {
         );
         let nan = configuration_fault([0.0, f64::NAN, 0.0]).unwrap();
         assert!(nan.starts_with("z is not a finite number"), "{nan}");
+    }
+
+    #[test]
+    fn a_text_packed_with_arrays_or_values_is_refused_before_parsing() {
+        assert_eq!(toml_size_fault("polygon = [[0, 0], [1, 0], [0, 1]]"), None);
+        let nested = format!("x = [{}]", "[[1]],".repeat(MAX_TOML_BRACKETS / 2));
+        assert!(toml_size_fault(&nested)
+            .unwrap()
+            .contains("arrays and tables"));
+        let flat = format!("x = [{}]", "1,".repeat(MAX_TOML_SEPARATORS + 1));
+        assert!(toml_size_fault(&flat).unwrap().contains("values"));
+        let huge = " ".repeat(MAX_FILE_BYTES as usize + 1);
+        assert!(toml_size_fault(&huge).unwrap().contains("16 MiB"));
+        // The largest valid polygon passes.
+        let polygon = format!("polygon = [{}]", "[1.5, -2.25], ".repeat(MAX_VERTICES));
+        assert_eq!(toml_size_fault(&polygon), None);
     }
 
     #[test]

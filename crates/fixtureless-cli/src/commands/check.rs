@@ -4,7 +4,7 @@ use crate::format;
 use anyhow::Result;
 use fixtureless::contact::PusherGeometry;
 use fixtureless::io::ResolvedTask;
-use fixtureless::model::{describe_balance, not_provided, Task};
+use fixtureless::model::{describe_balance, not_provided_on, Task};
 use fixtureless::planner::PlannerSettings;
 use std::fmt::Write;
 use std::path::Path;
@@ -128,7 +128,7 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
                 d.to_degrees()
             );
         }
-        let feature = match not_provided(task, j) {
+        let feature = match not_provided_on(task, j, &ledge) {
             None => "the ledge can provide it".to_string(),
             Some(why) => format!("NOT provided by the ledge (left out of planning): {why}"),
         };

@@ -28,7 +28,11 @@ pub struct MapArgs {
     pub html: Option<PathBuf>,
     pub planner: PlannerArgs,
     pub chatter: super::Chatter,
+    pub interrupt: super::interrupt::Interrupt,
 }
+
+/// How often `map` prints a progress line when stderr is not a terminal.
+const PROGRESS_EVERY: std::time::Duration = std::time::Duration::from_secs(5);
 
 /// A progress bar on stderr when it is a terminal, hidden otherwise (CI,
 /// pipes): `len` steps, with `what` done so far.
@@ -76,17 +80,37 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
     }
     let bar = progress_bar(grid.len() as u64, "cells");
     let solved = AtomicU64::new(0);
+    let done = AtomicU64::new(0);
     bar.set_message("0 solved");
+    // Without a terminal (CI, a pipe, a batch job) the bar is hidden: a
+    // line every few seconds instead.
+    let lines = bar.is_hidden() && !args.chatter.quiet;
+    let started = std::time::Instant::now();
+    let last_line = std::sync::Mutex::new(started);
     let progress = |c: &fixtureless::atlas::Cell| {
         if c.status == CellStatus::Solved {
             solved.fetch_add(1, Ordering::Relaxed);
         }
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
         bar.set_message(format!("{} solved", solved.load(Ordering::Relaxed)));
         bar.inc(1);
+        if lines {
+            let mut last = last_line.lock().unwrap_or_else(|e| e.into_inner());
+            if last.elapsed() >= PROGRESS_EVERY {
+                *last = std::time::Instant::now();
+                eprintln!(
+                    "map: {n}/{} cells, {} solved, {:.0} s",
+                    grid.len(),
+                    solved.load(Ordering::Relaxed),
+                    started.elapsed().as_secs_f64()
+                );
+            }
+        }
     };
     let options = AtlasOptions {
         threads: args.threads,
         regions: args.regions,
+        cancel: Some(args.interrupt.token.clone()),
         ..AtlasOptions::default()
     };
     let result = atlas(&task, &settings, &grid, args.seeds, &options, &progress).map_err(|e| {
@@ -102,6 +126,23 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
         .with_context(|| format!("cannot write the atlas to {}", args.output.display()))?;
     print!("{}", summary(&task.name, &result, &file));
     println!("atlas written to {}", args.output.display());
+    let interrupted = args.interrupt.raised();
+    if interrupted {
+        let cancelled = result
+            .cells
+            .iter()
+            .filter(|c| {
+                c.reason
+                    .as_deref()
+                    .is_some_and(|r| r.starts_with("cancelled"))
+            })
+            .count();
+        eprintln!(
+            "interrupted: {} of {} cells were planned before Ctrl-C; the other {cancelled} are in the atlas as not solved (\"cancelled\"): run the map again for them",
+            result.cells.len() - cancelled,
+            result.cells.len()
+        );
+    }
     if let Some(svg) = &args.svg {
         std::fs::write(svg, fixtureless::render::atlas_svg(&task, &result))
             .with_context(|| format!("cannot write the atlas figure to {}", svg.display()))?;
@@ -112,7 +153,11 @@ pub fn run(args: &MapArgs) -> Result<ExitCode> {
             .with_context(|| format!("cannot write the atlas page to {}", html.display()))?;
         println!("page written to {}", html.display());
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(if interrupted {
+        ExitCode::from(130)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 /// The human summary of an atlas.

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod check;
 pub mod cone;
 pub mod execute;
+pub mod interrupt;
 pub mod map;
 pub mod plan;
 pub mod planner_args;
@@ -55,6 +56,16 @@ pub fn load_plan(path: &Path) -> Result<PlanFile> {
 /// with its faults. `shown` names the plan file.
 pub fn verified(plan: &PlanFile, task: &Task, shown: &str) -> Result<Plan> {
     Ok(plan.verified(task, shown)?)
+}
+
+/// What the commands that plan get besides their arguments: how much to
+/// say on stderr, and the flag Ctrl-C raises.
+#[derive(Debug, Clone)]
+pub struct Session {
+    /// `--quiet`.
+    pub chatter: Chatter,
+    /// Ctrl-C.
+    pub interrupt: interrupt::Interrupt,
 }
 
 /// What a command prints besides its answer: warnings (pushers left out

@@ -20,14 +20,19 @@ pub fn run(
     json: bool,
     goal: Option<[f64; 3]>,
     args: &PlannerArgs,
-    chatter: super::Chatter,
+    session: &super::Session,
 ) -> Result<ExitCode> {
+    let chatter = session.chatter;
     let loaded = super::load_aimed(path, goal)?;
     let task = Arc::new(loaded.task);
     chatter.warnings(&task);
     let settings = args.apply(&loaded.settings, &task.source, seed)?;
     let seed = settings.seed;
-    let outcome = TrrtStar::new(Arc::clone(&task), settings.clone())?.solve();
+    let planner = TrrtStar::new(Arc::clone(&task), settings.clone())?;
+    // Ctrl-C stops the run like a budget: the plan so far is reported.
+    let termination = fixtureless::planner::Termination::from_settings(planner.settings())
+        .with_cancel(session.interrupt.token.clone());
+    let outcome = planner.solve_with(&termination);
     let file = PlanFile::from_outcome(&task, seed, &outcome);
     if let Some(out) = output {
         std::fs::write(out, file.to_json())
@@ -60,15 +65,17 @@ const MANY_SWITCHES: usize = 3;
 /// outcome was planned with (its budgets and stopping rule).
 pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Vec<String> {
     use fixtureless::planner::PlannerStatus as S;
-    let new_faces = usable_new_faces(task);
-    let more_pushers = if new_faces > 0 {
-        format!(
-            ", more pushers (`[auto_pushers] edges = true` makes every face one: {new_faces} more would be usable)"
-        )
-    } else {
-        String::new()
+    // Only the notes that print it pay for it (it tries every face).
+    let more_pushers = || {
+        match usable_new_faces(task) {
+        0 => String::new(),
+        n => format!(
+            ", more pushers (`[auto_pushers] edges = true` makes every face one: {n} more would be usable)"
+        ),
+    }
     };
-    let left_out = task.pushers.len() - task.usable_pushers().len();
+    let usable = task.usable_pushers();
+    let left_out = task.pushers.len() - usable.len();
     let feature = if left_out > 0 {
         format!(
             ", or another feature ({left_out} of {} pushers cannot be used; see the warnings)",
@@ -80,7 +87,6 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
     let mut notes = Vec::new();
     // The cone bounds hold for robust plans only.
     let robust = o.plan.propagation == fixtureless::model::Propagation::RobustCones;
-    let usable = task.usable_pushers();
     let needs_switch = robust
         && !usable.is_empty()
         && fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) > 0;
@@ -89,8 +95,10 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
         robust && !usable.is_empty() && !fixtureless::planner::pad_can_reach(task, &goal, &usable);
     if !o.status.is_solved() && unreachable {
         // Which pushers left out would open the way, and why they are out.
+        let mut in_use = vec![false; task.pushers.len()];
+        usable.iter().for_each(|&j| in_use[j] = true);
         let helpers: Vec<String> = (0..task.pushers.len())
-            .filter(|j| !usable.contains(j))
+            .filter(|&j| !in_use[j])
             .filter(|&j| {
                 let mut with = usable.clone();
                 with.push(j);
@@ -120,12 +128,15 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
     }
     match o.status {
         S::IterationBudgetSpent | S::TimeBudgetSpent | S::Cancelled if !unreachable => notes.push(format!(
-            "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget (--max-iterations, --time-limit){more_pushers}{feature}",
-            o.status, o.closest_distance
+            "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget (--max-iterations, --time-limit){}{feature}",
+            o.status, o.closest_distance, more_pushers()
         )),
         S::NoUsablePusher => notes.push(format!(
             "no pusher can be used: every one is unbalanced or cannot rest on the feature (see the warnings). What may help{}",
-            if more_pushers.is_empty() { ": another feature".to_string() } else { more_pushers.replacen(", more", ": more", 1) }
+            match more_pushers() {
+                m if m.is_empty() => ": another feature".to_string(),
+                m => m.replacen(", more", ": more", 1),
+            }
         )),
         _ => {}
     }
@@ -145,8 +156,9 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
             "`--stop budget`, which keeps widening the search until the budget (--max-iterations, --time-limit) is spent".to_string()
         };
         notes.push(format!(
-            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{more_pushers}{feature}",
-            o.switch_lower_bound
+            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{}{feature}",
+            o.switch_lower_bound,
+            more_pushers()
         ));
     }
     notes
@@ -159,11 +171,26 @@ pub fn advice(task: &Task, settings: &PlannerSettings, o: &PlannerOutcome) -> Ve
 fn usable_new_faces(task: &Task) -> usize {
     let polygon = &task.object.polygon;
     let tol = 1e-6 * polygon.diameter();
+    // The pushers' segments by their ends on a grid of cells `tol` wide: a
+    // face is looked up among the pushers near its ends, not all of them.
+    let cell = |p: [f64; 2]| ((p[0] / tol).floor() as i64, (p[1] / tol).floor() as i64);
+    let mut by_end: std::collections::HashMap<(i64, i64), Vec<[[f64; 2]; 2]>> =
+        std::collections::HashMap::new();
+    for p in &task.pushers {
+        if let [c0, c1] = p.contacts()[..] {
+            by_end.entry(cell(c0)).or_default().push([c0, c1]);
+            by_end.entry(cell(c1)).or_default().push([c1, c0]);
+        }
+    }
     let near = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]) <= tol;
     let is_pusher = |a: [f64; 2], b: [f64; 2]| {
-        task.pushers.iter().any(|p| match p.contacts()[..] {
-            [c0, c1] => (near(c0, a) && near(c1, b)) || (near(c0, b) && near(c1, a)),
-            _ => false,
+        let (i, k) = cell(a);
+        (i - 1..=i + 1).any(|x| {
+            (k - 1..=k + 1).any(|z| {
+                by_end
+                    .get(&(x, z))
+                    .is_some_and(|v| v.iter().any(|&[e, f]| near(e, a) && near(f, b)))
+            })
         })
     };
     let mu = task
@@ -171,6 +198,9 @@ fn usable_new_faces(task: &Task) -> usize {
         .iter()
         .map(|p| p.friction())
         .fold(0.0, f64::max);
+    if mu <= 0.0 {
+        return 0;
+    }
     let scale = task.metric().length;
     let mut with = task.clone();
     let before = with.pushers.len();
@@ -178,16 +208,17 @@ fn usable_new_faces(task: &Task) -> usize {
         .into_iter()
         .enumerate()
     {
-        if is_pusher(a, b) || mu <= 0.0 {
+        if is_pusher(a, b) {
             continue;
         }
         if let Ok(p) = fixtureless::contact::Pusher::line(format!("face-{k}"), a, b, mu, scale) {
             with.pushers.push(p);
         }
     }
-    with.usable_pushers()
-        .into_iter()
-        .filter(|&j| j >= before)
+    // Only the new faces are tried (each check looks at every edge).
+    let feature = with.feature();
+    (before..with.pushers.len())
+        .filter(|&j| with.is_usable(j, &feature))
         .count()
 }
 

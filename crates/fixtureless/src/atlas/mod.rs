@@ -150,6 +150,18 @@ fn cell(
             return invalid(why);
         }
     }
+    // A cell not started before the cancel flag went up is not set up at
+    // all: the atlas stops within the cells that are running.
+    if cancel.as_ref().is_some_and(CancelToken::is_cancelled) {
+        return Cell {
+            goal,
+            region,
+            status: CellStatus::NotSolved,
+            seed: None,
+            outcome: None,
+            reason: Some("cancelled before it was planned".to_string()),
+        };
+    }
     let mut best: Option<(u64, PlannerOutcome)> = None;
     for seed in 1..=seeds {
         let mut s = settings.clone();

@@ -5,7 +5,7 @@
 //! read this instead of parsing the TOML themselves.
 
 use crate::contact::PusherGeometry;
-use crate::model::{describe_balance, not_provided, Feature, PadFit, Task};
+use crate::model::{describe_balance, not_provided_on, Feature, PadFit, Task};
 use crate::planner::PlannerSettings;
 use serde::Serialize;
 
@@ -177,6 +177,7 @@ impl From<&crate::model::GoalBox> for ResolvedGoalRegion {
 impl ResolvedTask {
     /// The resolved form of `task` with the settings of its file.
     pub fn new(task: &Task, settings: &PlannerSettings) -> Self {
+        let feature = task.feature();
         let o = &task.object;
         let f = &task.fingers;
         ResolvedTask {
@@ -204,6 +205,7 @@ impl ResolvedTask {
                 .enumerate()
                 .map(|(j, p)| {
                     let b = task.balance(j);
+                    let why = not_provided_on(task, j, &feature);
                     ResolvedPusher {
                         name: p.name().to_string(),
                         kind: match p.geometry() {
@@ -221,8 +223,8 @@ impl ResolvedTask {
                         orientation_tolerance_deg: task
                             .orientation_tolerance(j)
                             .map(f64::to_degrees),
-                        provided: not_provided(task, j).is_none(),
-                        not_provided: not_provided(task, j),
+                        provided: why.is_none(),
+                        not_provided: why,
                     }
                 })
                 .collect(),

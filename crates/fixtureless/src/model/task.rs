@@ -227,20 +227,27 @@ impl Task {
     /// The ledge: the `[feature]` values, else position `[0, 0]` and a width
     /// equal to the longest line pusher.
     pub fn feature(&self) -> Feature {
-        let longest = self
-            .pushers
+        Feature {
+            position: self.feature_position.unwrap_or([0.0, 0.0]),
+            // O(1) when the width is written; the default looks at every
+            // pusher, so loops over pushers take the feature once.
+            width: self
+                .feature_width
+                .unwrap_or_else(|| self.longest_line_pusher().max(1.0)),
+            depth: self.feature_depth,
+        }
+    }
+
+    /// The length of the longest line pusher, mm (0 without one).
+    fn longest_line_pusher(&self) -> f64 {
+        self.pushers
             .iter()
             .filter(|p| !p.is_point())
             .map(|p| {
                 let c = p.contacts();
                 ((c[1][0] - c[0][0]).powi(2) + (c[1][1] - c[0][1]).powi(2)).sqrt()
             })
-            .fold(0.0, f64::max);
-        Feature {
-            position: self.feature_position.unwrap_or([0.0, 0.0]),
-            width: self.feature_width.unwrap_or(longest.max(1.0)),
-            depth: self.feature_depth,
-        }
+            .fold(0.0, f64::max)
     }
 
     /// The task's feature when the fingers must stay out of it
@@ -282,21 +289,30 @@ impl Task {
     /// Indices of the pushers the feature can provide
     /// ([`super::not_provided`]): those any planning may use.
     pub fn provided_pushers(&self) -> Vec<usize> {
+        // The feature once, not once per pusher (it is O(pushers) itself).
+        let f = self.feature();
         (0..self.pushers.len())
-            .filter(|&j| super::not_provided(self, j).is_none())
+            .filter(|&j| super::not_provided_on(self, j, &f).is_none())
             .collect()
     }
 
     /// Indices of the pushers robust planning uses: gravity-balanced and
     /// provided by the feature.
     pub fn usable_pushers(&self) -> Vec<usize> {
+        let f = self.feature();
         (0..self.pushers.len())
-            .filter(|&j| {
-                self.balance(j).balanced
-                    && self.tolerates_orientation_error(j)
-                    && super::not_provided(self, j).is_none()
-            })
+            .filter(|&j| self.is_usable(j, &f))
             .collect()
+    }
+
+    /// Whether robust planning may use pusher `j` with `feature` (this
+    /// task's, [`Task::feature`], taken once by a caller looping over
+    /// pushers): gravity-balanced within the orientation error, and
+    /// provided by the feature.
+    pub fn is_usable(&self, j: usize, feature: &Feature) -> bool {
+        self.balance(j).balanced
+            && self.tolerates_orientation_error(j)
+            && super::not_provided_on(self, j, feature).is_none()
     }
 
     /// The largest orientation error (rad) pusher `j` tolerates while
@@ -317,10 +333,11 @@ impl Task {
 
     /// Warnings about the task: pushers left out of planning.
     pub fn warnings(&self) -> Vec<String> {
+        let f = self.feature();
         (0..self.pushers.len())
             .filter_map(|j| {
                 let name = self.pushers[j].name();
-                if let Some(why) = super::not_provided(self, j) {
+                if let Some(why) = super::not_provided_on(self, j, &f) {
                     return Some(format!(
                         "pusher \"{name}\" cannot rest on the feature ({why}); it is left out of planning"
                     ));

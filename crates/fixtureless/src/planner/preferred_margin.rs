@@ -19,15 +19,13 @@
 use super::long_pushes::SegmentSearch;
 use super::roadmap::Roadmap;
 use super::settings::{Objective, PlannerSettings, Stop};
+use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
 use super::tree::Tree;
 use super::{nearest::LinearNearest, TrrtStar};
-use crate::error::Error;
-use crate::model::Task;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::sync::Arc;
 use std::time::Instant;
 
 /// Mixed into the seed of the preferred attempt's generator (any fixed
@@ -42,10 +40,7 @@ impl TrrtStar {
     /// largest, last, is tried first: see the module docs): the
     /// halvings of `preferred_cone_margin` that are above `cone_margin`
     /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
-    pub(super) fn preferred_planners(
-        task: &Arc<Task>,
-        settings: &PlannerSettings,
-    ) -> Result<Vec<TrrtStar>, Error> {
+    pub(super) fn preferred_planners(space: &Space, settings: &PlannerSettings) -> Vec<TrrtStar> {
         let mut planners = Vec::new();
         let mut m = settings.preferred_cone_margin;
         while m > settings.cone_margin && m >= MIN_PREFERRED {
@@ -55,11 +50,23 @@ impl TrrtStar {
                 stop: Stop::First,
                 ..settings.clone()
             };
-            planners.push(TrrtStar::new(task.clone(), s)?);
+            // The same space with its pushers held to `m`: the usable
+            // pushers, the bound and the validator are the task's, found
+            // once (a 10,000-face part spent seconds finding them again).
+            let at_m = Space {
+                pushers: space
+                    .task
+                    .pushers
+                    .iter()
+                    .map(|p| p.with_margin(m))
+                    .collect(),
+                ..space.clone()
+            };
+            planners.push(TrrtStar::from_space(at_m, s, Vec::new()));
             m *= 0.5;
         }
         planners.reverse();
-        Ok(planners)
+        planners
     }
 
     /// See the module docs.
@@ -155,5 +162,30 @@ impl TrrtStar {
                 .map
                 .outcome(self, PlannerStatus::Solved, fans, started),
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn preferred_planners_share_the_tasks_space_and_differ_only_in_margin() {
+        // Built from the main planner's space, not set up again: a part of
+        // 10,000 faces spent seconds per preferred planner finding its
+        // usable pushers.
+        let l = crate::examples::EXAMPLES[2].load().unwrap();
+        let main = TrrtStar::new(l.task, l.settings).unwrap();
+        assert!(!main.preferred.is_empty());
+        for p in &main.preferred {
+            assert!(std::sync::Arc::ptr_eq(&p.space.task, &main.space.task));
+            assert_eq!(p.space.usable, main.space.usable);
+            assert_eq!(p.space.min_switches, main.space.min_switches);
+            let m = p.settings.cone_margin;
+            assert!(m > main.settings.cone_margin && p.preferred.is_empty());
+            for (a, b) in p.space.pushers.iter().zip(&main.space.task.pushers) {
+                assert_eq!(a, &b.with_margin(m));
+            }
+        }
     }
 }

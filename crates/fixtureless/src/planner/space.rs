@@ -3,7 +3,10 @@
 //! may use, the rule that makes a push valid, and a proven lower bound on
 //! the switches ([`switch_lower_bound`]).
 
+use super::settings::PlannerSettings;
 use crate::contact::Pusher;
+use crate::error::Error;
+use crate::model::Propagation;
 use crate::model::{edge_cost, GoalRegion, MotionValidator, PushModel, Task};
 use crate::se2::{Metric, Pose, Twist};
 use std::sync::Arc;
@@ -27,6 +30,67 @@ pub(crate) struct Space {
 }
 
 impl Space {
+    /// The space of `task` under `settings`' propagation: its usable
+    /// pushers (balanced ones for robust cones, every provided one for the
+    /// models that check eq. (7)), the push model, the proven switch bound,
+    /// the goal region, the validator and the pushers held to the cone
+    /// margin. A propagation the task cannot support is an error naming the
+    /// task file's missing field.
+    pub fn new(task: Arc<Task>, settings: &PlannerSettings) -> Result<Space, Error> {
+        let (usable, model) = match settings.propagation {
+            Propagation::RobustCones => (task.usable_pushers(), PushModel::RobustCone),
+            Propagation::SampledDynamics => {
+                let missing = [
+                    ("object.mass", task.object.mass.is_none()),
+                    ("fingers.grasp_force", task.fingers.grasp_force.is_none()),
+                    ("fingers.friction", task.fingers.friction.is_none()),
+                ];
+                if let Some((field, _)) = missing.iter().find(|m| m.1) {
+                    return Err(Error::task(
+                        &task.source,
+                        *field,
+                        "is required by the sampled-dynamics propagation (it checks eq. (7) with the task's mass, grasp force and finger friction)",
+                    ));
+                }
+                let params = task
+                    .physical_parameters()
+                    .expect("all three parameters were checked");
+                (task.provided_pushers(), PushModel::StablePush(params))
+            }
+            Propagation::BoxCones => {
+                let b = task.uncertainty.parameter_box().map_err(|field| {
+                    Error::task(
+                        &task.source,
+                        field,
+                        "is required by the box-cones propagation (its pushes hold over the [uncertainty] box of mass, grasp force and finger friction)",
+                    )
+                })?;
+                crate::model::check_start_is_carried(&task, &b)?;
+                (task.provided_pushers(), PushModel::BoxCones(b))
+            }
+        };
+        let min_switches = match model {
+            PushModel::RobustCone => {
+                super::space::switch_lower_bound(&task, &task.goal_region(), &usable)
+            }
+            PushModel::StablePush(_) | PushModel::BoxCones(_) => 0,
+        };
+        Ok(Space {
+            min_switches,
+            goal: task.goal_region(),
+            validator: MotionValidator::new(&task),
+            pushers: task
+                .pushers
+                .iter()
+                .map(|p| p.with_margin(settings.cone_margin))
+                .collect(),
+            metric: task.metric(),
+            usable,
+            model,
+            task,
+        })
+    }
+
     /// Pusher `j` as planned with: held to the cone margin.
     #[inline]
     pub fn pusher(&self, j: usize) -> &Pusher {

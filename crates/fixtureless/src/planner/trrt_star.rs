@@ -32,14 +32,14 @@ use super::propagation::{self, Propagator};
 use super::roadmap::Roadmap;
 use super::sampler::Sampler;
 use super::search::Search;
-use super::settings::{PlannerSettings, Propagation, Stop};
+use super::settings::{PlannerSettings, Stop};
 use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
 use super::tree::Tree;
 use crate::dynamics::PhysicalParameters;
 use crate::error::Error;
-use crate::model::{GoalRegion, MotionValidator, PushModel, Task};
+use crate::model::{GoalRegion, PushModel, Task};
 use crate::se2::Pose;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -71,66 +71,24 @@ impl TrrtStar {
     pub fn new(task: impl Into<Arc<Task>>, settings: PlannerSettings) -> Result<Self, Error> {
         let task: Arc<Task> = task.into();
         settings.validate()?;
-        let (usable, model) = match settings.propagation {
-            Propagation::RobustCones => (task.usable_pushers(), PushModel::RobustCone),
-            Propagation::SampledDynamics => {
-                let missing = [
-                    ("object.mass", task.object.mass.is_none()),
-                    ("fingers.grasp_force", task.fingers.grasp_force.is_none()),
-                    ("fingers.friction", task.fingers.friction.is_none()),
-                ];
-                if let Some((field, _)) = missing.iter().find(|m| m.1) {
-                    return Err(Error::task(
-                        &task.source,
-                        *field,
-                        "is required by the sampled-dynamics propagation (it checks eq. (7) with the task's mass, grasp force and finger friction)",
-                    ));
-                }
-                let params = task
-                    .physical_parameters()
-                    .expect("all three parameters were checked");
-                (task.provided_pushers(), PushModel::StablePush(params))
-            }
-            Propagation::BoxCones => {
-                let b = task.uncertainty.parameter_box().map_err(|field| {
-                    Error::task(
-                        &task.source,
-                        field,
-                        "is required by the box-cones propagation (its pushes hold over the [uncertainty] box of mass, grasp force and finger friction)",
-                    )
-                })?;
-                crate::model::check_start_is_carried(&task, &b)?;
-                (task.provided_pushers(), PushModel::BoxCones(b))
-            }
-        };
-        let min_switches = match model {
-            PushModel::RobustCone => {
-                super::space::switch_lower_bound(&task, &task.goal_region(), &usable)
-            }
-            PushModel::StablePush(_) | PushModel::BoxCones(_) => 0,
-        };
-        let space = Space {
-            min_switches,
-            goal: task.goal_region(),
-            validator: MotionValidator::new(&task),
-            pushers: task
-                .pushers
-                .iter()
-                .map(|p| p.with_margin(settings.cone_margin))
-                .collect(),
-            metric: task.metric(),
-            usable,
-            model,
-            task,
-        };
-        let preferred = Self::preferred_planners(&space.task, &settings)?;
-        Ok(TrrtStar {
+        let space = Space::new(task, &settings)?;
+        let preferred = Self::preferred_planners(&space, &settings);
+        Ok(Self::from_space(space, settings, preferred))
+    }
+
+    /// The planner of a built space with valid settings.
+    pub(super) fn from_space(
+        space: Space,
+        settings: PlannerSettings,
+        preferred: Vec<TrrtStar>,
+    ) -> Self {
+        TrrtStar {
             sampler: Self::sampler(&space, &settings),
             propagator: propagation::for_settings(&settings),
             space,
             settings,
             preferred,
-        })
+        }
     }
 
     fn sampler(space: &Space, settings: &PlannerSettings) -> Sampler {

@@ -4,7 +4,7 @@ use super::plan::PlannerArgs;
 use anyhow::{Context, Result};
 use fixtureless::examples::EXAMPLES;
 use fixtureless::io::{LoadedTask, PlanFile};
-use fixtureless::planner::{plan_many, BatchOptions, Query, TrrtStar};
+use fixtureless::planner::{plan_many_with, BatchOptions, Query, TrrtStar};
 use fixtureless::verify::verify;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -69,22 +69,29 @@ pub fn bench_task(
         threads,
         cancel: None,
     };
-    let outcomes = plan_many(&task, &settings, &queries, &options)?;
+    // Each run is reduced to what the row needs on its worker: the
+    // outcomes and their trees are never all held at once.
+    let runs = plan_many_with(&task, &settings, &queries, &options, |o, q| {
+        let solved = o.status.is_solved();
+        let verified = solved && verify(&task, &o.plan).ok();
+        let shape = (o.plan.pusher_switches(), o.plan.steps.len());
+        (q.seed, o.plan_time_s, solved, verified, shape)
+    })?;
     let mut times = Vec::new();
     let mut switches = Vec::new();
     let mut steps = Vec::new();
     let mut solved = 0;
     let mut unverified = Vec::new();
-    for (q, outcome) in queries.iter().zip(&outcomes) {
-        times.push(outcome.plan_time_s);
-        if outcome.status.is_solved() {
-            if verify(&task, &outcome.plan).ok() {
+    for (seed, time, is_solved, verified, (k, n)) in runs {
+        times.push(time);
+        if is_solved {
+            if verified {
                 solved += 1;
             } else {
-                unverified.push(q.seed);
+                unverified.push(seed);
             }
-            switches.push(outcome.plan.pusher_switches());
-            steps.push(outcome.plan.steps.len());
+            switches.push(k);
+            steps.push(n);
         }
     }
     let paper_switches = paper.map(|(_, k)| (k, switches.iter().filter(|&&n| n == k).count()));

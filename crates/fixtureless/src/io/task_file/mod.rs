@@ -39,6 +39,11 @@ impl LoadedTask {
     /// Parses and validates a task from TOML text; `source` names it in
     /// messages.
     pub fn from_toml_str(text: &str, source: &str) -> Result<LoadedTask, Error> {
+        // Every way in (a file, Python's `from_toml`) is bounded before the
+        // parser runs.
+        if let Some(why) = crate::limits::toml_size_fault(text) {
+            return Err(Error::task(source, "", why));
+        }
         let raw: TaskFile = toml::from_str(text)
             .map_err(|e| Error::task(source, "", e.to_string().trim_end().replace('\n', "\n  ")))?;
         validate::validate(raw, source)

@@ -220,15 +220,19 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
         ));
     }
     let mut pushers: Vec<Pusher> = Vec::with_capacity(raw.pusher.len());
+    // Names to indices: a duplicate is found in O(1), not by a scan of all
+    // the pushers before it (10,000 faces).
+    let mut names: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     for (i, sec) in raw.pusher.iter().enumerate() {
         let p = validate_pusher(file, i, sec, object)?;
-        if let Some(j) = pushers.iter().position(|q| q.name() == p.name()) {
+        if let Some(&j) = names.get(p.name()) {
             return Err(Error::task(
                 file,
                 format!("pusher[{i}].name"),
                 format!("duplicate pusher name \"{}\" (also pusher[{j}])", p.name()),
             ));
         }
+        names.insert(p.name().to_string(), i);
         pushers.push(p);
     }
     if let Some(sec) = &raw.auto_pushers {
@@ -240,7 +244,7 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             object.characteristic_length,
         )?;
         for p in auto {
-            if let Some(j) = pushers.iter().position(|q| q.name() == p.name()) {
+            if let Some(&j) = names.get(p.name()) {
                 return Err(Error::task(
                     file,
                     format!("pusher[{j}].name"),

@@ -5,6 +5,7 @@
 use super::super::space::Space;
 use super::{Backward, LongPushSettings};
 use crate::model::PushModel;
+use crate::planner::termination::Watch;
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
 
@@ -146,12 +147,18 @@ pub(super) fn backward_fan(
     space: &Space,
     settings: LongPushSettings,
     rng: &mut dyn RngCore,
+    watch: &mut Watch,
 ) -> Vec<Backward> {
     let goal = space.goal.pose;
     let start = space.task.start;
     let reach = reach(space);
     let mut out = Vec::new();
     for &j in &space.usable {
+        // A part of many faces spends seconds here: the time limit and
+        // Ctrl-C are heard between pushers.
+        if watch.stop() {
+            break;
+        }
         // Backwards, the search would like to come from the start.
         let aim = start.twist_to(goal);
         // One random mixture fewer: the backward fan is paid for before

@@ -136,7 +136,10 @@ impl SegmentSearch<'_, '_> {
         rng: &mut dyn RngCore,
     ) -> bool {
         let space = &self.planner.space;
-        let backward = backward_fan(space, settings, rng);
+        let backward = backward_fan(space, settings, rng, &mut self.watch);
+        if self.watch.stop_now() {
+            return false;
+        }
         // Each backward fan (one per usable pusher) counts too.
         self.map.fans += space.usable.len() as u64;
         if self.map.fans >= settings.max_fans {

@@ -29,7 +29,7 @@ pub fn settings(
                 if !b.contains_key(k) {
                     return Err(to_py(Error::setting(
                         format!("planner.{k}"),
-                        "is not a planner setting (see the README's [planner] table)",
+                        "is not a planner setting (see docs/task-format.md, the [planner] table)",
                     )));
                 }
                 // Each keyword alone on the file's settings: a wrong type

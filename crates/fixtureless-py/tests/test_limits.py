@@ -1,4 +1,4 @@
-"""The README's limits hold on every Python path, the same as in the CLI and
+"""The limits (docs/task-format.md) hold on every Python path, the same as in the CLI and
 the task file (issue 21): one check in the library, no false certificate,
 no NaN, no silent out-of-range value."""
 

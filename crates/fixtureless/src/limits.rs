@@ -1,5 +1,5 @@
 //! The domain of every input: the ranges in which the arithmetic stays
-//! exact enough to trust (docs/design.md §11, the README's "Limits").
+//! exact enough to trust (docs/design.md §11, docs/task-format.md's "Limits").
 //! Values outside are refused at validation with a message that names the
 //! field and the limit, never taken for something else.
 

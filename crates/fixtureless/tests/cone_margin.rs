@@ -95,7 +95,7 @@ fn the_preferred_margin_never_costs_a_switch() {
 #[test]
 fn the_t_with_a_friction_interval_keeps_the_preferred_margin() {
     // The plan that held 12 of 12 in MuJoCo at the interval's low end
-    // (README, "MuJoCo evidence"): bar-left straight along the bar, then
+    // (docs/task-format.md, "MuJoCo evidence"): bar-left straight along the bar, then
     // stem-bottom along its normal.
     let t = loaded(&T.replace("friction = 0.5", "friction = [0.4, 0.6]"));
     let d = PlannerSettings::default();
@@ -123,7 +123,7 @@ fn a_margin_plans_as_the_lower_friction_would() {
 #[test]
 fn verify_rejects_a_margin_the_pushes_do_not_keep() {
     // The T with μ_p = [0.4, 0.6]: its margin-0 plan ends a push on a
-    // cone's edge (the plan that crept in MuJoCo, README).
+    // cone's edge (the plan that crept in MuJoCo, docs/task-format.md).
     let t = loaded(&T.replace("friction = 0.5", "friction = [0.4, 0.6]"));
     let mut file = plan(&t, 0.0);
     let resolved = file.resolve(&t.task, "p.json").unwrap();

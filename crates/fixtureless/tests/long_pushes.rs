@@ -20,7 +20,7 @@ fn settings(loaded: &LoadedTask, seed: u64) -> PlannerSettings {
 
 #[test]
 fn the_u_channel_is_solved_in_under_thirty_switches() {
-    // T-RRT* alone: 45 switches on seeds 1–10 (README, before this search),
+    // T-RRT* alone: 45 switches on seeds 1–10 (docs/planner.md, before this search),
     // one seed in ten unsolved.
     let loaded = hard("u-channel");
     for seed in 1..=3 {

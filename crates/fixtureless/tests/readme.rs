@@ -1,12 +1,13 @@
-//! The README's task-format example is a valid task, with every planner
-//! setting spelled as the planner reads it.
+//! The documentation's task-format example (`docs/task-format.md`) is a
+//! valid task, with every planner setting spelled as the planner reads it;
+//! the README's library example is the tested one.
 
 use fixtureless::io::LoadedTask;
 use fixtureless::planner::PlannerSettings;
 
 #[test]
 fn readme_task_format_parses_and_lists_every_planner_setting() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../docs/task-format.md");
     let start = readme.find("## The task format").expect("section");
     let block = &readme[start..];
     let open = block.find("```toml\n").expect("toml block") + "```toml\n".len();
@@ -22,7 +23,7 @@ fn readme_task_format_parses_and_lists_every_planner_setting() {
     for key in defaults.as_table().unwrap().keys() {
         assert!(
             text.lines().any(|l| l.starts_with(&format!("{key} "))),
-            "README's [planner] lacks {key}"
+            "docs/task-format.md's [planner] lacks {key}"
         );
     }
 }

@@ -7,7 +7,7 @@ use crate::se2::{wrap_angle, Metric, Pose};
 impl super::Task {
     /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`), checked as a
     /// task file's goal is: within the domain of [`crate::limits`] and a
-    /// valid grasp (the pad fits there, [`Task::pad_fit_fault`]). Every way
+    /// valid grasp (the pad fits there, [`super::Task::pad_fit_fault`]). Every way
     /// a goal is given (`--goal`, Python's `goal=`, a pickle) comes through
     /// here, so an off-part goal is the same error from each; the problem
     /// is returned for the caller to name its field.
@@ -19,7 +19,7 @@ impl super::Task {
     }
 
     /// Why `goal` (`[x mm, z mm, θ deg]`) cannot be this task's goal, if it
-    /// cannot: [`Task::aimed_at`]'s checks without making the task (a batch
+    /// cannot: [`super::Task::aimed_at`]'s checks without making the task (a batch
     /// of many goals checks each without copying the task).
     pub fn goal_fault(&self, goal: [f64; 3]) -> Option<String> {
         crate::limits::configuration_fault(goal)

@@ -19,7 +19,7 @@
 //!   start to every new node, and shortcutting of each solution
 //!   (`planner/simplify.rs`).
 //!
-//! Every edge is checked by the exact [`MotionValidator`]: the twist stays in
+//! Every edge is checked by the exact [`MotionValidator`](crate::model::MotionValidator): the twist stays in
 //! the pusher's cone and the pad on the object all along the edge.
 //!
 //! The planner owns its task (an [`Arc<Task>`]) and is `Send + Sync +

@@ -1,6 +1,6 @@
 //! The TOML task file as written by users (before validation).
 //!
-//! Unknown fields are rejected everywhere; see the README's task format.
+//! Unknown fields are rejected everywhere; see docs/task-format.md.
 
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer};

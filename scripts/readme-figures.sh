@@ -21,6 +21,6 @@ shot "file://$fig/t-shape.svg" docs/figures/t-shape-plan.png 780 560
 shot "file://$fig/rectangular-prism-general.svg" docs/figures/rectangular-prism-plan.png 780 560
 shot "file://$fig/t-shape-cones.svg" docs/figures/t-shape-cones.png 1400 430
 shot "file://$fig/t-shape.html#frame=60&tree" docs/figures/t-shape-page.png 1000 720
-shot "file://$PWD/out/atlas/t-shape.svg" docs/figures/t-shape-atlas.png 1300 500
+shot "file://$PWD/out/atlas/t-shape.svg" docs/figures/t-shape-atlas.png 1320 522
 rm -rf "$profile"
 ls -l docs/figures

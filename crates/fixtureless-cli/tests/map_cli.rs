@@ -342,12 +342,79 @@ fn the_atlas_figure_has_a_cell_per_goal_and_a_legend() {
         "0 switches",
         "1 switch",
         "2 switches",
-        "3 or more",
+        "3 switches",
         "not solved",
+        "pad does not fit",
     ] {
         assert!(labels.contains(&want), "{labels:?}");
     }
+    // Each panel is framed with ticks in mm.
+    let axes = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("axes"))
+        .count();
+    assert_eq!(axes, 2);
     assert!(doc
         .descendants()
         .any(|n| n.attribute("class") == Some("start")));
+}
+
+#[test]
+fn atlas_panels_wrap_and_the_legend_names_every_count_drawn() {
+    // Seven angles: three panels to a row, not a 2920 px strip (issue 21).
+    use fixtureless::atlas::{atlas, AtlasOptions, Axis, Grid};
+    let l = fixtureless::examples::load_or_built_in("u-channel".as_ref()).unwrap();
+    let task = std::sync::Arc::new(l.task);
+    let grid = Grid {
+        x: Axis::new(-30.0, 30.0, 7, "x").unwrap(),
+        z: Axis::new(-20.0, 20.0, 5, "z").unwrap(),
+        theta: Axis::angle(-90.0, 90.0, 7, "theta").unwrap(),
+    };
+    let a = atlas(
+        &task,
+        &l.settings,
+        &grid,
+        1,
+        &AtlasOptions::default(),
+        &|_| {},
+    )
+    .unwrap();
+    let svg = fixtureless::render::atlas_svg(&task, &a);
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let root = doc.root_element();
+    let width: f64 = root.attribute("width").unwrap().parse().unwrap();
+    let height: f64 = root.attribute("height").unwrap().parse().unwrap();
+    assert!(
+        width <= 1400.0 && height > 3.0 * 360.0,
+        "{width} × {height}"
+    );
+    // The legend reaches the most switches any drawn plan has.
+    let most = a
+        .cells
+        .iter()
+        .filter_map(|c| c.outcome.as_ref().filter(|o| o.status.is_solved()))
+        .map(|o| o.plan.pusher_switches())
+        .max()
+        .unwrap();
+    assert!(most > 3, "the U-channel has plans of more than 3 switches");
+    let legend = doc
+        .descendants()
+        .find(|n| n.attribute("class") == Some("legend"))
+        .unwrap();
+    let labels: Vec<&str> = legend.descendants().filter_map(|n| n.text()).collect();
+    let top = match most {
+        4..=6 => "4–6 switches",
+        7..=10 => "7–10 switches",
+        _ => "11 or more",
+    };
+    assert!(labels.contains(&top), "{most}: {labels:?}");
+    // Every legend entry lies inside the page.
+    for n in legend
+        .descendants()
+        .filter(|n| n.tag_name().name() == "text")
+    {
+        let x: f64 = n.attribute("x").unwrap().parse().unwrap();
+        let y: f64 = n.attribute("y").unwrap().parse().unwrap();
+        assert!(x < width && y < height, "{:?} at {x}, {y}", n.text());
+    }
 }

@@ -56,17 +56,25 @@ impl SweepGrid {
     /// `1.25 × high`), so the box's eight corners are swept with their
     /// neighbours outside the box.
     pub fn around_box(b: &crate::dynamics::ParameterBox) -> SweepGrid {
-        let axis = |[lo, hi]: [f64; 2]| {
+        // The points just outside are kept inside the parameter's domain (a
+        // box reaching 1e6 N is swept up to 1e6 N, not at an invalid
+        // 1.25e6 N).
+        let axis = |[lo, hi]: [f64; 2], (min, max): (f64, f64)| {
             // Rounded to 1e-9 so 0.8 × 0.05 prints as 0.04.
             let r = |x: f64| (x * 1e9).round() / 1e9;
-            let mut v = vec![r(0.8 * lo), lo, hi, r(1.25 * hi)];
+            let mut v = vec![
+                r(0.8 * lo).clamp(min, max),
+                lo,
+                hi,
+                r(1.25 * hi).clamp(min, max),
+            ];
             v.dedup();
             v
         };
         SweepGrid {
-            mass: axis(b.mass),
-            grasp_force: axis(b.grasp_force),
-            finger_friction: axis(b.finger_friction),
+            mass: axis(b.mass, limits::MASS),
+            grasp_force: axis(b.grasp_force, limits::GRASP_FORCE),
+            finger_friction: axis(b.finger_friction, limits::FRICTION),
         }
     }
 
@@ -85,7 +93,7 @@ impl SweepGrid {
                 "finger_friction",
                 "finger friction",
                 &self.finger_friction,
-                (0.0, limits::MAX_FRICTION),
+                limits::FRICTION,
                 "",
             ),
         ] {

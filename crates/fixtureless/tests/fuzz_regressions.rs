@@ -12,7 +12,10 @@ use std::path::PathBuf;
 fn inputs(target: &str) -> Vec<(PathBuf, Vec<u8>)> {
     let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz"));
     let mut out = Vec::new();
-    let mut dirs = vec![root.join("seeds").join(target), root.join("regressions").join(target)];
+    let mut dirs = vec![
+        root.join("seeds").join(target),
+        root.join("regressions").join(target),
+    ];
     if target == "task_file" {
         dirs.push(root.join("../tasks"));
         dirs.push(root.join("../tasks/hard"));

@@ -77,7 +77,7 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
         let _ = writeln!(
             s,
             "feature: a ledge {} mm wide and {d} mm deep, top centre {}; {fingers}",
-            fixtureless::limits::show(ledge.width),
+            format::short(ledge.width),
             format::point(ledge.position)
         );
     }

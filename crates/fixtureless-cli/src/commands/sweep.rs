@@ -36,6 +36,16 @@ pub fn run(
     }
     let task = super::load_aimed(task_path, goal)?.task;
     let file = super::load_plan(plan_path)?;
+    let shown = plan_path.display().to_string();
+    // Verified first: a grid is built from the plan's own box only once
+    // that box is known to be valid (a tampered box is the plan's fault,
+    // not a flag's).
+    let plan = super::verified(&file, &task, &shown)?;
+    let given = [
+        ("mass", mass.is_some()),
+        ("grasp_force", grasp_force.is_some()),
+        ("finger_friction", finger_friction.is_some()),
+    ];
     // A box plan is swept at its box's corners and just outside them; any
     // other plan around the task's own values.
     let defaults = || match file.uncertainty {
@@ -56,12 +66,18 @@ pub fn run(
             None => defaults()?.finger_friction,
         },
     };
-    let shown = plan_path.display().to_string();
     grid.validate().map_err(|e| {
         let flag = e.field().replace('_', "-");
-        anyhow::anyhow!("--{flag}: {}", e.problem())
+        if given.iter().any(|&(f, g)| g && f == e.field()) {
+            anyhow::anyhow!("--{flag}: {}", e.problem())
+        } else {
+            anyhow::anyhow!(
+                "the default {flag} values of the sweep (around {}; give --{flag} to choose them): {}",
+                if file.uncertainty.is_some() { format!("the box of {shown}") } else { format!("the values of {}", task.source) },
+                e.problem()
+            )
+        }
     })?;
-    let plan = super::verified(&file, &task, &shown)?;
     let report =
         sweep_tilted(&task, &plan, &grid, tilt).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
     if json {

@@ -39,6 +39,10 @@ pub enum PusherError {
     /// large that its edges are numerically opposite).
     #[error("friction {0} is too large to represent its friction cone; use a value below 1e6")]
     FrictionTooLarge(f64),
+    /// A line pusher so short, relative to the object's size, that its two
+    /// ends are numerically one point: its wrench cone cannot be built.
+    #[error("the face is {0:e} mm long, too short against the object's size for its two ends to be told apart; leave it out, or make it a point pusher")]
+    TooShort(f64),
 }
 
 /// A pusher: a contact of the object with the environment feature that
@@ -167,7 +171,16 @@ impl Pusher {
         // unless μ is so large that the edges are numerically opposite.
         let cone_scaled = match PolyCone::new(&scaled) {
             Some(c) if friction < 1e6 => c,
-            _ => return Err(PusherError::FrictionTooLarge(friction)),
+            _ if friction >= 1e6 => return Err(PusherError::FrictionTooLarge(friction)),
+            // With a representable friction, only a line whose ends are
+            // numerically one point fails: say so, not "friction".
+            _ => {
+                let len = match geometry {
+                    PusherGeometry::Line { a, b } => (b[0] - a[0]).hypot(b[1] - a[1]),
+                    PusherGeometry::Point { .. } => 0.0,
+                };
+                return Err(PusherError::TooShort(len));
+            }
         };
         Ok(Pusher {
             name,

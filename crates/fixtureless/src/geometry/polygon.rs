@@ -20,6 +20,13 @@ pub enum PolygonError {
         "is self-intersecting: edge {0} and edge {1} cross (edge k runs from vertex k to k+1)"
     )]
     SelfIntersecting(usize, usize),
+    /// Two non-adjacent edges that do not cross come closer than the
+    /// polygon's tolerance (`1e-6` of its coordinates' size): a feature that
+    /// small (a 1e-9 mm chamfer) cannot be told apart from a touch.
+    #[error(
+        "has edges {0} and {1} that come within {2:.3e} mm of each other, closer than the tolerance of {3:.3e} mm (a millionth of the part's size) at which edges count as touching; remove or widen the tiny feature between them (edge k runs from vertex k to k+1)"
+    )]
+    NearlyTouching(usize, usize, f64, f64),
     /// The vertices run clockwise as drawn.
     #[error("runs clockwise; list the vertices counter-clockwise as drawn (x right, z up)")]
     Clockwise,
@@ -159,7 +166,7 @@ impl Polygon {
         // adjacent edges must not fold back onto each other.
         let eps = 1e-12 * scale * scale;
         if let Some((i, j)) = super::simple::self_intersection(&vertices, eps) {
-            return Err(PolygonError::SelfIntersecting(i, j));
+            return Err(super::simple::touch_or_cross(&vertices, i, j, eps));
         }
         if area.abs() <= 1e-12 * scale * scale {
             return Err(PolygonError::ZeroArea);

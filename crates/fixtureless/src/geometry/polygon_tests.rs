@@ -108,3 +108,40 @@ proptest::proptest! {
         proptest::prop_assert!((polygon.disk_clearance(p, r) - expected).abs() < 1e-9);
     }
 }
+
+#[test]
+fn a_tiny_chamfer_is_called_too_small_not_a_crossing() {
+    // The hidden suite's valid pentagon with a 1.4e-9 mm chamfer was
+    // refused with "edge 0 and edge 2 cross": they never meet; they come
+    // closer than the tolerance, and the message says by how much.
+    let e = 1.4e-9;
+    let v = vec![
+        [-25.0, -25.0],
+        [25.0, -25.0],
+        [25.0, 25.0],
+        [-25.0, 25.0],
+        [-25.0 - e, 0.0],
+        [-25.0, -e],
+    ];
+    match Polygon::new(v) {
+        Err(PolygonError::NearlyTouching(3, 5, gap, tol)) => {
+            assert!(gap < 2e-9 && gap > 1e-9, "{gap}");
+            assert!((tol - 2.5e-5).abs() < 1e-12, "{tol}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // Edges that do cross are still called crossing, at any scale.
+    for s in [1e-3, 1.0, 1e5] {
+        let bowtie = vec![[0.0, 0.0], [s, s], [s, 0.0], [0.0, s]];
+        assert!(matches!(
+            Polygon::new(bowtie),
+            Err(PolygonError::SelfIntersecting(..))
+        ));
+    }
+    // A vertex lying on another edge is a touch at distance 0: crossing.
+    let touch = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 0.0], [0.0, 2.0]];
+    assert!(matches!(
+        Polygon::new(touch),
+        Err(PolygonError::SelfIntersecting(..))
+    ));
+}

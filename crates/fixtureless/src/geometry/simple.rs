@@ -30,6 +30,33 @@ pub(crate) fn self_intersection(v: &[[f64; 2]], eps: f64) -> Option<(usize, usiz
     }
 }
 
+/// The error of edges `i` and `j`, found touching within `eps`: they cross
+/// (or overlap, or fold back) when they meet, else they only come closer
+/// than the tolerance, which is said with the distance.
+pub(crate) fn touch_or_cross(
+    v: &[[f64; 2]],
+    i: usize,
+    j: usize,
+    eps: f64,
+) -> super::polygon::PolygonError {
+    let n = v.len();
+    let (p1, p2) = (v[i], v[(i + 1) % n]);
+    let (q1, q2) = (v[j], v[(j + 1) % n]);
+    let adjacent = j == i + 1 || (i == 0 && j == n - 1);
+    let gap = super::polygon::point_segment_distance(p1, q1, q2)
+        .min(super::polygon::point_segment_distance(p2, q1, q2))
+        .min(super::polygon::point_segment_distance(q1, p1, p2))
+        .min(super::polygon::point_segment_distance(q2, p1, p2));
+    // Segments that meet are at distance 0 from each other only where one
+    // crosses the other (the end distances above miss an interior crossing).
+    let crossing = segments_touch(p1, p2, q1, q2, 0.0);
+    if adjacent || crossing || gap == 0.0 {
+        super::polygon::PolygonError::SelfIntersecting(i, j)
+    } else {
+        super::polygon::PolygonError::NearlyTouching(i, j, gap, eps.sqrt().max(1e-12))
+    }
+}
+
 fn edge(v: &[[f64; 2]], i: usize) -> ([f64; 2], [f64; 2]) {
     (v[i], v[(i + 1) % v.len()])
 }

@@ -20,6 +20,9 @@ pub struct Plan {
     /// `plan_many`'s goals): the task is aimed at it only when the figure
     /// is drawn, so a batch of many goals holds one task, not one per goal.
     pub goal: Option<[f64; 3]>,
+    /// What `plan` found to say about the outcome and what may help
+    /// ([`fixtureless::planner::diagnose`], settings spelled as keywords).
+    pub notes: Vec<String>,
 }
 
 impl Plan {
@@ -47,23 +50,39 @@ impl Plan {
             file,
             task,
             goal: None,
+            notes: Vec::new(),
         })
     }
 
     /// Rebuilds a pickled plan: its JSON, task and goal.
     #[staticmethod]
-    #[pyo3(signature = (text, task = None, goal = None))]
+    #[pyo3(signature = (text, task = None, goal = None, notes = Vec::new()))]
     fn _restore(
         py: Python<'_>,
         text: &str,
         task: Option<Py<Task>>,
         goal: Option<[f64; 3]>,
+        notes: Vec<String>,
     ) -> PyResult<Self> {
         let file = PlanFile::from_json(text, "<string>").py()?;
         if let (Some(t), Some(g)) = (&task, goal) {
             t.bind(py).get().checked_goal(g)?;
         }
-        Ok(Plan { file, task, goal })
+        Ok(Plan {
+            file,
+            task,
+            goal,
+            notes,
+        })
+    }
+
+    /// What the planner found to say about this outcome and what may help
+    /// (a larger budget, `stop="budget"`, more pushers, another feature):
+    /// the notes the CLI prints, with the settings spelled as keywords.
+    /// Empty for plans read from JSON or planned by `plan_many`.
+    #[getter]
+    fn notes(&self) -> Vec<String> {
+        self.notes.clone()
     }
 
     /// The JSON `fixtureless plan --json` prints for this plan, byte for
@@ -174,7 +193,9 @@ impl Plan {
     }
 
     /// `np.ndarray (n, 3)`: each push's body twist `[v_x mm, v_z mm, ω
-    /// rad]` (the push is `from · exp(twist)`).
+    /// rad]` (the push is `from · exp(twist)`). ω is in radians while the
+    /// poses are in degrees, as `plan --json` writes them;
+    /// `np.degrees(plan.twists[:, 2])` gives degrees.
     #[getter]
     fn twists<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (flat, n) = Plan::flat(self.file.steps.iter().map(|s| s.twist));
@@ -235,7 +256,7 @@ impl Plan {
         let ctor = slf.get_type().getattr("_restore")?;
         let me = slf.get();
         let task = me.task.as_ref().map(|t| t.clone_ref(py));
-        let args = (me.file.to_json(), task, me.goal).into_pyobject(py)?;
+        let args = (me.file.to_json(), task, me.goal, me.notes.clone()).into_pyobject(py)?;
         PyTuple::new(py, [ctor, args.into_any()])
     }
 }

@@ -12,7 +12,7 @@ use crate::task::Task;
 use fixtureless::error::Error;
 use fixtureless::io::PlanFile;
 use fixtureless::planner::{
-    plan_many_with, BatchOptions, CancelToken, Query, Termination, TrrtStar,
+    plan_many_with, BatchOptions, CancelToken, Query, Spelling, Termination, TrrtStar,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -52,7 +52,7 @@ pub fn plan(
     let t = task.get();
     let seed = seed.unwrap_or(t.settings.seed);
     let s = settings(t, seed, time_limit, settings_kwargs)?;
-    let mut planner = TrrtStar::new(Arc::clone(&t.task), s).py()?;
+    let mut planner = TrrtStar::new(Arc::clone(&t.task), s.clone()).py()?;
     if let Some(g) = goal {
         planner = planner.with_goal(t.checked_goal(g)?);
     }
@@ -62,10 +62,21 @@ pub fn plan(
     let put = Arc::clone(&slot);
     rayon::spawn(move || put.put(planner.solve_with(&termination)));
     let out = wait(py, &slot, &cancel)?;
+    // The diagnosis is of the task as planned: aimed at `goal` if given.
+    let aimed;
+    let planned = match goal {
+        Some(g) => {
+            aimed = t.aimed(g)?;
+            &aimed.task
+        }
+        None => &t.task,
+    };
+    let notes = fixtureless::planner::diagnose(planned, &s, &out, Spelling::Keywords);
     Ok(Plan {
         file: PlanFile::from_outcome(&t.task, seed, &out),
         task: Some(task.clone().unbind()),
         goal,
+        notes,
     })
 }
 
@@ -151,6 +162,7 @@ pub fn plan_many(
                 file,
                 task: Some(shared.clone_ref(py)),
                 goal: *g,
+                notes: Vec::new(),
             });
         }
         rows.push(row);

@@ -191,3 +191,16 @@ def test_fuzzed_cone_poses_give_an_error_or_finite_generators(at):
         assert str(e).startswith("at: ")
         return
     assert all(np.isfinite(p["generators"]).all() for p in c["pushers"].values())
+
+
+def test_plans_carry_the_clis_notes_spelled_as_keywords():
+    # The U-channel's default plan changes pusher many times: the note says
+    # what may help, in the keywords a Python caller passes.
+    t = fx.Task.load("u-channel")
+    p = fx.plan(t, max_iterations=2000, time_limit=600)
+    assert p.solved and p.pusher_switches > 3
+    [note] = [n for n in p.notes if "changes pusher" in n]
+    assert 'stop="budget"' in note and "--" not in note, note
+    assert pickle.loads(pickle.dumps(p)).notes == p.notes
+    # A short, proven-minimal plan has nothing to say.
+    assert fx.plan(fx.Task.load("t-shape")).notes == []

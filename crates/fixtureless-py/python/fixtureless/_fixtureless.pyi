@@ -27,7 +27,9 @@ class Task:
 
     @staticmethod
     def load(path: Union[str, PathLike[str]]) -> Task:
-        """Reads and validates a task file (TOML); raises ``TaskError``."""
+        """Reads and validates a task file (TOML), or a built-in task by name
+        (``"t-shape"``, ``"u-channel"``, …) when no such file exists; raises
+        ``TaskError``."""
     @staticmethod
     def from_toml(text: str, name: Optional[str] = None) -> Task:
         """Parses and validates a task from TOML text; ``name`` labels messages."""
@@ -114,8 +116,16 @@ class Plan:
     def poses(self) -> npt.NDArray[np.float64]:
         """(n+1, 3): the start, then each push's end; x mm, z mm, θ deg."""
     @property
+    def notes(self) -> List[str]:
+        """What the planner found to say and what may help (the CLI's
+        ``note:`` lines, settings spelled as keywords); empty for plans
+        read from JSON or made by ``plan_many``."""
+    @property
     def twists(self) -> npt.NDArray[np.float64]:
-        """(n, 3): body twists [v_x mm, v_z mm, ω rad]."""
+        """(n, 3): body twists [v_x mm, v_z mm, ω rad]. ω is in radians
+        while ``poses`` are in degrees: a twist is the paper's ``v =
+        log(from⁻¹ · to)``, as ``plan --json`` writes it;
+        ``np.degrees(plan.twists[:, 2])`` gives degrees."""
     @property
     def pushers(self) -> List[str]:
         """The pusher of each push."""
@@ -125,16 +135,19 @@ class Plan:
 
 def plan(
     task: Task,
-    seed: int = 1,
+    seed: Optional[int] = None,
     goal: Optional[Pose] = None,
     time_limit: Optional[float] = None,
     goal_region: Optional[Dict[str, Tuple[float, float]]] = None,
     **planner_settings: Any,
 ) -> Plan:
-    """Plans a regrasp; ``goal`` replaces the task's goal, or ``goal_region``
-    (``{"x": (min, max), "z": ..., "theta": ...}``, mm, mm, deg) with a box
-    any pose of which will do; ``time_limit`` in seconds; any ``[planner]``
-    key as a keyword. Ctrl-C raises ``KeyboardInterrupt``."""
+    """Plans a regrasp; ``seed`` defaults to the file's ``[planner] seed``;
+    ``goal`` (``[x mm, z mm, θ deg]``, checked as the file's goal: a
+    ``TaskError`` naming ``goal`` outside the limits or off the part)
+    replaces the task's goal, or ``goal_region`` (``{"x": (min, max), "z":
+    ..., "theta": ...}``, mm, mm, deg) with a box any pose of which will do;
+    ``time_limit`` in seconds; any ``[planner]`` key as a keyword. Ctrl-C
+    raises ``KeyboardInterrupt``."""
 
 def plan_many(
     task: Task,
@@ -144,7 +157,10 @@ def plan_many(
     time_limit: Optional[float] = None,
     **planner_settings: Any,
 ) -> List[List[Plan]]:
-    """``plans[goal][seed]``, in parallel with the GIL released."""
+    """``plans[goal][seed]``, in parallel with the GIL released: ``goals``
+    an ``(n, 3)`` array or list of triples (a goal off the part is
+    ``invalid_goal`` in its slot), ``seeds`` default ``[the file's seed]``,
+    ``threads`` at most 1024; every plan shares the one task."""
 
 def verify(task: Task, plan: Plan) -> List[str]:
     """The plan's faults; empty when certified."""

@@ -1,9 +1,11 @@
 //! Plane geometry of the object's cross-section in the grasp plane.
 
+mod faces;
 mod hull;
 mod polygon;
 pub(crate) mod raster;
 mod simple;
 
+pub use faces::{corners, faces};
 pub(crate) use polygon::point_segment_distance as segment_distance;
 pub use polygon::{Polygon, PolygonError};

@@ -6,6 +6,7 @@
 //! status, and batch planning in parallel.
 
 pub mod batch;
+pub mod diagnose;
 mod fewest_switches;
 mod long_pushes;
 pub mod nearest;
@@ -25,6 +26,7 @@ mod tree;
 pub mod trrt_star;
 
 pub use batch::{plan_many, plan_many_with, BatchOptions, Query};
+pub use diagnose::{diagnose, Spelling};
 pub use nearest::{LinearNearest, NearestNeighbors};
 pub use settings::{Objective, PlannerSettings, Propagation, Stop};
 pub use space::{pad_can_reach, switch_lower_bound};

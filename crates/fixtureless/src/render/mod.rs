@@ -11,7 +11,7 @@ mod page;
 mod plan_figure;
 pub mod svg;
 
-pub use atlas_figure::{atlas_svg, switch_colour, SWITCH_COLOURS};
+pub use atlas_figure::{atlas_svg, switch_colour, SWITCH_CLASSES, SWITCH_COLOURS};
 pub use atlas_page::atlas_html;
 pub use cone_figure::cone_svg;
 pub use page::{plan_html, TreeView};

@@ -52,9 +52,12 @@ pub fn plan(
     let t = task.get();
     let seed = seed.unwrap_or(t.settings.seed);
     let s = settings(t, seed, time_limit, settings_kwargs)?;
+    // Aimed once: the goal checked as the file's, the planner aimed at it,
+    // and the diagnosis made of the task as planned.
+    let aimed = goal.map(|g| t.aimed(g)).transpose()?;
     let mut planner = TrrtStar::new(Arc::clone(&t.task), s.clone()).py()?;
-    if let Some(g) = goal {
-        planner = planner.with_goal(t.checked_goal(g)?);
+    if let Some(a) = &aimed {
+        planner = planner.with_goal(a.task.goal);
     }
     let cancel = CancelToken::new();
     let termination = Termination::from_settings(planner.settings()).with_cancel(cancel.clone());
@@ -62,15 +65,7 @@ pub fn plan(
     let put = Arc::clone(&slot);
     rayon::spawn(move || put.put(planner.solve_with(&termination)));
     let out = wait(py, &slot, &cancel)?;
-    // The diagnosis is of the task as planned: aimed at `goal` if given.
-    let aimed;
-    let planned = match goal {
-        Some(g) => {
-            aimed = t.aimed(g)?;
-            &aimed.task
-        }
-        None => &t.task,
-    };
+    let planned = aimed.as_ref().map_or(&t.task, |a| &a.task);
     let notes = fixtureless::planner::diagnose(planned, &s, &out, Spelling::Keywords);
     Ok(Plan {
         file: PlanFile::from_outcome(&t.task, seed, &out),

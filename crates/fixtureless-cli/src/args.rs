@@ -21,6 +21,35 @@ pub fn parse_configuration(s: &str) -> Result<[f64; 3], String> {
     }
 }
 
+/// Parses `XMIN:XMAX,ZMIN:ZMAX,TMIN:TMAX` (mm, mm, deg): three ranges of
+/// two finite numbers each (the box itself is checked by the library's
+/// [`fixtureless::model::GoalBox::from_mm_deg`]).
+pub fn parse_region(s: &str) -> Result<[[f64; 2]; 3], String> {
+    let axes: Vec<&str> = s.split(',').map(str::trim).collect();
+    if axes.len() != 3 {
+        return Err(format!(
+            "expected XMIN:XMAX,ZMIN:ZMAX,TMIN:TMAX (three comma-separated ranges: mm, mm, deg), got '{s}'"
+        ));
+    }
+    let mut b = [[0.0; 2]; 3];
+    for (i, (axis, name)) in axes.iter().zip(["X", "Z", "THETA"]).enumerate() {
+        let ends: Vec<&str> = axis.split(':').map(str::trim).collect();
+        if ends.len() != 2 {
+            return Err(format!("{name}: expected MIN:MAX, got '{axis}' (in '{s}')"));
+        }
+        for (k, e) in ends.iter().enumerate() {
+            let v: f64 = e
+                .parse()
+                .map_err(|_| format!("{name}: '{e}' is not a number (in '{s}')"))?;
+            if !v.is_finite() {
+                return Err(format!("{name}: '{e}' is not a finite number (in '{s}')"));
+            }
+            b[i][k] = v;
+        }
+    }
+    Ok(b)
+}
+
 /// Parses `MIN:MAX:N`: two finite numbers and a count of at least 1.
 pub fn parse_range(s: &str) -> Result<(f64, f64, usize), String> {
     let parts: Vec<&str> = s.split(':').map(str::trim).collect();
@@ -58,6 +87,20 @@ mod tests {
         assert!(parse_range("0:1:x").is_err());
         assert!(parse_range("0:1:-2").is_err());
         assert!(parse_range("nan:1:2").is_err());
+    }
+
+    #[test]
+    fn regions_parse_and_reject() {
+        assert_eq!(
+            parse_region("-5:5, 10:20,-90:-80").unwrap(),
+            [[-5.0, 5.0], [10.0, 20.0], [-90.0, -80.0]]
+        );
+        assert!(parse_region("0:1,0:1").unwrap_err().contains("three"));
+        assert!(parse_region("0:1,0,0:1").unwrap_err().starts_with("Z:"));
+        assert!(parse_region("0:1,0:1,0:x").unwrap_err().contains("'x'"));
+        assert!(parse_region("0:1,0:inf,0:1")
+            .unwrap_err()
+            .contains("finite"));
     }
 
     #[test]

@@ -66,10 +66,8 @@ enum Command {
         /// The picture to write: .svg or .html.
         #[arg(short = 'o', long = "output", value_name = "FILE")]
         output: PathBuf,
-        /// The goal the plan was made for, when `plan --goal` (or an atlas
-        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
-        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
-        goal: Option<[f64; 3]>,
+        #[command(flatten)]
+        goal: commands::Aim,
     },
     /// Plan a regrasp (T-RRT* over robust motion cones).
     Plan {
@@ -84,9 +82,8 @@ enum Command {
         /// Print the plan as JSON.
         #[arg(long)]
         json: bool,
-        /// Plan to this goal instead of the task's: X,Z,THETA (mm, mm, deg).
-        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
-        goal: Option<[f64; 3]>,
+        #[command(flatten)]
+        goal: commands::Aim,
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
@@ -96,10 +93,8 @@ enum Command {
         task: PathBuf,
         /// The plan file (JSON).
         plan: PathBuf,
-        /// Check against this goal instead of the task's (a plan made with
-        /// `plan --goal`): X,Z,THETA (mm, mm, deg).
-        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
-        goal: Option<[f64; 3]>,
+        #[command(flatten)]
+        goal: commands::Aim,
     },
     /// The paper's Table II on this machine (default: the built-in examples).
     Bench {
@@ -197,10 +192,8 @@ enum Command {
         /// Where to write the motion (JSON).
         #[arg(short = 'o', long = "output", value_name = "MOTION.json")]
         output: PathBuf,
-        /// The goal the plan was made for, when `plan --goal` (or an atlas
-        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
-        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
-        goal: Option<[f64; 3]>,
+        #[command(flatten)]
+        goal: commands::Aim,
         #[command(flatten)]
         args: commands::execute::ExecuteArgs,
     },
@@ -232,10 +225,8 @@ enum Command {
         /// Print JSON for scripts.
         #[arg(long)]
         json: bool,
-        /// The goal the plan was made for, when `plan --goal` (or an atlas
-        /// cell) replaced the task's: X,Z,THETA (mm, mm, deg).
-        #[arg(long, value_name = "X,Z,THETA", value_parser = args::parse_configuration, allow_hyphen_values = true)]
-        goal: Option<[f64; 3]>,
+        #[command(flatten)]
+        goal: commands::Aim,
     },
 }
 
@@ -275,7 +266,7 @@ fn main() -> ExitCode {
             plan,
             output,
             goal,
-        }) => commands::render::run(&task, &plan, &output, goal),
+        }) => commands::render::run(&task, &plan, &output, &goal),
         Some(Command::Plan {
             task,
             seed,
@@ -283,7 +274,15 @@ fn main() -> ExitCode {
             json,
             goal,
             planner,
-        }) => commands::plan::run(&task, seed, output.as_ref(), json, goal, &planner, &session),
+        }) => commands::plan::run(
+            &task,
+            seed,
+            output.as_ref(),
+            json,
+            &goal,
+            &planner,
+            &session,
+        ),
         Some(Command::Map {
             task,
             x,
@@ -311,7 +310,7 @@ fn main() -> ExitCode {
             chatter,
             interrupt: session.interrupt.clone(),
         }),
-        Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, goal),
+        Some(Command::Verify { task, plan, goal }) => commands::verify::run(&task, &plan, &goal),
         Some(Command::Bench {
             tasks,
             seeds,
@@ -357,7 +356,7 @@ fn main() -> ExitCode {
             output,
             goal,
             args,
-        }) => commands::execute::run(&task, &plan, &output, goal, &args),
+        }) => commands::execute::run(&task, &plan, &output, &goal, &args),
         Some(Command::Sweep {
             task,
             plan,
@@ -377,7 +376,7 @@ fn main() -> ExitCode {
             },
             tilt,
             json,
-            goal,
+            &goal,
         ),
         None => commands::bench::default_job(),
     };

@@ -212,6 +212,33 @@ fn regions_give_every_cell_its_box_and_plans_that_end_in_it() {
             }
         }
     }
+    // Each solved cell's plan verifies against its own region, given as
+    // `verify --goal-region` spells it.
+    let mut verified = 0;
+    for (k, c) in v["cells"].as_array().unwrap().iter().enumerate() {
+        if c["status"] != "solved" {
+            continue;
+        }
+        let plan = dir.path().join(format!("region-{k}.json"));
+        std::fs::write(&plan, serde_json::to_string(&c["plan"]).unwrap()).unwrap();
+        let r = &c["goal_region"];
+        let range = |a: &str| format!("{}:{}", r[a][0], r[a][1]);
+        let region = format!("{},{},{}", range("x"), range("z"), range("theta"));
+        let o = run(&[
+            "verify",
+            "examples/tasks/t-shape.toml",
+            plan.to_str().unwrap(),
+            "--goal-region",
+            &region,
+        ]);
+        assert!(
+            o.status.success(),
+            "cell {k}: {}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+        verified += 1;
+    }
+    assert!(verified >= 2, "{verified} region cells verified");
     // Without --regions the cells have no goal_region.
     assert!(points["cells"][0].get("goal_region").is_none());
     // A region of more than a turn is refused, naming the flag.

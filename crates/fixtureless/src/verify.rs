@@ -188,9 +188,14 @@ pub fn kept_margin(task: &Task, plan: &Plan) -> Option<f64> {
 pub fn goal_fault(task: &Task, end: Pose) -> Option<String> {
     let goal = task.goal_region();
     let (dp, dt) = goal.offset(end);
+    let what = if goal.bounds.is_some() {
+        "the goal region"
+    } else {
+        "the goal"
+    };
     (!goal.reached(end)).then(|| {
         format!(
-            "the plan ends {dp:.4} mm and {:.4}° from the goal (tolerance {} mm, {}°)",
+            "the plan ends {dp:.4} mm and {:.4}° from {what} (tolerance {} mm, {}°)",
             dt.to_degrees(),
             task.position_tolerance,
             task.angle_tolerance.to_degrees()

@@ -25,10 +25,10 @@ pub fn run(
     task_path: &Path,
     plan_path: &Path,
     output: &PathBuf,
-    goal: Option<[f64; 3]>,
+    aim: &super::Aim,
     args: &ExecuteArgs,
 ) -> Result<ExitCode> {
-    let task = super::load_aimed(task_path, goal)?.task;
+    let task = super::load_aimed(task_path, aim)?.task;
     let file = super::load_plan(plan_path)?;
     let context = format!("{} with {}", plan_path.display(), task.source);
     let settings = ExecuteSettings {

@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+pub mod aim;
 pub mod bench;
 pub mod check;
 pub mod cone;
@@ -23,23 +24,7 @@ pub fn load(path: &Path) -> Result<LoadedTask> {
     Ok(fixtureless::examples::load_or_built_in(path)?)
 }
 
-/// Loads a task (a file or a built-in's name) aimed at `goal` when one is
-/// given (`--goal`, as `plan --goal` made the plan): the goal is held to
-/// the task file's checks (the limits, the pad fitting there), so an
-/// off-part goal is the same error, exit 1, whichever way it is given.
-pub fn load_aimed(path: &Path, goal: Option<[f64; 3]>) -> Result<LoadedTask> {
-    let mut loaded = load(path)?;
-    if let Some(g) = goal {
-        loaded.task = loaded.task.aimed_at(g).map_err(|why| {
-            anyhow::anyhow!(
-                "{}: --goal {}: {why}",
-                loaded.task.source,
-                crate::format::config(g)
-            )
-        })?;
-    }
-    Ok(loaded)
-}
+pub use aim::{load_aimed, Aim};
 
 /// Loads and validates a task file.
 pub fn load_task(path: &Path) -> Result<Task> {

@@ -1,4 +1,4 @@
-//! `fixtureless plan TASK [--seed N] [--goal X,Z,THETA] [-o plan.json] [--json]`.
+//! `fixtureless plan TASK [--seed N] [--goal X,Z,THETA | --goal-region XMIN:XMAX,ZMIN:ZMAX,TMIN:TMAX] [-o plan.json] [--json]`.
 
 use crate::format;
 use anyhow::{Context, Result};
@@ -18,12 +18,12 @@ pub fn run(
     seed: Option<u64>,
     output: Option<&PathBuf>,
     json: bool,
-    goal: Option<[f64; 3]>,
+    aim: &super::Aim,
     args: &PlannerArgs,
     session: &super::Session,
 ) -> Result<ExitCode> {
     let chatter = session.chatter;
-    let loaded = super::load_aimed(path, goal)?;
+    let loaded = super::load_aimed(path, aim)?;
     let task = Arc::new(loaded.task);
     chatter.warnings(&task);
     let settings = args.apply(&loaded.settings, &task.source, seed)?;

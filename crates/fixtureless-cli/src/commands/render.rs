@@ -50,9 +50,9 @@ pub fn run(
     task_path: &Path,
     plan_path: &Path,
     output: &Path,
-    goal: Option<[f64; 3]>,
+    aim: &super::Aim,
 ) -> Result<ExitCode> {
-    let loaded = super::load_aimed(task_path, goal)?;
+    let loaded = super::load_aimed(task_path, aim)?;
     let task = &loaded.task;
     let file = super::load_plan(plan_path)?;
     let shown = plan_path.display().to_string();

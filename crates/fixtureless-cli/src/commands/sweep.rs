@@ -24,7 +24,7 @@ pub fn run(
     given: Grid,
     tilt: f64,
     json: bool,
-    goal: Option<[f64; 3]>,
+    aim: &super::Aim,
 ) -> Result<ExitCode> {
     let Grid {
         mass,
@@ -34,7 +34,7 @@ pub fn run(
     if !(tilt.is_finite() && tilt.abs() <= 90.0) {
         anyhow::bail!("--tilt: must be within ±90°, got {tilt}");
     }
-    let task = super::load_aimed(task_path, goal)?.task;
+    let task = super::load_aimed(task_path, aim)?.task;
     let file = super::load_plan(plan_path)?;
     let shown = plan_path.display().to_string();
     // Verified first: a grid is built from the plan's own box only once

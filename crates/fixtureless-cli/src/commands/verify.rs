@@ -1,12 +1,12 @@
-//! `fixtureless verify TASK PLAN.json [--goal X,Z,THETA]`.
+//! `fixtureless verify TASK PLAN.json [--goal X,Z,THETA | --goal-region XMIN:XMAX,ZMIN:ZMAX,TMIN:TMAX]`.
 
 use anyhow::Result;
 use std::path::Path;
 use std::process::ExitCode;
 
 /// Re-checks every invariant of the plan; exit 0 only when all hold.
-pub fn run(task_path: &Path, plan_path: &Path, goal: Option<[f64; 3]>) -> Result<ExitCode> {
-    let task = super::load_aimed(task_path, goal)?.task;
+pub fn run(task_path: &Path, plan_path: &Path, aim: &super::Aim) -> Result<ExitCode> {
+    let task = super::load_aimed(task_path, aim)?.task;
     let plan = super::load_plan(plan_path)?;
     let report = plan.verify(&task);
     if report.ok() {

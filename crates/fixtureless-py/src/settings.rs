@@ -1,5 +1,7 @@
 //! Planner settings from Python: the task file's `[planner]` table with
-//! keyword overrides, each validated and named by its own key.
+//! keyword overrides, through the library's one override path
+//! (`PlannerSettings::with_overrides`, the same as the CLI's flags), each
+//! validated and named by its own key.
 
 use crate::errors::{to_py, IntoPy};
 use crate::task::Task;
@@ -17,45 +19,48 @@ pub fn settings(
     time_limit: Option<f64>,
     overrides: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PlannerSettings> {
-    let mut s = task.settings.clone();
-    if let Some(d) = overrides.filter(|d| !d.is_empty()) {
-        let text = crate::json::dumps(d.as_any())?;
-        let extra: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| to_py(Error::setting("planner", e.to_string())))?;
-        let base = serde_json::to_value(&s).expect("settings serialise");
-        let mut merged = base.clone();
-        if let (Some(b), Some(x)) = (merged.as_object_mut(), extra.as_object()) {
-            for (k, v) in x {
-                if !b.contains_key(k) {
-                    return Err(to_py(Error::setting(
-                        format!("planner.{k}"),
-                        "is not a planner setting (see docs/task-format.md, the [planner] table)",
-                    )));
-                }
-                // Each keyword alone on the file's settings: a wrong type
-                // is named by its own key, not by the whole table.
-                let mut one = base.clone();
-                one[k.as_str()] = v.clone();
-                if let Err(e) = serde_json::from_value::<PlannerSettings>(one) {
-                    return Err(to_py(Error::setting(
-                        format!("planner.{k}"),
-                        format!("{k}={v} has the wrong type: {e}"),
-                    )));
-                }
-                b.insert(k.clone(), v.clone());
-            }
-        }
-        s = serde_json::from_value(merged).map_err(|e| {
-            to_py(Error::setting(
-                "planner",
-                format!("a keyword argument has the wrong type: {e}"),
-            ))
-        })?;
+    let mut keys: Vec<(String, serde_json::Value)> = Vec::new();
+    for (k, v) in overrides.into_iter().flat_map(|d| d.iter()) {
+        let key: String = k.extract()?;
+        keys.push((key.clone(), value(&key, &v)?));
     }
-    s.seed = seed;
+    keys.push(("seed".into(), seed.into()));
     if let Some(t) = time_limit {
-        s.time_limit = t;
+        keys.push(("time_limit".into(), finite("time_limit", t)?));
     }
-    s.validate().py()?;
-    Ok(s)
+    // The library's one override path, as the CLI's flags take.
+    task.settings.with_overrides(keys).py()
+}
+
+/// A keyword's value as JSON, named by its key when it cannot be one (a
+/// NaN or an infinity, which JSON has no number for, or an object that is
+/// not data).
+fn value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<serde_json::Value> {
+    if v.is_instance_of::<pyo3::types::PyFloat>() {
+        return finite(key, v.extract()?);
+    }
+    let text = crate::json::dumps(v).map_err(|e| {
+        to_py(Error::setting(
+            format!("planner.{key}"),
+            format!("{key} is not a number, string, bool or list: {e}"),
+        ))
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        to_py(Error::setting(
+            format!("planner.{key}"),
+            format!("{key} = {text} is not a finite value: {e}"),
+        ))
+    })
+}
+
+/// A float as JSON, or the key's error when it is not finite.
+fn finite(key: &str, x: f64) -> PyResult<serde_json::Value> {
+    if x.is_finite() {
+        Ok(x.into())
+    } else {
+        Err(to_py(Error::setting(
+            format!("planner.{key}"),
+            format!("{x} is not a finite number"),
+        )))
+    }
 }

@@ -204,3 +204,34 @@ def test_plans_carry_the_clis_notes_spelled_as_keywords():
     assert pickle.loads(pickle.dumps(p)).notes == p.notes
     # A short, proven-minimal plan has nothing to say.
     assert fx.plan(fx.Task.load("t-shape")).notes == []
+
+
+@pytest.mark.parametrize(
+    "keywords, field, words",
+    [
+        ({"step": float("nan")}, "planner.step", "nan is not a finite number"),
+        ({"time_limit": float("inf")}, "planner.time_limit", "inf is not a finite number"),
+        ({"goal_bias": 0.2, "max_iterations": "many"}, "planner.max_iterations", "expected u64"),
+        ({"stop": "later"}, "planner.stop", "expected one of `first`"),
+        ({"step": object()}, "planner.step", "not a number, string, bool or list"),
+        ({"stepp": 1.0}, "planner.stepp", "is not a planner setting"),
+        ({"samples_per_pusher": 0}, "planner.samples_per_pusher", "at least 1"),
+    ],
+)
+def test_each_keyword_is_checked_and_named_by_its_own_key(t, keywords, field, words):
+    # The CLI's flags and these keywords share the library's override path.
+    with pytest.raises(fx.TaskError) as e:
+        fx.plan(t, **keywords)
+    assert e.value.field == field
+    assert words in e.value.problem.lower() or words in e.value.problem, e.value.problem
+
+
+def test_keywords_change_only_their_own_settings(t):
+    a = fx.plan(t, seed=3, max_iterations=20000)
+    b = fx.plan(t, seed=3)
+    def strip(p):
+        d = json.loads(p.to_json())
+        del d["stats"]["plan_time_s"]
+        return d
+
+    assert strip(a) == strip(b)

@@ -3,7 +3,8 @@
 
 use anyhow::Result;
 use clap::Args;
-use fixtureless::planner::{Objective, PlannerSettings, Propagation, Stop};
+use fixtureless::planner::PlannerSettings;
+use serde_json::{json, Value};
 
 /// Planner settings from the command line; each overrides the task file's
 /// `[planner]` value.
@@ -66,58 +67,48 @@ pub struct PlannerArgs {
 }
 
 impl PlannerArgs {
+    /// The flags given, as `[planner]` keys and values (the library's one
+    /// override path, shared with Python's keywords).
+    pub fn overrides(&self, seed: Option<u64>) -> Vec<(&'static str, Value)> {
+        let mut out: Vec<(&'static str, Value)> = Vec::new();
+        macro_rules! put {
+            ($($f:ident => $key:literal),* $(,)?) => {
+                $(if let Some(v) = &self.$f { out.push(($key, json!(v))); })*
+            };
+        }
+        put!(
+            propagation => "propagation",
+            samples => "samples_per_pusher",
+            step => "step",
+            goal_bias => "goal_bias",
+            max_iterations => "max_iterations",
+            time_limit => "time_limit",
+            cost_threshold => "cost_threshold",
+            initial_temperature => "initial_temperature",
+            temperature_factor => "temperature_factor",
+            max_failures => "max_failures",
+            neighbour_radius => "neighbour_radius",
+            stop => "stop",
+            objective => "objective",
+            cone_margin => "cone_margin",
+            preferred_cone_margin => "preferred_cone_margin",
+        );
+        if let Some(seed) = seed {
+            out.push(("seed", json!(seed)));
+        }
+        out
+    }
+
     /// `settings` (a task file's, read from `source`) with these
-    /// overrides, validated.
+    /// overrides, validated ([`PlannerSettings::with_overrides`]); an
+    /// error names the flag and the file's key.
     pub fn apply(
         &self,
         settings: &PlannerSettings,
         source: &str,
         seed: Option<u64>,
     ) -> Result<PlannerSettings> {
-        let mut s = settings.clone();
-        macro_rules! set {
-            ($($f:ident),*) => { $(if let Some(v) = self.$f { s.$f = v; })* };
-        }
-        set!(
-            step,
-            goal_bias,
-            max_iterations,
-            time_limit,
-            cost_threshold,
-            initial_temperature,
-            temperature_factor,
-            max_failures,
-            neighbour_radius,
-            cone_margin,
-            preferred_cone_margin
-        );
-        if let Some(seed) = seed {
-            s.seed = seed;
-        }
-        if let Some(p) = &self.propagation {
-            s.propagation = match p.as_str() {
-                "sampled-dynamics" => Propagation::SampledDynamics,
-                "box-cones" => Propagation::BoxCones,
-                _ => Propagation::RobustCones,
-            };
-        }
-        if let Some(k) = self.samples {
-            s.samples_per_pusher = k;
-        }
-        if let Some(o) = &self.objective {
-            s.objective = match o.as_str() {
-                "robot-time" => Objective::RobotTime,
-                _ => Objective::Switches,
-            };
-        }
-        if let Some(stop) = &self.stop {
-            s.stop = match stop.as_str() {
-                "first" => Stop::First,
-                "budget" => Stop::Budget,
-                _ => Stop::Converged,
-            };
-        }
-        s.validate().map_err(|e| {
+        settings.with_overrides(self.overrides(seed)).map_err(|e| {
             let field = e.field();
             match flag_of(field) {
                 Some(flag) => {
@@ -125,8 +116,7 @@ impl PlannerArgs {
                 }
                 None => anyhow::anyhow!("{source}: {field}: {}", e.problem()),
             }
-        })?;
-        Ok(s)
+        })
     }
 }
 
@@ -146,7 +136,52 @@ fn flag_of(field: &str) -> Option<&'static str> {
         "neighbour_radius" => "neighbour-radius",
         "cone_margin" => "cone-margin",
         "preferred_cone_margin" => "preferred-cone-margin",
+        "stop" => "stop",
+        "objective" => "objective",
         "seed" => "seed",
         _ => return None,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_flag_is_a_planner_key_and_names_itself_back() {
+        let args = PlannerArgs {
+            propagation: Some("box-cones".into()),
+            samples: Some(3),
+            step: Some(2.0),
+            goal_bias: Some(0.2),
+            max_iterations: Some(7),
+            time_limit: Some(1.0),
+            cost_threshold: Some(3.0),
+            initial_temperature: Some(0.1),
+            temperature_factor: Some(3.0),
+            max_failures: Some(4),
+            neighbour_radius: Some(2.0),
+            stop: Some("budget".into()),
+            objective: Some("robot-time".into()),
+            cone_margin: Some(0.1),
+            preferred_cone_margin: Some(0.2),
+        };
+        let overrides = args.overrides(Some(9));
+        assert_eq!(overrides.len(), 16);
+        let d = PlannerSettings::default();
+        let s = args.apply(&d, "t.toml", Some(9)).unwrap();
+        assert_eq!((s.samples_per_pusher, s.seed, s.max_failures), (3, 9, 4));
+        for (key, _) in overrides {
+            assert!(flag_of(key).is_some(), "{key} has no flag");
+        }
+        let bad = PlannerArgs {
+            samples: Some(0),
+            ..PlannerArgs::default()
+        };
+        let e = bad.apply(&d, "t.toml", None).unwrap_err().to_string();
+        assert!(
+            e.starts_with("--samples (or planner.samples_per_pusher in t.toml)"),
+            "{e}"
+        );
+    }
 }

@@ -46,10 +46,11 @@ impl TrrtStar {
         termination: &Termination,
         max_segments: usize,
     ) -> Option<PlannerStatus> {
-        let s = &self.settings;
+        let s = &self.parts.run;
+        let search_settings = &self.parts.fewest_switches;
         let bound = self.space.min_switches;
-        let mut beam = s.long_push_beam;
-        let layers = s.long_push_layers.min(max_segments);
+        let mut beam = search_settings.beam;
+        let layers = search_settings.layers.min(max_segments);
         // Rounds in a row that found no fewer switches.
         let mut stale = 0usize;
         loop {

@@ -18,7 +18,7 @@
 
 use super::long_pushes::SegmentSearch;
 use super::roadmap::Roadmap;
-use super::settings::{Objective, PlannerSettings, Stop};
+use super::settings::{MarginSettings, Objective, PlannerSettings, SettingsParts, Stop};
 use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
@@ -40,7 +40,11 @@ impl TrrtStar {
     /// largest, last, is tried first: see the module docs): the
     /// halvings of `preferred_cone_margin` that are above `cone_margin`
     /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
-    pub(super) fn preferred_planners(space: &Space, settings: &PlannerSettings) -> Vec<TrrtStar> {
+    pub(super) fn preferred_planners(
+        space: &Space,
+        settings: &PlannerSettings,
+        parts: &SettingsParts,
+    ) -> Vec<TrrtStar> {
         let mut planners = Vec::new();
         let mut m = settings.preferred_cone_margin;
         while m > settings.cone_margin && m >= MIN_PREFERRED {
@@ -50,6 +54,12 @@ impl TrrtStar {
                 stop: Stop::First,
                 ..settings.clone()
             };
+            let mut p = *parts;
+            p.margins = MarginSettings {
+                cone_margin: m,
+                preferred_cone_margin: m,
+            };
+            p.run.stop = Stop::First;
             // The same space with its pushers held to `m`: the usable
             // pushers, the bound and the validator are the task's, found
             // once (a 10,000-face part spent seconds finding them again).
@@ -62,7 +72,7 @@ impl TrrtStar {
                     .collect(),
                 ..space.clone()
             };
-            planners.push(TrrtStar::from_space(at_m, s, Vec::new()));
+            planners.push(TrrtStar::from_space(at_m, s, p, Vec::new()));
             m *= 0.5;
         }
         planners.reverse();
@@ -85,7 +95,7 @@ impl TrrtStar {
         // attempts draw from their own generator, seeded from the seed, so
         // that the plan at the minimum margin is the one it would be
         // without them.
-        let mut own = ChaCha8Rng::seed_from_u64(self.settings.seed ^ PREFERRED_STREAM);
+        let mut own = ChaCha8Rng::seed_from_u64(self.parts.run.seed ^ PREFERRED_STREAM);
         let bound = self.space.min_switches;
         // The largest margin first: where it finds a plan (the paper's T,
         // the rectangle) one attempt is all. Otherwise the others climb
@@ -109,7 +119,7 @@ impl TrrtStar {
             o
         };
         let first = match first {
-            Some(f) if self.settings.objective == Objective::Switches => return done(f),
+            Some(f) if self.parts.run.objective == Objective::Switches => return done(f),
             Some(f) => f,
             None => return self.solve_at_margin(rng, termination),
         };
@@ -137,7 +147,7 @@ impl TrrtStar {
             && space.validator.state_valid(goal)
             && !space.usable.is_empty()
             && !space.goal.reached(start);
-        if !(plain && self.segments() && self.settings.long_pushes) {
+        if !(plain && self.segments() && self.parts.fewest_switches.enabled) {
             return None;
         }
         let started = Instant::now();
@@ -181,8 +191,9 @@ mod tests {
             assert!(std::sync::Arc::ptr_eq(&p.space.task, &main.space.task));
             assert_eq!(p.space.usable, main.space.usable);
             assert_eq!(p.space.min_switches, main.space.min_switches);
-            let m = p.settings.cone_margin;
-            assert!(m > main.settings.cone_margin && p.preferred.is_empty());
+            let m = p.parts.margins.cone_margin;
+            assert!(m > main.parts.margins.cone_margin && p.preferred.is_empty());
+            assert_eq!(p.settings.cone_margin, m);
             for (a, b) in p.space.pushers.iter().zip(&main.space.task.pushers) {
                 assert_eq!(a, &b.with_margin(m));
             }

@@ -64,7 +64,7 @@ impl Roadmap {
     pub fn record_goal(&mut self, pl: &TrrtStar, g: usize, watch: &mut Watch<'_>) {
         self.goal_nodes.push(g);
         let steps = self.tree.path_to(g);
-        let steps = if pl.settings.shortcut && pl.propagator.straight_pushes() {
+        let steps = if pl.parts.rrt_star.shortcut && pl.propagator.straight_pushes() {
             shortcut(&pl.space, &steps, watch)
         } else {
             steps
@@ -85,7 +85,7 @@ impl Roadmap {
     /// ([`Space::robot_time`](super::space::Space::robot_time)).
     fn offer(&mut self, pl: &TrrtStar, steps: Vec<PlanStep>) {
         let cost = plan_cost(steps.iter().map(|s| s.pusher));
-        let better = match pl.settings.objective {
+        let better = match pl.parts.run.objective {
             Objective::Switches => {
                 let switches = pusher_switches(steps.iter().map(|s| s.pusher));
                 self.best.as_ref().is_none_or(|(b, c)| {
@@ -167,7 +167,7 @@ impl Roadmap {
             },
             cost,
             switch_lower_bound: space.min_switches,
-            cone_margin: pl.settings.cone_margin,
+            cone_margin: pl.parts.margins.cone_margin,
             closest_distance: space.goal.distance(&space.metric, closest_q),
             closest: closest_q,
             iterations,

@@ -4,7 +4,7 @@
 //! near its intermediate poses ("beacons", RRT*-Smart: J. Nasir et al.,
 //! IJARS 10, 2013).
 
-use super::settings::PlannerSettings;
+use super::settings::SamplerSettings;
 use crate::geometry::Polygon;
 use crate::model::PlanStep;
 use crate::se2::{rotate, Pose};
@@ -15,14 +15,9 @@ use rand::Rng;
 pub(crate) struct Sampler {
     bounds: ([f64; 2], [f64; 2]),
     goal: Pose,
-    /// The start's and the goal's angles, degrees.
+    /// The start's and the goal's angles, rad.
     band_ends: (f64, f64),
-    goal_bias: f64,
-    theta_range: [f64; 2],
-    theta_band_probability: f64,
-    theta_band: f64,
-    beacon_bias: f64,
-    beacon_radius: f64,
+    settings: SamplerSettings,
     length: f64,
 }
 
@@ -32,18 +27,13 @@ impl Sampler {
         start: Pose,
         goal: Pose,
         length: f64,
-        s: &PlannerSettings,
+        settings: &SamplerSettings,
     ) -> Self {
         Sampler {
             bounds: polygon.bounding_box(),
             goal,
-            band_ends: (start.theta.to_degrees(), goal.theta.to_degrees()),
-            goal_bias: s.goal_bias,
-            theta_range: s.theta_range,
-            theta_band_probability: s.theta_band_probability,
-            theta_band: s.theta_band,
-            beacon_bias: s.beacon_bias,
-            beacon_radius: s.beacon_radius,
+            band_ends: (start.theta, goal.theta),
+            settings: *settings,
             length,
         }
     }
@@ -51,7 +41,7 @@ impl Sampler {
     /// A random configuration (the paper's `q_rand`) for the object
     /// `polygon` (the one the sampler was made for).
     pub fn sample<R: Rng + ?Sized>(&self, polygon: &Polygon, rng: &mut R) -> Pose {
-        if rng.gen::<f64>() < self.goal_bias {
+        if rng.gen::<f64>() < self.settings.goal_bias {
             return self.goal;
         }
         let (lo, hi) = self.bounds;
@@ -62,16 +52,16 @@ impl Sampler {
                 break;
             }
         }
-        let [mut a, mut b] = self.theta_range;
-        if rng.gen::<f64>() < self.theta_band_probability {
+        let [mut a, mut b] = self.settings.theta_range;
+        if rng.gen::<f64>() < self.settings.theta_band_probability {
             let (ts, tg) = self.band_ends;
-            let lo = (ts.min(tg) - self.theta_band).max(a);
-            let hi = (ts.max(tg) + self.theta_band).min(b);
+            let lo = (ts.min(tg) - self.settings.theta_band).max(a);
+            let hi = (ts.max(tg) + self.settings.theta_band).min(b);
             if lo < hi {
                 (a, b) = (lo, hi);
             }
         }
-        let theta = rng.gen_range(a..=b).to_radians();
+        let theta = rng.gen_range(a..=b);
         // p = −R(θ)ᵀ (x, z)  ⇔  (x, z) = −R(θ) p.
         let (s, c) = theta.sin_cos();
         let t = rotate(c, s, p);
@@ -81,11 +71,11 @@ impl Sampler {
     /// With probability `beacon_bias`, when the best plan has intermediate
     /// poses, a pose in a box around one of them.
     pub fn beacon<R: Rng + ?Sized>(&self, best: &[PlanStep], rng: &mut R) -> Option<Pose> {
-        if best.len() < 2 || rng.gen::<f64>() >= self.beacon_bias {
+        if best.len() < 2 || rng.gen::<f64>() >= self.settings.beacon_bias {
             return None;
         }
         let b = best[rng.gen_range(0..best.len() - 1)].to;
-        let r = self.beacon_radius;
+        let r = self.settings.beacon_radius;
         let rt = r / self.length;
         Some(Pose::new(
             b.x + rng.gen_range(-r..=r),

@@ -29,15 +29,10 @@ pub(crate) struct Search<'p, 'w> {
 impl<'p, 'w> Search<'p, 'w> {
     /// T-RRT* going on from `map`.
     pub fn new(planner: &'p TrrtStar, map: Roadmap, watch: Watch<'w>) -> Self {
-        let s = &planner.settings;
         Search {
             planner,
             map,
-            transition: TransitionTest::new(
-                s.initial_temperature,
-                s.temperature_factor,
-                s.max_failures,
-            ),
+            transition: TransitionTest::new(&planner.parts.transition),
             scratch: Vec::new(),
             watch,
         }
@@ -90,8 +85,9 @@ impl<'p, 'w> Search<'p, 'w> {
         if len < 1e-12 {
             return;
         }
-        if len > pl.settings.step {
-            v = v.scale(pl.settings.step / len);
+        let step = pl.parts.rrt_star.step;
+        if len > step {
+            v = v.scale(step / len);
         }
         let q_sample = q_near.step(v);
         if !self.transition_test(near, q_sample, space.metric.twist_norm(v), rng) {
@@ -124,8 +120,8 @@ impl<'p, 'w> Search<'p, 'w> {
         let mut neighbours = std::mem::take(&mut self.scratch);
         self.map.tree.near(
             q_new,
-            pl.settings.neighbour_radius,
-            pl.settings.max_neighbours,
+            pl.parts.rrt_star.neighbour_radius,
+            pl.parts.rrt_star.max_neighbours,
             &mut neighbours,
         );
         // The start joins the candidates through a direct connection.

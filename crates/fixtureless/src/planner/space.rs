@@ -3,7 +3,7 @@
 //! may use, the rule that makes a push valid, and a proven lower bound on
 //! the switches ([`switch_lower_bound`]).
 
-use super::settings::PlannerSettings;
+use super::settings::MarginSettings;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::model::Propagation;
@@ -30,14 +30,18 @@ pub(crate) struct Space {
 }
 
 impl Space {
-    /// The space of `task` under `settings`' propagation: its usable
+    /// The space of `task` under the propagation `mode`: its usable
     /// pushers (balanced ones for robust cones, every provided one for the
     /// models that check eq. (7)), the push model, the proven switch bound,
     /// the goal region, the validator and the pushers held to the cone
     /// margin. A propagation the task cannot support is an error naming the
     /// task file's missing field.
-    pub fn new(task: Arc<Task>, settings: &PlannerSettings) -> Result<Space, Error> {
-        let (usable, model) = match settings.propagation {
+    pub fn new(
+        task: Arc<Task>,
+        mode: Propagation,
+        margins: &MarginSettings,
+    ) -> Result<Space, Error> {
+        let (usable, model) = match mode {
             Propagation::RobustCones => (task.usable_pushers(), PushModel::RobustCone),
             Propagation::SampledDynamics => {
                 let missing = [
@@ -82,7 +86,7 @@ impl Space {
             pushers: task
                 .pushers
                 .iter()
-                .map(|p| p.with_margin(settings.cone_margin))
+                .map(|p| p.with_margin(margins.cone_margin))
                 .collect(),
             metric: task.metric(),
             usable,

@@ -5,7 +5,7 @@
 //! loop of the sampled-dynamics propagation, path simplification), so a
 //! cancel takes effect within microseconds of the check's granularity.
 
-use super::settings::PlannerSettings;
+use super::settings::{PlannerSettings, RunSettings};
 use super::status::PlannerStatus;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -55,6 +55,16 @@ impl Termination {
         Termination {
             max_iterations: settings.max_iterations,
             time_limit: Duration::try_from_secs_f64(settings.time_limit).ok(),
+            cancel: None,
+        }
+    }
+
+    /// The run's iteration and time budgets ([`RunSettings`]), no cancel
+    /// flag.
+    pub fn from_run(run: &RunSettings) -> Self {
+        Termination {
+            max_iterations: run.max_iterations,
+            time_limit: run.time_limit,
             cancel: None,
         }
     }

@@ -6,6 +6,7 @@
 //! falls by `factor` after an accepted uphill move and rises by it after
 //! `max_failures` rejected ones.
 
+use super::settings::TransitionSettings;
 use rand::Rng;
 
 #[derive(Debug, Clone)]
@@ -17,12 +18,12 @@ pub(crate) struct TransitionTest {
 }
 
 impl TransitionTest {
-    pub fn new(initial_temperature: f64, factor: f64, max_failures: u32) -> Self {
+    pub fn new(s: &TransitionSettings) -> Self {
         TransitionTest {
-            temperature: initial_temperature,
+            temperature: s.initial_temperature,
             failures: 0,
-            factor,
-            max_failures,
+            factor: s.temperature_factor,
+            max_failures: s.max_failures,
         }
     }
 
@@ -63,7 +64,11 @@ mod tests {
     #[test]
     fn downhill_always_passes_and_rejections_heat_up() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        let mut t = TransitionTest::new(1e-9, 2.0, 2);
+        let mut t = TransitionTest::new(&TransitionSettings {
+            initial_temperature: 1e-9,
+            temperature_factor: 2.0,
+            max_failures: 2,
+        });
         assert!(t.accept(5.0, 4.0, 1.0, &mut rng));
         for _ in 0..3 {
             assert!(!t.accept(4.0, 5.0, 1.0, &mut rng));

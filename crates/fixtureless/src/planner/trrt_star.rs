@@ -32,7 +32,7 @@ use super::propagation::{self, Propagator};
 use super::roadmap::Roadmap;
 use super::sampler::Sampler;
 use super::search::Search;
-use super::settings::{PlannerSettings, Stop};
+use super::settings::{PlannerSettings, SettingsParts, Stop};
 use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
@@ -54,7 +54,10 @@ const SEEDED_ROUNDS: u64 = 5;
 #[derive(Debug)]
 pub struct TrrtStar {
     pub(crate) space: Space,
+    /// The settings as given (the file's form, for [`TrrtStar::settings`]).
     pub(crate) settings: PlannerSettings,
+    /// The same, one part per component: what the components read.
+    pub(crate) parts: SettingsParts,
     pub(crate) sampler: Sampler,
     pub(crate) propagator: Box<dyn Propagator>,
     /// The same planner held to the preferred margins, smallest first,
@@ -70,35 +73,37 @@ impl TrrtStar {
     /// missing field of the task's file).
     pub fn new(task: impl Into<Arc<Task>>, settings: PlannerSettings) -> Result<Self, Error> {
         let task: Arc<Task> = task.into();
-        settings.validate()?;
-        let space = Space::new(task, &settings)?;
-        let preferred = Self::preferred_planners(&space, &settings);
-        Ok(Self::from_space(space, settings, preferred))
+        let parts = settings.parts()?;
+        let space = Space::new(task, parts.propagation.mode, &parts.margins)?;
+        let preferred = Self::preferred_planners(&space, &settings, &parts);
+        Ok(Self::from_space(space, settings, parts, preferred))
     }
 
     /// The planner of a built space with valid settings.
     pub(super) fn from_space(
         space: Space,
         settings: PlannerSettings,
+        parts: SettingsParts,
         preferred: Vec<TrrtStar>,
     ) -> Self {
         TrrtStar {
-            sampler: Self::sampler(&space, &settings),
-            propagator: propagation::for_settings(&settings),
+            sampler: Self::sampler(&space, &parts),
+            propagator: propagation::for_settings(&parts.propagation),
             space,
             settings,
+            parts,
             preferred,
         }
     }
 
-    fn sampler(space: &Space, settings: &PlannerSettings) -> Sampler {
+    fn sampler(space: &Space, parts: &SettingsParts) -> Sampler {
         let t = &space.task;
         Sampler::new(
             &t.object.polygon,
             t.start,
             space.goal.pose,
             space.metric.length,
-            settings,
+            &parts.sampler,
         )
     }
 
@@ -128,7 +133,7 @@ impl TrrtStar {
             self.space.min_switches =
                 super::space::switch_lower_bound(&self.space.task, &region, &self.space.usable);
         }
-        self.sampler = Self::sampler(&self.space, &self.settings);
+        self.sampler = Self::sampler(&self.space, &self.parts);
         self.preferred = std::mem::take(&mut self.preferred)
             .into_iter()
             .map(|p| p.with_goal_of(region))
@@ -146,9 +151,14 @@ impl TrrtStar {
         self.space.goal
     }
 
-    /// The settings in use.
+    /// The settings in use, as given.
     pub fn settings(&self) -> &PlannerSettings {
         &self.settings
+    }
+
+    /// The settings in use, one part per component ([`SettingsParts`]).
+    pub fn parts(&self) -> &SettingsParts {
+        &self.parts
     }
 
     /// The mass, grasp force and finger friction the propagation assumes
@@ -175,7 +185,7 @@ impl TrrtStar {
         crate::model::Plan {
             solved: true,
             steps: Vec::new(),
-            propagation: self.settings.propagation,
+            propagation: self.parts.propagation.mode,
             parameters: self.parameters(),
             uncertainty: self.uncertainty(),
         }
@@ -188,32 +198,32 @@ impl TrrtStar {
     /// off: then T-RRT* plans over unit steps alone, the prior planners'
     /// baseline `bench --compare` measures for sampled dynamics.
     pub(crate) fn segments(&self) -> bool {
-        self.settings.direct_connection
+        self.parts.run.direct_connection
     }
 
     /// Direct connections and shortcuts are a feature of the robust-cone
     /// propagation only.
     pub(crate) fn direct(&self) -> bool {
-        self.propagator.straight_pushes() && self.settings.direct_connection
+        self.propagator.straight_pushes() && self.parts.run.direct_connection
     }
 
     /// Plans with the settings' budgets and a random number generator
     /// seeded from `settings.seed`.
     pub fn solve(&self) -> PlannerOutcome {
-        self.solve_with(&Termination::from_settings(&self.settings))
+        self.solve_with(&Termination::from_run(&self.parts.run))
     }
 
     /// Plans until `termination` (a time or iteration budget, or a cancel
     /// flag another thread may raise), seeded from `settings.seed`.
     pub fn solve_with(&self, termination: &Termination) -> PlannerOutcome {
-        let mut rng = ChaCha8Rng::seed_from_u64(self.settings.seed);
+        let mut rng = ChaCha8Rng::seed_from_u64(self.parts.run.seed);
         self.solve_with_rng_until(&mut rng, termination)
     }
 
     /// Plans with the settings' budgets, drawing every random number from
     /// `rng`.
     pub fn solve_with_rng<R: RngCore>(&self, rng: &mut R) -> PlannerOutcome {
-        self.solve_with_rng_until(rng, &Termination::from_settings(&self.settings))
+        self.solve_with_rng_until(rng, &Termination::from_run(&self.parts.run))
     }
 
     /// Plans until `termination`, drawing every random number from `rng`:
@@ -271,8 +281,7 @@ impl TrrtStar {
         if self.direct() || self.segments() {
             segments.connect_goal(0);
         }
-        let s = &self.settings;
-        if self.segments() && s.long_pushes && segments.map.best.is_none() {
+        if self.segments() && self.parts.fewest_switches.enabled && segments.map.best.is_none() {
             if let Some(status) = self.fewest_switches(&mut segments, rng, termination, usize::MAX)
             {
                 let fans = segments.map.fans;
@@ -301,7 +310,7 @@ impl TrrtStar {
         termination: &Termination,
         started: Instant,
     ) -> (u64, PlannerStatus) {
-        let s = &self.settings;
+        let (s, stop) = (&self.parts.rrt_star, self.parts.run.stop);
         // A plan with the proven fewest switches and one push per pusher
         // cannot be beaten by more than a few 0.1s: accept it at once.
         let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
@@ -313,7 +322,7 @@ impl TrrtStar {
         while iterations < termination.max_iterations {
             if let Some((steps, c)) = &search.map.best {
                 let c = *c;
-                if c <= threshold || s.stop == Stop::First {
+                if c <= threshold || stop == Stop::First {
                     break;
                 }
                 let (first, last, best) = progress.get_or_insert((iterations, iterations, c));
@@ -330,7 +339,7 @@ impl TrrtStar {
                     rounds
                 };
                 let patience = s.improvement_iterations.max(*first).saturating_mul(rounds);
-                if s.stop != Stop::Budget && iterations - *last >= patience {
+                if stop != Stop::Budget && iterations - *last >= patience {
                     break;
                 }
             }

@@ -5,7 +5,7 @@
 mod robust;
 mod sampled;
 
-use super::settings::{PlannerSettings, Propagation};
+use super::settings::{Propagation, PropagationSettings};
 use super::space::Space;
 use super::termination::Watch;
 use crate::se2::{Pose, Twist};
@@ -40,16 +40,16 @@ pub(crate) trait Propagator: std::fmt::Debug + Send + Sync {
     fn straight_pushes(&self) -> bool;
 }
 
-/// The propagator of `settings.propagation`.
-pub(crate) fn for_settings(settings: &PlannerSettings) -> Box<dyn Propagator> {
-    match settings.propagation {
+/// The propagator of `settings.mode`.
+pub(crate) fn for_settings(settings: &PropagationSettings) -> Box<dyn Propagator> {
+    match settings.mode {
         Propagation::RobustCones => Box::new(robust::RobustPush {
             min_step_fraction: settings.min_step_fraction,
             step: settings.step,
         }),
         Propagation::SampledDynamics | Propagation::BoxCones => Box::new(sampled::SampledPush {
-            samples_per_pusher: settings.samples_per_pusher,
-            sample_spread: settings.sample_spread,
+            samples_per_pusher: settings.sampled.samples_per_pusher,
+            sample_spread: settings.sampled.sample_spread,
         }),
     }
 }

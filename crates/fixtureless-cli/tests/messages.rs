@@ -1,6 +1,8 @@
 //! Messages that blame the right thing (issue 21): a tampered box is the
 //! plan's fault, not a flag's; a sweep's defaults stay inside the domain; a
-//! tiny chamfer is too small, not a crossing; a derived width is rounded.
+//! tiny chamfer is too small, not a crossing; a derived width is rounded; a
+//! 1e-6 mm pusher face is too short, not a friction too large (and not a
+//! panic when the planner holds it to a margin).
 
 mod common;
 
@@ -123,4 +125,50 @@ fn a_derived_ledge_width_is_printed_rounded() {
         .find(|l| l.starts_with("feature: a ledge"))
         .unwrap();
     assert!(line.starts_with("feature: a ledge 20 mm wide"), "{line}");
+}
+
+#[test]
+fn a_pusher_face_a_millionth_of_a_millimetre_long_is_too_short_in_every_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = dir.path().join("tiny.toml");
+    std::fs::write(
+        &task,
+        r#"name = "tiny-face"
+[object]
+polygon = [[-20, -10], [20, -10], [20, 10], [-20, 10]]
+thickness = 10
+mass = 0.05
+[fingers]
+radius = 4
+[[pusher]]
+name = "bottom"
+a = [-20, -10]
+b = [20, -10]
+friction = 0.3
+[[pusher]]
+name = "tiny"
+a = [20, 0]
+b = [20, 0.000001]
+friction = 0.3
+[task]
+start = [0, 0, 0]
+goal = [5, 0, 0]
+"#,
+    )
+    .unwrap();
+    let t = task.to_str().unwrap();
+    for args in [
+        vec!["check", t],
+        vec!["plan", t],
+        vec!["cone", t, "--at", "0,0,0"],
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(
+            e.contains("pusher[1] \"tiny\"") && e.contains("the face is 1e-6 mm long, too short"),
+            "{args:?}: {e}"
+        );
+        assert!(!e.contains("friction") && !e.contains("panicked"), "{e}");
+    }
 }

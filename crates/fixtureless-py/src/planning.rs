@@ -49,6 +49,8 @@ pub fn plan(
         let regioned = Bound::new(py, task.get().regioned(crate::task::region_of(d)?)?)?;
         return plan(py, &regioned, seed, None, time_limit, None, settings_kwargs);
     }
+    // The time limit counts from here: building the planner is part of it.
+    let began = std::time::Instant::now();
     let t = task.get();
     let seed = seed.unwrap_or(t.settings.seed);
     let s = settings(t, seed, time_limit, settings_kwargs)?;
@@ -60,7 +62,9 @@ pub fn plan(
         planner = planner.with_goal(a.task.goal);
     }
     let cancel = CancelToken::new();
-    let termination = Termination::from_settings(planner.settings()).with_cancel(cancel.clone());
+    let termination = Termination::from_settings(planner.settings())
+        .remaining(began)
+        .with_cancel(cancel.clone());
     let slot = Slot::new();
     let put = Arc::clone(&slot);
     rayon::spawn(move || put.put(planner.solve_with(&termination)));

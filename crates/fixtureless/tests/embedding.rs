@@ -243,3 +243,54 @@ fn a_batch_refuses_settings_that_fail_for_every_query() {
     let e = plan_many(&task, &s, &[Query::seed(1)], &BatchOptions::default()).unwrap_err();
     assert_eq!((e.file(), e.field()), (Some("no-mass.toml"), "object.mass"));
 }
+
+/// A 10,000-face disc with every face a pusher, to be turned 30° and moved:
+/// no stage of the solve finds a plan within a short budget.
+fn disc(faces: usize) -> Arc<Task> {
+    let points: Vec<String> = (0..faces)
+        .map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / faces as f64;
+            format!("[{:.6}, {:.6}]", 30.0 * t.cos(), 30.0 * t.sin())
+        })
+        .collect();
+    let text = format!(
+        "name = \"disc\"\n[object]\npolygon = [{}]\nmass = 0.05\nthickness = 10\n[fingers]\nradius = 8.0\nfriction = 0.8\ngrasp_force = 15.0\n[auto_pushers]\nedges = true\nfriction = 0.5\n[task]\nstart = [0, 0, 0]\ngoal = [5, 5, 30]\n",
+        points.join(", ")
+    );
+    Arc::new(LoadedTask::from_toml_str(&text, "disc.toml").unwrap().task)
+}
+
+/// The preferred-margin attempts and the plan at the minimum margin are
+/// stages of one solve: they share its time limit (each had the whole
+/// limit before, and a 0.2 s limit ran 0.8 s), and the outcome's time
+/// counts them all.
+#[test]
+fn the_stages_of_one_solve_share_its_time_limit() {
+    let task = disc(10_000);
+    let settings = PlannerSettings {
+        time_limit: 0.2,
+        max_iterations: 1_000_000_000,
+        ..PlannerSettings::default()
+    };
+    let planner = TrrtStar::new(task, settings).unwrap();
+    let began = Instant::now();
+    let out = planner.solve();
+    let wall = began.elapsed().as_secs_f64();
+    assert_eq!(out.status, PlannerStatus::TimeBudgetSpent);
+    assert!(wall < 0.4, "{wall} s for a 0.2 s limit");
+    assert!(
+        out.plan_time_s >= 0.2 && out.plan_time_s <= wall,
+        "{} {wall}",
+        out.plan_time_s
+    );
+    // No time left: every stage stops at its first check.
+    let spent = Termination::from_settings(planner.settings()).remaining(began);
+    let began = Instant::now();
+    let out = planner.solve_with(&spent);
+    assert_eq!(out.status, PlannerStatus::TimeBudgetSpent);
+    assert!(
+        began.elapsed() < Duration::from_millis(100),
+        "{:?}",
+        began.elapsed()
+    );
+}

@@ -22,6 +22,9 @@ pub fn run(
     args: &PlannerArgs,
     session: &super::Session,
 ) -> Result<ExitCode> {
+    // `--time-limit` counts from here: reading the task and building the
+    // planner (seconds on a 10,000-face part before) are part of it.
+    let began = std::time::Instant::now();
     let chatter = session.chatter;
     let loaded = super::load_aimed(path, aim)?;
     let task = Arc::new(loaded.task);
@@ -31,6 +34,7 @@ pub fn run(
     let planner = TrrtStar::new(Arc::clone(&task), settings.clone())?;
     // Ctrl-C stops the run like a budget: the plan so far is reported.
     let termination = fixtureless::planner::Termination::from_settings(planner.settings())
+        .remaining(began)
         .with_cancel(session.interrupt.token.clone());
     let outcome = planner.solve_with(&termination);
     let file = PlanFile::from_outcome(&task, seed, &outcome);

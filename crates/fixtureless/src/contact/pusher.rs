@@ -74,6 +74,10 @@ pub(crate) fn moment(s: [f64; 2], f: [f64; 2]) -> f64 {
     s[1] * f[0] - s[0] * f[1]
 }
 
+/// The smallest fraction of its friction a margin holds a pusher to
+/// (margins are below 0.5).
+const MIN_MARGIN_FRICTION: f64 = 0.5;
+
 impl Pusher {
     /// A line pusher `a → b` with pusher friction `friction` (`μ_p`).
     /// `moment_scale` (mm, e.g. the characteristic length `L`) only sets how
@@ -93,15 +97,38 @@ impl Pusher {
         if len == 0.0 {
             return Err(PusherError::ZeroLength);
         }
+        // A millionth of the part's size (its characteristic length), the
+        // polygon's own tolerance: shorter, the two ends are one point to
+        // the cone's arithmetic.
+        let size = if moment_scale.is_finite() && moment_scale > 0.0 {
+            moment_scale
+        } else {
+            1.0
+        };
+        if len < 1e-6 * size {
+            return Err(PusherError::TooShort(len));
+        }
         let t = [d[0] / len, d[1] / len];
         let n = [-t[1] + 0.0, t[0] + 0.0];
-        Self::build(
-            name.into(),
-            PusherGeometry::Line { a, b },
-            n,
-            friction,
-            moment_scale,
-        )
+        let name = name.into();
+        let geometry = PusherGeometry::Line { a, b };
+        let pusher = Self::build(name.clone(), geometry, n, friction, moment_scale)?;
+        // Margins hold a pusher to as little as half its friction
+        // ([`Pusher::with_margin`], `m < 0.5`); a face so short that its
+        // cone is only just representable at full friction is not at half
+        // (a 1e-6 mm face on a 40 mm part), and is refused here, naming
+        // its length, rather than failing when a margin is applied.
+        if friction > 0.0 {
+            Self::build(
+                name,
+                geometry,
+                n,
+                MIN_MARGIN_FRICTION * friction,
+                moment_scale,
+            )
+            .map_err(|_| PusherError::TooShort(len))?;
+        }
+        Ok(pusher)
     }
 
     /// A point pusher at `point` with inward `normal` (normalised here).
@@ -293,54 +320,5 @@ impl Pusher {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn left_face_generators_in_documented_order() {
-        let p = Pusher::line("left", [-50.0, 12.5], [-50.0, -12.5], 0.2, 30.0).unwrap();
-        assert_eq!(p.normal(), [1.0, 0.0]);
-        assert_eq!(p.tangent(), [0.0, -1.0]);
-        let g = p.wrench_generators();
-        assert_eq!(g.len(), 4);
-        // contact a, n + μt = (1, −0.2): m = a_z f_x − a_x f_z = 12.5 − 10.
-        assert_eq!(g[0], [1.0, -0.2, 12.5 * 1.0 - (-50.0) * -0.2]);
-        assert_eq!(g[1], [1.0, 0.2, 12.5 * 1.0 - (-50.0) * 0.2]);
-        assert_eq!(g[2][1], -0.2);
-        assert_eq!(g[3][1], 0.2);
-    }
-
-    #[test]
-    fn point_pusher_balance_needs_alignment() {
-        let p = Pusher::point("tip", [0.0, -12.5], [0.0, 2.0], 0.5, 30.0).unwrap();
-        assert_eq!(p.normal(), [0.0, 1.0]);
-        assert!(p.gravity_balance([0.0, 0.0], 1e-9).balanced);
-        let off = p.gravity_balance([1.0, 0.0], 1e-9);
-        assert!(!off.balanced && (off.offset + 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn rejects_bad_pushers() {
-        assert_eq!(
-            Pusher::line("x", [0.0, 0.0], [0.0, 0.0], 0.2, 1.0).unwrap_err(),
-            PusherError::ZeroLength
-        );
-        assert_eq!(
-            Pusher::point("x", [0.0, 0.0], [0.0, 0.0], 0.2, 1.0).unwrap_err(),
-            PusherError::ZeroNormal
-        );
-        assert!(matches!(
-            Pusher::line("x", [0.0, 0.0], [1.0, 0.0], -0.1, 1.0).unwrap_err(),
-            PusherError::NegativeFriction(_)
-        ));
-        for mu in [1e6, 1e12, 1e300] {
-            assert_eq!(
-                Pusher::line("x", [0.0, 0.0], [1.0, 0.0], mu, 1.0).unwrap_err(),
-                PusherError::FrictionTooLarge(mu)
-            );
-            assert!(Pusher::point("x", [0.0, 0.0], [0.0, 1.0], mu, 1.0).is_err());
-        }
-        // Large but representable.
-        assert!(Pusher::line("x", [0.0, 0.0], [1.0, 0.0], 1e4, 1.0).is_ok());
-    }
-}
+#[path = "pusher_tests.rs"]
+mod tests;

@@ -47,6 +47,9 @@ pub struct Polygon {
     /// Per vertex `i`: `1 / |v_i − v_{i−1}|²`, for the distance to the
     /// edge that ends there without a division.
     inverse_edge_length2: Vec<f64>,
+    /// The convex hull, for support queries (`hull.rs`).
+    pub(super) hull: super::hull::SupportHull,
+    bounds: ([f64; 2], [f64; 2]),
 }
 
 #[inline]
@@ -182,7 +185,18 @@ impl Polygon {
                 1.0 / dot(e, e)
             })
             .collect();
+        let bounds = vertices.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), v| {
+                (
+                    [lo[0].min(v[0]), lo[1].min(v[1])],
+                    [hi[0].max(v[0]), hi[1].max(v[1])],
+                )
+            },
+        );
         Ok(Polygon {
+            bounds,
+            hull: super::hull::SupportHull::new(&vertices),
             vertices,
             area,
             centroid: [cx * k, cz * k],
@@ -239,15 +253,7 @@ impl Polygon {
 
     /// Axis-aligned bounding box `([x_min, z_min], [x_max, z_max])`.
     pub fn bounding_box(&self) -> ([f64; 2], [f64; 2]) {
-        let mut lo = [f64::INFINITY; 2];
-        let mut hi = [f64::NEG_INFINITY; 2];
-        for v in &self.vertices {
-            lo[0] = lo[0].min(v[0]);
-            lo[1] = lo[1].min(v[1]);
-            hi[0] = hi[0].max(v[0]);
-            hi[1] = hi[1].max(v[1]);
-        }
-        (lo, hi)
+        self.bounds
     }
 
     /// The length of the bounding box's diagonal, a scale for tolerances.
@@ -352,9 +358,9 @@ impl Polygon {
     }
 
     /// Whether `p` lies in the polygon's convex hull, within `tol` mm
-    /// (Andrew's monotone chain, `O(n log n)`).
+    /// (against the hull built once, `O(h)`).
     pub fn hull_contains(&self, p: [f64; 2], tol: f64) -> bool {
-        let hull = super::hull::convex_hull(&self.vertices);
+        let hull = self.hull.vertices();
         let n = hull.len();
         (0..n).all(|i| {
             let a = hull[i];

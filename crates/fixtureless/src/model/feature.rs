@@ -125,8 +125,21 @@ pub fn not_provided_on(task: &Task, j: usize, feature: &Feature) -> Option<Strin
             feature.width
         ));
     }
-    let g = pose_on(p, feature);
     let tol = 1e-6 * task.object.polygon.diameter();
+    // A face on the line of a hull edge: nothing reaches past that line,
+    // so nothing can cut into the ledge (O(log n); the scan below is O(n),
+    // and a 10,000-face part has 10,000 faces to ask about).
+    if task.object.polygon.is_supported_by(c[0], c[1], tol) {
+        return None;
+    }
+    cut_into(task, p, feature, tol)
+}
+
+/// Why the object would cut into `feature` with pusher `p` resting on it
+/// (an edge beside the face below the ledge's top within its width, by
+/// more than `tol`), or `None`: the scan of every edge.
+fn cut_into(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
+    let g = pose_on(p, feature);
     let (xl, xr) = (
         feature.position[0] - 0.5 * feature.width + tol,
         feature.position[0] + 0.5 * feature.width - tol,
@@ -190,6 +203,31 @@ friction = 0.5
 start = [0, 12, 0]
 goal = [0, 11, 0]
 "#;
+
+    /// The hull's shortcut never says "provided" where the scan of every
+    /// edge finds a cut, on 60 family parts with every face a pusher.
+    #[test]
+    fn the_hull_shortcut_agrees_with_the_scan_of_every_edge() {
+        let (mut supported, mut scanned) = (0, 0);
+        for index in 0..60 {
+            let Some(text) = crate::examples::families::family_task(7, index, None) else {
+                continue;
+            };
+            let t = task_from_toml(&text, "family.toml").unwrap();
+            let f = t.feature();
+            let tol = 1e-6 * t.object.polygon.diameter();
+            for p in t.pushers.iter().filter(|p| !p.is_point()) {
+                let c = p.contacts();
+                if t.object.polygon.is_supported_by(c[0], c[1], tol) {
+                    supported += 1;
+                    assert_eq!(cut_into(&t, p, &f, tol), None, "{}: {}", index, p.name());
+                } else {
+                    scanned += 1;
+                }
+            }
+        }
+        assert!(supported > 100 && scanned > 100, "{supported} {scanned}");
+    }
 
     #[test]
     fn a_wide_ledge_provides_outer_faces_not_a_groove_floor_or_a_point() {

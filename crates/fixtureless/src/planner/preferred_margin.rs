@@ -105,10 +105,13 @@ impl TrrtStar {
             .preferred
             .split_last()
             .expect("checked non-empty above");
-        let mut first = largest.first_segments_plan(&mut own, termination, bound + 1);
+        // One clock for the whole solve: each stage gets what the stages
+        // before it left of the time budget.
+        let left = |t: &Termination| t.remaining(started);
+        let mut first = largest.first_segments_plan(&mut own, &left(termination), bound + 1);
         if first.is_none() {
             for p in rest {
-                match p.first_segments_plan(&mut own, termination, bound + 1) {
+                match p.first_segments_plan(&mut own, &left(termination), bound + 1) {
                     Some(f) => first = Some(f),
                     None => break,
                 }
@@ -121,10 +124,10 @@ impl TrrtStar {
         let first = match first {
             Some(f) if self.parts.run.objective == Objective::Switches => return done(f),
             Some(f) => f,
-            None => return self.solve_at_margin(rng, termination),
+            None => return done(self.solve_at_margin(rng, &left(termination))),
         };
         // Robot time: the plan at the minimum margin may be faster.
-        let plan = self.solve_at_margin(rng, termination);
+        let plan = self.solve_at_margin(rng, &left(termination));
         let time = |o: &PlannerOutcome| self.space.robot_time(&o.plan.steps, self.plan_record());
         let keep_first = !plan.status.is_solved() || time(&first) <= time(&plan);
         done(if keep_first { first } else { plan })
@@ -158,6 +161,11 @@ impl TrrtStar {
         );
         let mut search =
             SegmentSearch::new(self, Roadmap::new(tree), Watch::new(termination, started));
+        // A stage the budget left nothing for does no work (the straight
+        // push to the goal alone is 10,000 cone checks on a 10,000-face part).
+        if search.watch.stop_now() {
+            return None;
+        }
         search.connect_goal(0);
         if search.map.best.is_none() {
             self.fewest_switches(&mut search, rng, termination, max_segments)?;

@@ -69,6 +69,21 @@ impl Termination {
         }
     }
 
+    /// What is left of these budgets for a stage that starts now, of a
+    /// run that started at `started`: the time limit less the time already
+    /// spent (none left: the stage stops at its first check), the same
+    /// iteration budget and cancel flag. The stages of one solve share its
+    /// clock this way, so a time limit holds for the whole solve.
+    pub fn remaining(&self, started: Instant) -> Termination {
+        Termination {
+            max_iterations: self.max_iterations,
+            time_limit: self
+                .time_limit
+                .map(|limit| limit.saturating_sub(started.elapsed())),
+            cancel: self.cancel.clone(),
+        }
+    }
+
     /// The same budgets, also stopped by `token`.
     pub fn with_cancel(mut self, token: CancelToken) -> Self {
         self.cancel = Some(token);
@@ -147,6 +162,30 @@ mod tests {
         assert_eq!(t.should_stop(started), None);
         token.clone().cancel();
         assert_eq!(t.should_stop(started), Some(PlannerStatus::Cancelled));
+    }
+
+    #[test]
+    fn what_remains_is_the_limit_less_the_time_spent_and_never_negative() {
+        let t = Termination {
+            max_iterations: 7,
+            time_limit: Some(Duration::from_secs(10)),
+            cancel: Some(CancelToken::new()),
+        };
+        let started = Instant::now() - Duration::from_secs(4);
+        let left = t.remaining(started).time_limit.unwrap();
+        assert!(
+            left <= Duration::from_secs(6) && left > Duration::from_secs(5),
+            "{left:?}"
+        );
+        let spent = Instant::now() - Duration::from_secs(11);
+        assert_eq!(t.remaining(spent).time_limit, Some(Duration::ZERO));
+        assert_eq!(t.remaining(spent).max_iterations, 7);
+        assert!(t.remaining(spent).cancel.is_some());
+        let unlimited = Termination {
+            time_limit: None,
+            ..t
+        };
+        assert_eq!(unlimited.remaining(spent).time_limit, None);
     }
 
     #[test]

@@ -278,7 +278,7 @@ impl TrrtStar {
                 .map
                 .outcome(self, PlannerStatus::Solved, 0, started);
         }
-        if self.direct() || self.segments() {
+        if (self.direct() || self.segments()) && !segments.watch.stop_now() {
             segments.connect_goal(0);
         }
         if self.segments() && self.parts.fewest_switches.enabled && segments.map.best.is_none() {

@@ -193,12 +193,18 @@ impl PolyCone {
                     if norm3(c) <= 1e-9 {
                         continue;
                     }
+                    // A thin facet's normal is off by ~ε/|c| (docs/design.md
+                    // §3); the pair itself lies on its plane: not asked.
+                    let tol = RANK_EPS.max(8.0 * f64::EPSILON / norm3(c));
                     let c = unit3(c);
                     let (mut pos, mut neg) = (false, false);
-                    for u in &units {
+                    for (k, u) in units.iter().enumerate() {
+                        if k == i || k == j {
+                            continue;
+                        }
                         let d = dot3(c, *u);
-                        pos |= d > RANK_EPS;
-                        neg |= d < -RANK_EPS;
+                        pos |= d > tol;
+                        neg |= d < -tol;
                     }
                     let n = match (pos, neg) {
                         (true, false) => c,

@@ -86,7 +86,9 @@ impl TrrtStar {
         termination: &Termination,
     ) -> PlannerOutcome {
         let started = Instant::now();
-        if self.preferred.is_empty() {
+        // Nothing to prefer when no plan can exist (the l-bracket's
+        // unreachable goal spent 7.6 ms in the attempts before saying so).
+        if self.preferred.is_empty() || self.early_status().is_some() {
             return self.solve_at_margin(rng, termination);
         }
         // Only a plan with the proven fewest switches is looked for: it

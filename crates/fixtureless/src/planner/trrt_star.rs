@@ -238,6 +238,27 @@ impl TrrtStar {
         self.solve_preferring_margin(rng, termination)
     }
 
+    /// The outcome known before any search, if there is one: an invalid
+    /// start or goal, no usable pusher, or (robust cones) a goal the usable
+    /// pushers provably cannot slide the pad to.
+    pub(crate) fn early_status(&self) -> Option<PlannerStatus> {
+        let space = &self.space;
+        let (start, goal) = (space.task.start, space.goal.pose);
+        if !space.validator.state_valid(start) {
+            Some(PlannerStatus::InvalidStart)
+        } else if !space.validator.state_valid(goal) {
+            Some(PlannerStatus::InvalidGoal)
+        } else if space.usable.is_empty() {
+            Some(PlannerStatus::NoUsablePusher)
+        } else if space.model == PushModel::RobustCone
+            && !super::space::pad_can_reach(&space.task, &space.goal, &space.usable)
+        {
+            Some(PlannerStatus::GoalUnreachable)
+        } else {
+            None
+        }
+    }
+
     /// Plans held to the settings' `cone_margin` only.
     pub(crate) fn solve_at_margin<R: RngCore>(
         &self,
@@ -256,19 +277,7 @@ impl TrrtStar {
         // it and goes on from it.
         let mut segments =
             SegmentSearch::new(self, Roadmap::new(tree), Watch::new(termination, started));
-        let early = if !space.validator.state_valid(start) {
-            Some(PlannerStatus::InvalidStart)
-        } else if !space.validator.state_valid(goal) {
-            Some(PlannerStatus::InvalidGoal)
-        } else if space.usable.is_empty() {
-            Some(PlannerStatus::NoUsablePusher)
-        } else if space.model == PushModel::RobustCone
-            && !super::space::pad_can_reach(&space.task, &space.goal, &space.usable)
-        {
-            Some(PlannerStatus::GoalUnreachable)
-        } else {
-            None
-        };
+        let early = self.early_status();
         if let Some(status) = early {
             return segments.map.outcome(self, status, 0, started);
         }

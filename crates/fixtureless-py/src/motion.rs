@@ -26,7 +26,7 @@ pub fn execute<'py>(
     // `verify` rejects (another task's, a wrong cost or switch count) is
     // refused with its faults, not run.
     let core_plan = plan.get().file.verified(t, "<plan>").py()?;
-    let motion = core_execute(t, &core_plan, t.feature(), &ExecuteSettings::default()).py()?;
+    let motion = core_execute(&core_plan, t.feature(), &ExecuteSettings::default()).py()?;
     let file = MotionFile::new(t, &motion);
     let m = file.waypoints.len();
     let out = PyDict::new(py);

@@ -13,7 +13,7 @@ use fixtureless::execute::{execute, ExecuteSettings};
 use fixtureless::io::{LoadedTask, PlanFile};
 use fixtureless::planner::TrrtStar;
 use fixtureless::render::{plan_html, plan_svg, TreeView};
-use fixtureless::verify::verify;
+use fixtureless::verify::verified;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -53,11 +53,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         return Err(format!("no plan: {}", outcome.status).into());
     }
 
-    // 3. Verify: every invariant, independently of the planner.
-    let report = verify(&task, &outcome.plan);
-    if !report.ok() {
-        return Err(format!("the plan does not verify: {:?}", report.faults).into());
-    }
+    // 3. Verify: every invariant, independently of the planner. A verified
+    //    plan is what execute and sweep take.
+    let verified = verified(&task, outcome.plan.clone())
+        .map_err(|report| format!("the plan does not verify: {:?}", report.faults))?;
 
     // 4. The plan file other tools read.
     let file = PlanFile::from_outcome(&task, seed, &outcome);
@@ -65,12 +64,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 
     // 5. Execute: the gripper's motion against the ledge (a transfer per
     //    pusher switch).
-    let motion = execute(
-        &task,
-        &outcome.plan,
-        task.feature(),
-        &ExecuteSettings::default(),
-    )?;
+    let motion = execute(&verified, task.feature(), &ExecuteSettings::default())?;
     println!(
         "{} waypoints over {:.1} s",
         motion.waypoints.len(),

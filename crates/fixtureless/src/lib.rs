@@ -52,12 +52,12 @@
 //! let task = Arc::new(loaded.task);
 //! let outcome = TrrtStar::new(Arc::clone(&task), loaded.settings).unwrap().solve();
 //! assert_eq!(outcome.status, PlannerStatus::Solved);
-//! assert!(fixtureless::verify::verify(&task, &outcome.plan).ok());
 //! let file = PlanFile::from_outcome(&task, 1, &outcome);
 //! assert!(file.verify(&task).ok());
+//! // Verified once; execute and sweep take the verified plan.
+//! let verified = fixtureless::verify::verified(&task, outcome.plan.clone()).unwrap();
 //! let motion = fixtureless::execute::execute(
-//!     &task,
-//!     &outcome.plan,
+//!     &verified,
 //!     task.feature(),
 //!     &fixtureless::execute::ExecuteSettings::default(),
 //! )

@@ -7,7 +7,8 @@ use crate::cone::MEMBERSHIP_TOLERANCE;
 use crate::dynamics::PhysicalParameters;
 use crate::error::Error;
 use crate::limits;
-use crate::model::{GravityOrientation, MotionValidator, Plan, Task};
+use crate::model::{GravityOrientation, MotionValidator, Task};
+use crate::verify::VerifiedPlan;
 use serde::Serialize;
 
 /// Default multipliers of the task's mass.
@@ -198,21 +199,21 @@ fn is_zero(v: &f64) -> bool {
     *v == 0.0
 }
 
-/// Evaluates `plan` over `grid`; an invalid grid is an error naming the
-/// parameter.
-pub fn sweep(task: &Task, plan: &Plan, grid: &SweepGrid) -> Result<SweepReport, Error> {
-    sweep_tilted(task, plan, grid, 0.0)
+/// Evaluates a verified plan over `grid`; an invalid grid is an error
+/// naming the parameter.
+pub fn sweep(plan: &VerifiedPlan<'_>, grid: &SweepGrid) -> Result<SweepReport, Error> {
+    sweep_tilted(plan, grid, 0.0)
 }
 
 /// [`sweep`] with the world tilted by `tilt_deg` (gravity turned about
 /// `+Y` in the paper's sense: what a wrist off by that much does), to
 /// predict where a plan slips beyond the orientation error it tolerates.
 pub fn sweep_tilted(
-    task: &Task,
-    plan: &Plan,
+    verified: &VerifiedPlan<'_>,
     grid: &SweepGrid,
     tilt_deg: f64,
 ) -> Result<SweepReport, Error> {
+    let (task, plan) = (verified.task(), verified.plan());
     grid.validate()?;
     if !(tilt_deg.is_finite() && tilt_deg.abs() <= 90.0) {
         return Err(Error::plan(
@@ -225,13 +226,12 @@ pub fn sweep_tilted(
         return Err(Error::plan("steps", "the plan has no pushes to sweep"));
     }
     let validator = MotionValidator::new(task);
-    let orientation = GravityOrientation::of(plan.propagation);
+    let orientation = GravityOrientation::of(plan.propagation());
     let mut steps = Vec::new();
     let mut pairs = 0;
     let mut slipping_pairs = 0;
     let mut worst: Option<WorstCase> = None;
-    let checker =
-        crate::verify::StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
+    let checker = crate::verify::StepChecker::of(task, plan.model);
     for (i, st) in plan.steps.iter().enumerate() {
         let pusher = &task.pushers[st.pusher];
         let from = st.from;
@@ -281,7 +281,7 @@ pub fn sweep_tilted(
     }
     Ok(SweepReport {
         task: task.name.clone(),
-        propagation: plan.propagation.as_str().to_string(),
+        propagation: plan.propagation().as_str().to_string(),
         orientation: orientation.as_str().to_string(),
         grid: grid.clone(),
         tilt_deg,

@@ -59,6 +59,16 @@ impl<'t> StepChecker<'t> {
         }
     }
 
+    /// The checker of a plan made under `model`.
+    pub fn of(task: &'t Task, model: PushModel) -> Self {
+        Self::new(
+            task,
+            model.propagation(),
+            model.parameters(),
+            model.uncertainty(),
+        )
+    }
+
     /// A box plan's transfer into step `n`, whose pusher follows
     /// `previous` (`None` for the first: the approach): the grasp alone must
     /// carry the object where it starts, at the box's worst
@@ -176,7 +186,7 @@ impl StepChecker<'_> {
 /// held to `m`, to `1e-4`. `None` for a plan without pushes or one with a
 /// push that does not hold at all (`verify` says which).
 pub fn kept_margin(task: &Task, plan: &Plan) -> Option<f64> {
-    let checker = StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
+    let checker = StepChecker::of(task, plan.model);
     plan.steps
         .iter()
         .map(|st| checker.kept_margin(st))
@@ -276,45 +286,103 @@ pub fn joined(a: [f64; 3], b: [f64; 3]) -> bool {
         && crate::se2::wrap_angle((a[2] - b[2]).to_radians()).abs() <= JOIN_TOLERANCE.to_radians()
 }
 
-/// Checks an in-memory `plan` against `task`.
+/// Checks an in-memory `plan` against `task`: solved, and
+/// [`mechanics`].
 pub fn verify(task: &Task, plan: &Plan) -> VerifyReport {
     let mut faults = Vec::new();
     if !plan.solved {
         faults.push("the plan is not solved".to_string());
     }
-    faults.extend(parameters_fault(
-        plan.propagation,
-        plan.parameters.is_some(),
-    ));
-    if let Some(p) = plan.parameters {
+    mechanics(task, plan, &mut faults);
+    VerifyReport { faults }
+}
+
+/// Every check of a plan but whether it is solved, for in-memory plans and
+/// plan files alike ([`crate::io::PlanFile::verify`] adds the file's own
+/// fields): the parameters or box it assumes against the task's, every
+/// step's mechanics and transfer ([`StepChecker`]), the chain from the
+/// task's start, and, for a solved plan, the goal.
+pub fn mechanics(task: &Task, plan: &Plan, faults: &mut Vec<String>) {
+    if let Some(p) = plan.parameters() {
         faults.extend(parameters_mismatch(task, p));
     }
-    faults.extend(uncertainty_faults(task, plan.propagation, plan.uncertainty));
-    let checker = StepChecker::new(task, plan.propagation, plan.parameters, plan.uncertainty);
+    faults.extend(uncertainty_faults(
+        task,
+        plan.propagation(),
+        plan.uncertainty(),
+    ));
+    let checker = StepChecker::of(task, plan.model);
     for (i, st) in plan.steps.iter().enumerate() {
         let n = i + 1;
-        checker.check(n, st, &mut faults);
+        checker.check(n, st, faults);
         checker.check_transfer(
             n,
             st,
             i.checked_sub(1).map(|k| plan.steps[k].pusher),
-            &mut faults,
+            faults,
         );
-        let (prev, what) = match i {
-            0 => (task.start, "the task's start".to_string()),
-            _ => (plan.steps[i - 1].to, format!("step {i}'s end")),
-        };
-        if !joined(prev.to_mm_deg(), st.from.to_mm_deg()) {
-            faults.push(format!(
-                "step {n} starts at {:?}, not at {what} {:?}",
-                st.from.to_mm_deg(),
-                prev.to_mm_deg()
-            ));
+        let from = st.from.to_mm_deg();
+        if i == 0 {
+            let start = task.start.to_mm_deg();
+            if !joined(start, from) {
+                faults.push(format!(
+                    "step 1 starts at {from:?}, not at the task's start {start:?}"
+                ));
+            }
+        } else {
+            let end = plan.steps[i - 1].to.to_mm_deg();
+            if !joined(end, from) {
+                faults.push(format!(
+                    "step {n} starts at {from:?} but step {i} ends at {end:?}: the chain is broken"
+                ));
+            }
         }
     }
     if plan.solved {
         let end = plan.steps.last().map(|s| s.to).unwrap_or(task.start);
         faults.extend(goal_fault(task, end));
     }
-    VerifyReport { faults }
+}
+
+/// A plan that passed every check against the task it borrows
+/// ([`verified`], [`crate::io::PlanFile::verified`]): what
+/// [`crate::execute::execute`], [`crate::sweep`] and the pictures take, so
+/// none of them checks it again and none runs a plan `verify` rejects.
+#[derive(Debug, Clone)]
+pub struct VerifiedPlan<'t> {
+    task: &'t Task,
+    plan: Plan,
+}
+
+impl<'t> VerifiedPlan<'t> {
+    /// A plan the caller has just verified against `task`.
+    pub(crate) fn checked(task: &'t Task, plan: Plan) -> Self {
+        VerifiedPlan { task, plan }
+    }
+
+    /// The task it was verified against.
+    pub fn task(&self) -> &'t Task {
+        self.task
+    }
+
+    /// The plan.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// The plan, given back.
+    pub fn into_plan(self) -> Plan {
+        self.plan
+    }
+}
+
+/// `plan`, verified against `task` ([`verify`]); the report of its faults
+/// when it fails.
+pub fn verified(task: &Task, plan: Plan) -> Result<VerifiedPlan<'_>, VerifyReport> {
+    let report = verify(task, &plan);
+    if report.ok() {
+        Ok(VerifiedPlan::checked(task, plan))
+    } else {
+        Err(report)
+    }
 }

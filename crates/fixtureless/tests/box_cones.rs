@@ -51,7 +51,7 @@ fn the_l_bracket_has_a_box_plan_where_no_robust_plan_exists() {
     let out = solve(&t, 1, Propagation::BoxCones);
     assert!(out.status.is_solved(), "{}", out.status);
     let plan = &out.plan;
-    assert_eq!(plan.propagation, Propagation::BoxCones);
+    assert_eq!(plan.propagation(), Propagation::BoxCones);
     assert!(
         verify(&t.task, plan).ok(),
         "{:?}",
@@ -62,7 +62,12 @@ fn the_l_bracket_has_a_box_plan_where_no_robust_plan_exists() {
         .steps
         .iter()
         .any(|s| !t.task.balance(s.pusher).balanced));
-    execute(&t.task, plan, t.task.feature(), &ExecuteSettings::default()).unwrap();
+    execute(
+        &fixtureless::verify::verified(&t.task, plan.clone()).unwrap(),
+        t.task.feature(),
+        &ExecuteSettings::default(),
+    )
+    .unwrap();
 }
 
 #[test]
@@ -184,7 +189,11 @@ fn a_box_plan_sweeps_clean_at_its_corners() {
         grasp_force: b.grasp_force.to_vec(),
         finger_friction: b.finger_friction.to_vec(),
     };
-    let report = sweep(&t.task, &out.plan, &corners).unwrap();
+    let report = sweep(
+        &fixtureless::verify::verified(&t.task, out.plan.clone()).unwrap(),
+        &corners,
+    )
+    .unwrap();
     assert_eq!(report.slipping_pairs, 0, "{report:?}");
     // The default grid of a box plan: the corners and just outside.
     let g = SweepGrid::around_box(&b);

@@ -155,7 +155,11 @@ fn sweep_reports_the_margin_each_push_keeps() {
         let file = plan(&t, margin);
         let resolved = file.resolve(&t.task, "p.json").unwrap();
         let grid = SweepGrid::around_task(&t.task).unwrap();
-        let r = sweep(&t.task, &resolved, &grid).unwrap();
+        let r = sweep(
+            &fixtureless::verify::verified(&t.task, resolved.clone()).unwrap(),
+            &grid,
+        )
+        .unwrap();
         let kept = r.cone_margin.unwrap();
         assert!(kept >= margin - 2e-4, "asked {margin}, kept {kept}");
         let per_step = r.steps.iter().map(|s| s.cone_margin.unwrap());

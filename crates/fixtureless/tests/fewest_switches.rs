@@ -189,8 +189,7 @@ fn the_robot_time_objective_picks_a_faster_plan() {
         assert!(out.status.is_solved());
         let settings = fixtureless::execute::ExecuteSettings::default();
         let m = fixtureless::execute::execute(
-            &loaded.task,
-            &out.plan,
+            &fixtureless::verify::verified(&loaded.task, out.plan.clone()).unwrap(),
             loaded.task.feature(),
             &settings,
         )

@@ -55,13 +55,8 @@ fn turning_a_square_on_a_deep_ledge_keeps_the_fingers_out_of_it() {
             verify(&deep.task, &p).faults
         );
         assert!(fingers_clear_all_along(&deep, &p), "seed {seed}");
-        execute(
-            &deep.task,
-            &p,
-            deep.task.feature(),
-            &ExecuteSettings::default(),
-        )
-        .unwrap();
+        let v = fixtureless::verify::verified(&deep.task, p).unwrap();
+        execute(&v, deep.task.feature(), &ExecuteSettings::default()).unwrap();
     }
 }
 
@@ -83,14 +78,12 @@ fn a_plan_whose_fingers_cross_a_deep_ledge_is_refused_by_verify_and_execute() {
         "{:?}",
         report.faults
     );
-    let e = execute(
-        &deep.task,
-        &p,
-        deep.task.feature(),
-        &ExecuteSettings::default(),
-    )
-    .unwrap_err()
-    .to_string();
+    // Verified for the thin ledge, then executed against the deep one:
+    // `execute`'s own check of the ledge it is given refuses it.
+    let v = fixtureless::verify::verified(&thin.task, p).unwrap();
+    let e = execute(&v, deep.task.feature(), &ExecuteSettings::default())
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("finger runs into the feature") && e.contains("30 mm deep"),
         "{e}"

@@ -31,8 +31,7 @@ fn an_interval_plans_as_its_low_end_byte_for_byte() {
         assert!(file.verify(&task.task).ok());
         let plan = file.resolve(&task.task, "p.json").unwrap();
         execute(
-            &task.task,
-            &plan,
+            &fixtureless::verify::verified(&task.task, plan.clone()).unwrap(),
             task.task.feature(),
             &ExecuteSettings::default(),
         )

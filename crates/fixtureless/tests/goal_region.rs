@@ -44,8 +44,7 @@ fn a_plan_may_end_anywhere_in_the_region() {
     let file = PlanFile::from_outcome(&t.task, 1, &out);
     assert!(file.verify(&t.task).ok());
     execute(
-        &t.task,
-        &out.plan,
+        &fixtureless::verify::verified(&t.task, out.plan.clone()).unwrap(),
         t.task.feature(),
         &ExecuteSettings::default(),
     )

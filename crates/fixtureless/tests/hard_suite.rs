@@ -48,8 +48,7 @@ fn every_solved_plan_of_the_suite_verifies_and_executes() {
                 report.faults
             );
             execute(
-                &task,
-                &out.plan,
+                &fixtureless::verify::verified(&task, out.plan.clone()).unwrap(),
                 task.feature(),
                 &ExecuteSettings::default(),
             )

@@ -136,7 +136,8 @@ proptest! {
                     if out.status.is_solved() {
                         let report = fixtureless::verify::verify(&task, &out.plan);
                         prop_assert!(report.ok(), "{:?}", report.faults);
-                        if let Ok(m) = execute(&task, &out.plan, task.feature(), &ExecuteSettings::default()) {
+                        let v = fixtureless::verify::verified(&task, out.plan.clone()).unwrap();
+                        if let Ok(m) = execute(&v, task.feature(), &ExecuteSettings::default()) {
                             prop_assert!(m.waypoints.iter().all(|w| w.t.is_finite() && w.gripper.x.is_finite()));
                         }
                     }
@@ -159,21 +160,22 @@ proptest! {
             return Ok(());
         };
         let report = file.verify(&task);
+        // The one way to act on a plan file: verified, or refused.
+        let verified = file.verified(&task, "mutated.json");
+        prop_assert_eq!(verified.is_ok(), report.ok(), "{:?}", report.faults);
         if let Ok(plan) = file.resolve(&task, "mutated.json") {
-            let executed = execute(&task, &plan, task.feature(), &ExecuteSettings::default());
-            // The file's own fields (cost, counts, name) are the file's; the
-            // plan's mechanics are what execute checks.
+            // The file's own fields (cost, counts, name) are the file's;
+            // a file that verifies has a plan whose mechanics verify.
             let mechanics = fixtureless::verify::verify(&task, &plan);
             if report.ok() {
                 prop_assert!(mechanics.ok(), "{:?}", mechanics.faults);
-                let m = executed.unwrap();
-                prop_assert!(m.waypoints.iter().all(|w| w.t.is_finite() && w.object.theta.is_finite()));
-                let r = sweep(&task, &plan, &SweepGrid::around_task(&task).unwrap()).unwrap();
-                prop_assert!(r.worst_margin.is_finite());
-            } else if !mechanics.ok() {
-                // execute verifies first, so a plan verify rejects never runs.
-                prop_assert!(executed.is_err());
             }
+        }
+        if let Ok(v) = verified {
+            let m = execute(&v, task.feature(), &ExecuteSettings::default()).unwrap();
+            prop_assert!(m.waypoints.iter().all(|w| w.t.is_finite() && w.object.theta.is_finite()));
+            let r = sweep(&v, &SweepGrid::around_task(&task).unwrap()).unwrap();
+            prop_assert!(r.worst_margin.is_finite());
         }
     }
 }

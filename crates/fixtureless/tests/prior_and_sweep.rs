@@ -7,10 +7,12 @@ use fixtureless::model::Task;
 use fixtureless::planner::{PlannerSettings, PlannerStatus, Propagation, TrrtStar};
 use fixtureless::sweep::{SweepGrid, SweepReport};
 
-/// Sweeps a plan file (resolved against its task).
+/// Sweeps a plan file (verified against its task).
 fn sweep(task: &Task, file: &PlanFile, grid: &SweepGrid) -> Result<SweepReport, String> {
-    let plan = file.resolve(task, "plan.json").map_err(|e| e.to_string())?;
-    fixtureless::sweep::sweep(task, &plan, grid).map_err(|e| e.to_string())
+    let plan = file
+        .verified(task, "plan.json")
+        .map_err(|e| e.to_string())?;
+    fixtureless::sweep::sweep(&plan, grid).map_err(|e| e.to_string())
 }
 
 /// Verifies a plan file against its task.
@@ -246,16 +248,15 @@ fn sweep_needs_the_task_values_or_a_grid() {
 fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
     let task = EXAMPLES[2].task().unwrap();
     let file = plan(&task, 1, Propagation::RobustCones);
-    let p = file.resolve(&task, "plan.json").unwrap();
+    let v = file.verified(&task, "plan.json").unwrap();
     assert!((task.orientation_tolerance(1).unwrap().to_degrees() - 9.602).abs() < 1e-3);
     let weak = SweepGrid {
         mass: vec![0.062],
         grasp_force: vec![0.02],
         finger_friction: vec![0.8],
     };
-    let tilted = |deg: f64, grid: &SweepGrid| {
-        fixtureless::sweep::sweep_tilted(&task, &p, grid, deg).unwrap()
-    };
+    let tilted =
+        |deg: f64, grid: &SweepGrid| fixtureless::sweep::sweep_tilted(&v, grid, deg).unwrap();
     for deg in [-9.0, 9.0, 9.6, 15.0] {
         assert_eq!(tilted(deg, &weak).slipping_pairs, 0, "{deg}°");
     }
@@ -277,7 +278,7 @@ fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
     for deg in [-30.0, -15.0, 15.0, 30.0] {
         assert_eq!(tilted(deg, &firm).slipping_pairs, 0, "{deg}° at 15 N");
     }
-    let plain = fixtureless::sweep::sweep(&task, &p, &firm).unwrap();
+    let plain = fixtureless::sweep::sweep(&v, &firm).unwrap();
     assert_eq!(plain, tilted(0.0, &firm));
-    assert!(fixtureless::sweep::sweep_tilted(&task, &p, &firm, 120.0).is_err());
+    assert!(fixtureless::sweep::sweep_tilted(&v, &firm, 120.0).is_err());
 }

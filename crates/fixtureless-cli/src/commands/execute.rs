@@ -38,7 +38,7 @@ pub fn run(
         ..ExecuteSettings::default()
     };
     let plan = super::verified(&file, &task, &plan_path.display().to_string())?;
-    let motion = execute(&task, &plan, task.feature(), &settings).map_err(|e| {
+    let motion = execute(&plan, task.feature(), &settings).map_err(|e| {
         let flag = match e.field() {
             "linear_speed" => Some("--speed"),
             "angular_speed" => Some("--angular-speed"),

@@ -15,7 +15,8 @@ pub mod verify;
 
 use anyhow::Result;
 use fixtureless::io::{LoadedTask, PlanFile};
-use fixtureless::model::{Plan, Task};
+use fixtureless::model::Task;
+use fixtureless::verify::VerifiedPlan;
 use std::path::Path;
 
 /// Loads and validates a task file with its `[planner]` settings; the error
@@ -39,7 +40,7 @@ pub fn load_plan(path: &Path) -> Result<PlanFile> {
 /// The plan file, verified against its task, then resolved: commands that
 /// act on a plan (execute, render, sweep) refuse one that `verify` rejects,
 /// with its faults. `shown` names the plan file.
-pub fn verified(plan: &PlanFile, task: &Task, shown: &str) -> Result<Plan> {
+pub fn verified<'t>(plan: &PlanFile, task: &'t Task, shown: &str) -> Result<VerifiedPlan<'t>> {
     Ok(plan.verified(task, shown)?)
 }
 

@@ -95,7 +95,8 @@ pub fn robot_time(task: &Task, o: &PlannerOutcome) -> Option<f64> {
         return None;
     }
     let settings = fixtureless::execute::ExecuteSettings::default();
-    let motion = fixtureless::execute::execute(task, &o.plan, task.feature(), &settings).ok()?;
+    let verified = fixtureless::verify::verified(task, o.plan.clone()).ok()?;
+    let motion = fixtureless::execute::execute(&verified, task.feature(), &settings).ok()?;
     motion.waypoints.last().map(|w| w.t)
 }
 
@@ -111,7 +112,7 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
         o.plan_time_s * 1e3,
         o.iterations,
         o.nodes,
-        match (o.plan.parameters, o.plan.uncertainty) {
+        match (o.plan.parameters(), o.plan.uncertainty()) {
             (Some(p), _) => format!(
                 "sampled dynamics for {} kg, {} N, μ_c {}",
                 p.mass, p.grasp_force, p.finger_friction

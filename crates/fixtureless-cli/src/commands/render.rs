@@ -3,9 +3,9 @@
 use anyhow::{bail, Context, Result};
 use fixtureless::execute::{execute, ExecuteSettings};
 use fixtureless::io::{LoadedTask, PlanFile};
-use fixtureless::model::Plan;
 use fixtureless::planner::{TreeNode, TrrtStar};
 use fixtureless::render::{plan_html, plan_svg, TreeView};
+use fixtureless::verify::VerifiedPlan;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -32,11 +32,12 @@ pub fn replan_tree(
     }
 }
 
-/// The HTML page of a plan (`file`, resolved as `plan`).
-pub fn html(loaded: &LoadedTask, file: &PlanFile, plan: &Plan) -> Result<String> {
+/// The HTML page of a plan (`file`, verified as `plan`).
+pub fn html(loaded: &LoadedTask, file: &PlanFile, verified: &VerifiedPlan<'_>) -> Result<String> {
     let task = &loaded.task;
-    let motion = execute(task, plan, task.feature(), &ExecuteSettings::default())
+    let motion = execute(verified, task.feature(), &ExecuteSettings::default())
         .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?;
+    let plan = verified.plan();
     let tree = replan_tree(loaded, file);
     let view = match &tree {
         Ok(nodes) => TreeView::Nodes(nodes),
@@ -62,7 +63,7 @@ pub fn run(
                 bail!("{shown}: the plan has no steps to draw");
             }
             let plan = super::verified(&file, task, &shown)?;
-            plan_svg(task, &plan).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?
+            plan_svg(task, plan.plan()).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?
         }
         Some("html") => {
             let plan = super::verified(&file, task, &shown)?;

@@ -78,8 +78,7 @@ pub fn run(
             )
         }
     })?;
-    let report =
-        sweep_tilted(&task, &plan, &grid, tilt).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
+    let report = sweep_tilted(&plan, &grid, tilt).map_err(|e| anyhow::anyhow!("{shown}: {e}"))?;
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

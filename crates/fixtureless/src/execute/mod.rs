@@ -29,8 +29,9 @@ pub use placement::object_pose_on_feature;
 
 use crate::error::Error;
 use crate::limits;
-use crate::model::{Plan, Task};
+use crate::model::Plan;
 use crate::se2::Pose;
+use crate::verify::VerifiedPlan;
 use serde::Serialize;
 
 /// The phase of motion arriving at a waypoint.
@@ -257,23 +258,19 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
     Ok(())
 }
 
-/// Turns `plan` into the gripper's motion against the ledge `feature`.
+/// Turns a verified plan into the gripper's motion against the ledge
+/// `feature` (the plan is not checked again: [`VerifiedPlan`] is only made
+/// by verifying). What the ledge itself decides is checked here: each
+/// pusher rests on it, and the fingers clear it.
 pub fn execute(
-    task: &Task,
-    plan: &Plan,
+    verified: &VerifiedPlan<'_>,
     feature: Feature,
     settings: &ExecuteSettings,
 ) -> Result<Motion, Error> {
+    let (task, plan) = (verified.task(), verified.plan());
     check_inputs(plan, &feature, settings)?;
     placement::check_pushers(task, plan, &feature)?;
     placement::check_fingers(task, plan, &feature)?;
-    let report = crate::verify::verify(task, plan);
-    if !report.ok() {
-        return Err(Error::plan(
-            "steps",
-            format!("the plan does not verify: {}", report.faults.join("; ")),
-        ));
-    }
     let placements = placement::placements(task, plan, &feature)?;
     let (segments, transfers) = transfer::segments(task, plan, &feature, &placements, settings);
     let waypoints = timing::waypoints(&segments, settings)?;

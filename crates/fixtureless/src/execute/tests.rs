@@ -3,7 +3,9 @@
 use super::*;
 use crate::examples::EXAMPLES;
 use crate::io::task_from_toml;
+use crate::model::Task;
 use crate::planner::TrrtStar;
+use crate::verify::{verified, VerifiedPlan};
 
 fn motion(k: usize) -> (Task, Plan, Motion) {
     let loaded = EXAMPLES[k].load().unwrap();
@@ -13,7 +15,12 @@ fn motion(k: usize) -> (Task, Plan, Motion) {
         .solve();
     let plan = out.plan;
     let f = task.feature();
-    let m = execute(&task, &plan, f, &ExecuteSettings::default()).unwrap();
+    let m = execute(
+        &verified(&task, plan.clone()).unwrap(),
+        f,
+        &ExecuteSettings::default(),
+    )
+    .unwrap();
     (task, plan, m)
 }
 
@@ -131,7 +138,8 @@ fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
         width: 10.0,
         depth: None,
     };
-    let e = execute(&task, &plan, narrow, &ExecuteSettings::default()).unwrap_err();
+    let v = verified(&task, plan.clone()).unwrap();
+    let e = execute(&v, narrow, &ExecuteSettings::default()).unwrap_err();
     assert!(
         e.problem().contains("long but the ledge is 10.000 mm wide"),
         "{e}"
@@ -144,7 +152,10 @@ fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
     let task = task_from_toml(&text, "tip.toml").unwrap();
     let mut plan = plan.clone();
     plan.steps[0].pusher = task.pusher_index("tip").unwrap();
-    let e = execute(&task, &plan, task.feature(), &ExecuteSettings::default()).unwrap_err();
+    // Past verify (which refuses it too), the ledge's own check says why.
+    assert!(verified(&task, plan.clone()).is_err());
+    let v = VerifiedPlan::checked(&task, plan);
+    let e = execute(&v, task.feature(), &ExecuteSettings::default()).unwrap_err();
     assert!(
         e.problem().contains("point pusher") && e.problem().contains("narrow feature"),
         "{e}"

@@ -3,15 +3,14 @@
 //! ([`PlanFile::resolve`]); every algorithm then works on the in-memory
 //! [`Plan`].
 
-use crate::dynamics::PhysicalParameters;
 use crate::error::Error;
 use crate::limits::printable;
 use crate::model::{Plan, PlanStep, Propagation, Task};
 use crate::planner::PlannerOutcome;
 use crate::se2::{Pose, Twist};
-use crate::verify::{goal_fault, joined, parameters_fault, StepChecker, VerifyReport};
 use serde::{Deserialize, Serialize};
 
+mod check;
 mod records;
 pub use records::{ParametersRecord, UncertaintyRecord};
 
@@ -125,9 +124,10 @@ impl PlanFile {
                 .collect(),
             status: (!solved).then(|| outcome.status.as_str().to_string()),
             closest: (!solved).then(|| outcome.closest.to_mm_deg()),
-            propagation: (plan.propagation != Propagation::RobustCones).then_some(plan.propagation),
-            parameters: plan.parameters.map(ParametersRecord::from),
-            uncertainty: plan.uncertainty.map(UncertaintyRecord::from),
+            propagation: (plan.propagation() != Propagation::RobustCones)
+                .then_some(plan.propagation()),
+            parameters: plan.parameters().map(ParametersRecord::from),
+            uncertainty: plan.uncertainty().map(UncertaintyRecord::from),
         }
     }
 
@@ -197,145 +197,14 @@ impl PlanFile {
             };
             steps.push(st.to_step(j));
         }
+        let model = self
+            .model()
+            .map_err(|problem| Error::plan_file(source, "propagation", problem))?;
         Ok(Plan {
             solved: self.solved,
             steps,
-            propagation: self.propagation(),
-            parameters: self.parameters.map(Into::into),
-            uncertainty: self.uncertainty.map(Into::into),
+            model,
         })
-    }
-
-    /// The plan, verified against `task` ([`PlanFile::verify`]: the file's
-    /// own fields, the names, every step's mechanics, the joins and the
-    /// goal) and then resolved: what every command that acts on a plan
-    /// (`execute`, `render`, `sweep`, Python's `execute`) takes, so none
-    /// runs a plan that `verify` rejects. `source` names the plan file; the
-    /// error lists every fault.
-    pub fn verified(&self, task: &Task, source: &str) -> Result<Plan, Error> {
-        let report = self.verify(task);
-        if !report.ok() {
-            return Err(Error::plan_file(
-                source,
-                "",
-                format!(
-                    "the plan does not verify against {} (`fixtureless verify` lists the faults): {}",
-                    task.source,
-                    report.faults.join("; ")
-                ),
-            ));
-        }
-        self.resolve(task, source)
-    }
-
-    /// Checks the plan file against `task`: the file's own fields (task
-    /// name, solved, parameters, pusher names, recorded cost and switch
-    /// count), every step's mechanics ([`StepChecker`]), the joins and the
-    /// goal. Every fault is listed; none stops the others.
-    pub fn verify(&self, task: &Task) -> VerifyReport {
-        let mut faults = Vec::new();
-        if self.task != task.name {
-            faults.push(format!(
-                "the plan is for task \"{}\", not \"{}\"",
-                self.task, task.name
-            ));
-        }
-        if !self.solved {
-            faults.push(format!(
-                "the plan is not solved ({})",
-                self.status.as_deref().unwrap_or("no status given")
-            ));
-        }
-        let params: Option<PhysicalParameters> = self.parameters.map(Into::into);
-        faults.extend(parameters_fault(self.propagation(), params.is_some()));
-        if let Some(p) = params {
-            faults.extend(crate::verify::parameters_mismatch(task, p));
-        }
-        let b = self.uncertainty.map(Into::into);
-        faults.extend(crate::verify::uncertainty_faults(
-            task,
-            self.propagation(),
-            b,
-        ));
-        let checker = StepChecker::new(task, self.propagation(), params, b);
-        let mut indices = Vec::with_capacity(self.steps.len());
-        for (i, st) in self.steps.iter().enumerate() {
-            let n = i + 1;
-            if !st.is_finite() {
-                faults.push(format!("step {n}: a number is not finite"));
-                continue;
-            }
-            let Some(j) = task.pusher_index(&st.pusher) else {
-                faults.push(format!(
-                    "step {n}: the task has no pusher \"{}\"",
-                    st.pusher
-                ));
-                continue;
-            };
-            let previous = indices.last().copied();
-            indices.push(j);
-            let step = st.to_step(j);
-            checker.check(n, &step, &mut faults);
-            if let Some(m) = self.cone_margin.filter(|m| (0.0..0.5).contains(m)) {
-                if !checker.keeps_margin(&step, m) {
-                    faults.push(format!(
-                        "step {n} (pusher \"{}\"): the plan claims cone_margin {m}, but this push keeps only {:.4}",
-                        st.pusher,
-                        checker.kept_margin(&step).unwrap_or(0.0)
-                    ));
-                }
-            }
-            checker.check_transfer(n, &step, previous, &mut faults);
-            if i == 0 {
-                if !joined(st.from, task.start.to_mm_deg()) {
-                    faults.push(format!(
-                        "step 1 starts at {:?}, not at the task's start {:?}",
-                        st.from,
-                        task.start.to_mm_deg()
-                    ));
-                }
-            } else if !joined(self.steps[i - 1].to, st.from) {
-                faults.push(format!(
-                    "step {n} starts at {:?} but step {i} ends at {:?}: the chain is broken",
-                    st.from,
-                    self.steps[i - 1].to
-                ));
-            }
-        }
-        if self.solved {
-            let end = self.steps.last().map(|s| s.to_pose()).unwrap_or(task.start);
-            faults.extend(goal_fault(task, end));
-        }
-        if indices.len() == self.steps.len() {
-            let switches = crate::model::pusher_switches(indices.iter().copied());
-            if switches != self.pusher_switches {
-                faults.push(format!(
-                    "pusher_switches is {}, but the steps change pusher {switches} times",
-                    self.pusher_switches
-                ));
-            }
-            if let Some(b) = self.switch_lower_bound {
-                let robust = self.propagation() == Propagation::RobustCones;
-                faults.extend(crate::planner::space::switch_bound_fault(
-                    task,
-                    robust,
-                    b,
-                    self.solved.then_some(switches),
-                ));
-            }
-            let cost = crate::model::plan_cost(indices.iter().copied());
-            let off = (cost - self.cost).abs();
-            if off.is_nan() || off > 1e-9 * cost.max(1.0) {
-                faults.push(format!(
-                    "cost is {}, but the steps cost {cost:.3}",
-                    self.cost
-                ));
-            }
-        }
-        if let Some(m) = self.cone_margin.filter(|m| !(0.0..0.5).contains(m)) {
-            faults.push(format!("cone_margin is {m}; it must be in [0, 0.5)"));
-        }
-        VerifyReport { faults }
     }
 }
 

@@ -133,16 +133,30 @@ pub struct Plan {
     pub solved: bool,
     /// The pushes.
     pub steps: Vec<PlanStep>,
-    /// How the pushes are justified.
-    pub propagation: Propagation,
-    /// The mass, grasp force and finger friction a sampled-dynamics plan
-    /// assumes; robust plans assume none.
-    pub parameters: Option<PhysicalParameters>,
-    /// The box of parameters a box-cones plan holds over.
-    pub uncertainty: Option<crate::dynamics::ParameterBox>,
+    /// How it was made, and so what makes each push valid: the robust
+    /// cones, eq. (7) with the mass, grasp force and finger friction it
+    /// assumes (sampled dynamics), or eq. (7) over a box of them (box
+    /// cones). One value, so a plan cannot claim a propagation without
+    /// what that propagation needs.
+    pub model: super::PushModel,
 }
 
 impl Plan {
+    /// Its propagation.
+    pub fn propagation(&self) -> Propagation {
+        self.model.propagation()
+    }
+
+    /// The parameters a sampled-dynamics plan assumes.
+    pub fn parameters(&self) -> Option<PhysicalParameters> {
+        self.model.parameters()
+    }
+
+    /// The box a box-cones plan holds over.
+    pub fn uncertainty(&self) -> Option<crate::dynamics::ParameterBox> {
+        self.model.uncertainty()
+    }
+
     /// The pushers of the steps, in order.
     pub fn pushers(&self) -> impl Iterator<Item = usize> + '_ {
         self.steps.iter().map(|s| s.pusher)
@@ -199,9 +213,7 @@ mod tests {
         let plan = Plan {
             solved: true,
             steps: vec![step(1), step(1), step(0), step(1)],
-            propagation: Propagation::RobustCones,
-            parameters: None,
-            uncertainty: None,
+            model: crate::model::PushModel::RobustCone,
         };
         let s: Vec<(usize, usize, usize)> = plan
             .segments()

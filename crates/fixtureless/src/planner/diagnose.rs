@@ -69,7 +69,7 @@ pub fn diagnose(
     };
     let mut notes = Vec::new();
     // The cone bounds hold for robust plans only.
-    let robust = o.plan.propagation == crate::model::Propagation::RobustCones;
+    let robust = o.plan.propagation() == crate::model::Propagation::RobustCones;
     let needs_switch = robust
         && !usable.is_empty()
         && super::space::switch_lower_bound(task, &task.goal_region(), &usable) > 0;

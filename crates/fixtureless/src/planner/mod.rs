@@ -14,6 +14,7 @@ mod pad_distance;
 mod preferred_margin;
 mod propagation;
 mod roadmap;
+mod robot_time;
 mod sampler;
 mod search;
 pub mod settings;

@@ -171,33 +171,6 @@ impl Space {
     }
 }
 
-impl Space {
-    /// Seconds of robot motion of the plan `steps` (recorded as `record`
-    /// says): the duration of [`crate::execute::execute`]'s motion against
-    /// the task's ledge with its default speeds, approach and transfers
-    /// included; infinite when it cannot be executed there.
-    pub fn robot_time(&self, steps: &[crate::model::PlanStep], record: crate::model::Plan) -> f64 {
-        let plan = crate::model::Plan {
-            steps: steps.to_vec(),
-            ..record
-        };
-        let settings = crate::execute::ExecuteSettings::default();
-        // The plan ends at this space's goal (`plan --goal`, an atlas
-        // cell), which `execute` checks it against.
-        let retargeted;
-        let task = if self.task.goal == self.goal.pose {
-            &*self.task
-        } else {
-            retargeted = self.task.with_goal(self.goal.pose);
-            &retargeted
-        };
-        match crate::execute::execute(task, &plan, task.feature(), &settings) {
-            Ok(m) => m.waypoints.last().map_or(0.0, |w| w.t),
-            Err(_) => f64::INFINITY,
-        }
-    }
-}
-
 /// A lower bound on the switches of any robust plan from `start` to the
 /// goal region: 1 when no single usable pusher can carry the pad there, else
 /// 0.

@@ -185,9 +185,7 @@ impl TrrtStar {
         crate::model::Plan {
             solved: true,
             steps: Vec::new(),
-            propagation: self.parts.propagation.mode,
-            parameters: self.parameters(),
-            uncertainty: self.uncertainty(),
+            model: self.space.model,
         }
     }
 

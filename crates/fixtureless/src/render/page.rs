@@ -137,7 +137,7 @@ pub fn plan_html(task: &Task, plan: &Plan, motion: &Motion, tree: TreeView<'_>) 
             } else {
                 "es"
             },
-            plan.propagation.as_str()
+            plan.propagation().as_str()
         ),
         task: PageTask {
             name: &task.name,

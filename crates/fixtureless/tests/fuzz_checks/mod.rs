@@ -58,12 +58,8 @@ pub fn task_file(data: &[u8]) {
                 "a solved plan fails verify: {:?}",
                 report.faults
             );
-            let _ = execute(
-                &task,
-                &out.plan,
-                task.feature(),
-                &ExecuteSettings::default(),
-            );
+            let v = fixtureless::verify::verified(&task, out.plan.clone()).unwrap();
+            let _ = execute(&v, task.feature(), &ExecuteSettings::default());
         }
     }
 }
@@ -81,19 +77,18 @@ pub fn plan_file(data: &[u8]) {
     for ex in EXAMPLES {
         let task = ex.task().unwrap();
         let report = file.verify(&task);
-        let Ok(plan) = file.resolve(&task, "fuzz.json") else {
+        let _ = file.resolve(&task, "fuzz.json");
+        let Ok(plan) = file.verified(&task, "fuzz.json") else {
+            assert!(!report.ok());
             continue;
         };
-        if !report.ok() {
-            continue;
-        }
-        if let Ok(m) = execute(&task, &plan, task.feature(), &ExecuteSettings::default()) {
+        if let Ok(m) = execute(&plan, task.feature(), &ExecuteSettings::default()) {
             for w in &m.waypoints {
                 assert!(w.t.is_finite() && w.gripper.x.is_finite() && w.object.theta.is_finite());
             }
         }
         let grid = SweepGrid::around_task(&task).unwrap();
-        let r = sweep(&task, &plan, &grid).unwrap();
+        let r = sweep(&plan, &grid).unwrap();
         assert!(r.worst_margin.is_finite() && r.slip_fraction.is_finite());
     }
 }

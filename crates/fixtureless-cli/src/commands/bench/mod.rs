@@ -325,7 +325,7 @@ pub fn default_job() -> Result<ExitCode> {
         )?;
         write(
             format!("{stem}.html"),
-            super::render::html(&loaded, &plan, &outcome.plan)?,
+            super::render::html(&loaded, &plan, &plan.verified(&task, ex.file)?)?,
         )?;
         write(
             format!("{stem}-cones.svg"),

@@ -46,6 +46,31 @@ pub enum PushModel {
 }
 
 impl PushModel {
+    /// Its propagation.
+    pub fn propagation(&self) -> Propagation {
+        match self {
+            PushModel::RobustCone => Propagation::RobustCones,
+            PushModel::StablePush(_) => Propagation::SampledDynamics,
+            PushModel::BoxCones(_) => Propagation::BoxCones,
+        }
+    }
+
+    /// The parameters it assumes (sampled dynamics).
+    pub fn parameters(&self) -> Option<PhysicalParameters> {
+        match self {
+            PushModel::StablePush(p) => Some(*p),
+            _ => None,
+        }
+    }
+
+    /// The box it holds over (box cones).
+    pub fn uncertainty(&self) -> Option<ParameterBox> {
+        match self {
+            PushModel::BoxCones(b) => Some(*b),
+            _ => None,
+        }
+    }
+
     /// The model of a plan of `propagation` that assumes `parameters`;
     /// `None` for a sampled-dynamics plan without parameters (which cannot
     /// be checked).

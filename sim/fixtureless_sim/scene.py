@@ -70,6 +70,9 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     torsion = task.pressure_constant * task.pad_radius * MM * mu_c
     fx, fz = feature["position"]
     w = feature["width"] * MM
+    # The ledge is as tall as the task says (`[feature] height`), else a
+    # 20 mm slab: what matters is its top.
+    ledge_h = feature["height"] * MM if feature.get("height") else LEDGE_DEPTH
     depth = feature.get("depth")
     blocked = depth is not None and depth >= task.thickness
     ledge_half_y = depth * MM / 2 if blocked else 0.05
@@ -136,8 +139,8 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     {chr(10).join('    ' + m for m in meshes).strip()}
   </asset>
   <worldbody>
-    <geom name="ledge" type="box" pos="{fx * MM} 0 {fz * MM - LEDGE_DEPTH / 2}"
-          size="{w / 2} {ledge_half_y:.9g} {LEDGE_DEPTH / 2}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+    <geom name="ledge" type="box" pos="{fx * MM} 0 {fz * MM - ledge_h / 2:.9g}"
+          size="{w / 2} {ledge_half_y:.9g} {ledge_h / 2:.9g}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
     <body name="target" mocap="true" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}"/>
     <body name="palm" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}" gravcomp="1">
       <freejoint name="palm"/>

@@ -41,3 +41,14 @@ def test_missing_thickness_is_named(tmp_path, bindings):
     with pytest.raises(task.TaskError, match="object.thickness") as e:
         task.load(p)
     assert e.value.field == "object.thickness"
+
+
+def test_the_ledge_is_as_tall_as_the_task_says(bindings):
+    t = load("t-shape")
+    for feature, height_m in [({"position": [0, 5], "width": 70}, 0.02),
+                              ({"position": [0, 5], "width": 70, "height": 45}, 0.045)]:
+        m = mujoco.MjModel.from_xml_string(scene.build(t, feature, (0, 50, 0), (0, 50, 0)))
+        g = m.geom("ledge")
+        assert g.size[2] * 2 == pytest.approx(height_m)
+        # Its top at the feature's top either way.
+        assert g.pos[2] + g.size[2] == pytest.approx(0.005)

@@ -63,9 +63,19 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
             .map(|n| format!(", grasp force {n} N"))
             .unwrap_or_default()
     );
-    // Printed when the task gives the ledge's depth (older files print as
-    // they did).
+    // Printed when the task gives the ledge's depth or height (older files
+    // print as they did).
     let ledge = task.feature();
+    if let Some(h) = ledge.height {
+        let _ = writeln!(
+            s,
+            "feature: a ledge {} mm wide and {} mm tall (the floor at z = {}), top centre {}; no push puts the object, a pad or a finger below the floor",
+            format::short(ledge.width),
+            format::short(h),
+            format::short(ledge.floor().unwrap_or(0.0)),
+            format::point(ledge.position)
+        );
+    }
     if let Some(d) = ledge.depth {
         let fingers = match task.object.thickness {
             Some(t) if d >= t => format!(

@@ -47,21 +47,31 @@ pub(crate) fn check_pushers(task: &Task, plan: &Plan, feature: &Feature) -> Resu
 /// feature"). Checked against the ledge given, which may differ from the
 /// task's.
 pub(crate) fn check_fingers(task: &Task, plan: &Plan, feature: &Feature) -> Result<(), Error> {
-    if !feature.blocks_fingers(task.object.thickness) {
+    let blocks = feature.blocks_fingers(task.object.thickness);
+    if !blocks && feature.floor().is_none() {
         return Ok(());
     }
-    let validator = MotionValidator::new(task).with_finger_feature(Some(*feature));
+    let validator = MotionValidator::new(task)
+        .with_finger_feature(blocks.then_some(*feature))
+        .with_floor(Some(*feature));
+    let show = crate::limits::show;
     for (i, st) in plan.steps.iter().enumerate() {
         let pusher = &task.pushers[st.pusher];
         if let Err(fault) = validator.check_fingers(st.from, st.twist, pusher) {
+            let why = match fault {
+                crate::model::MotionFault::FingersBelowFloor { .. } => format!(
+                    "the ledge is {} mm tall",
+                    show(feature.height.unwrap_or(0.0))
+                ),
+                _ => format!(
+                    "the ledge is {} mm deep, the object {} mm thick",
+                    show(feature.depth.unwrap_or(0.0)),
+                    show(task.object.thickness.unwrap_or(0.0)),
+                ),
+            };
             return Err(Error::plan(
                 format!("steps[{i}]"),
-                format!(
-                    "pusher \"{}\": {fault} (the ledge is {} mm deep, the object {} mm thick)",
-                    pusher.name(),
-                    crate::limits::show(feature.depth.unwrap_or(0.0)),
-                    crate::limits::show(task.object.thickness.unwrap_or(0.0)),
-                ),
+                format!("pusher \"{}\": {fault} ({why})", pusher.name()),
             ));
         }
     }

@@ -31,6 +31,7 @@ fn placement_turns_the_normal_up_and_puts_the_midpoint_on_the_ledge() {
         position: [10.0, 5.0],
         width: 100.0,
         depth: None,
+        height: None,
     };
     for j in 0..task.pushers.len() {
         let g = object_pose_on_feature(&task, j, &f);
@@ -137,6 +138,7 @@ fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
         position: [0.0, 0.0],
         width: 10.0,
         depth: None,
+        height: None,
     };
     let v = verified(&task, plan.clone()).unwrap();
     let e = execute(&v, narrow, &ExecuteSettings::default()).unwrap_err();

@@ -43,7 +43,10 @@ pub(crate) fn segments<'a>(
 ) -> (Vec<Segment<'a>>, Vec<TransferGrip>) {
     let mut segments: Vec<Segment> = Vec::new();
     let mut transfers = vec![approach(task, plan, placements, settings, &mut segments)];
-    let top = feature.position[1];
+    let ground = Ground {
+        top: feature.top(),
+        floor: feature.floor(),
+    };
     for i in 0..plan.steps.len() {
         let j = plan.steps[i].pusher;
         if i > 0 && plan.steps[i - 1].pusher != j {
@@ -52,7 +55,7 @@ pub(crate) fn segments<'a>(
                 plan,
                 placements,
                 i,
-                top,
+                ground,
                 settings,
                 &mut segments,
             ));
@@ -97,13 +100,21 @@ fn approach<'a>(
     }
 }
 
+/// What a transfer must clear: the ledge's top (the object), and the floor
+/// when the ledge's height is known (the fingers too).
+#[derive(Debug, Clone, Copy)]
+struct Ground {
+    top: f64,
+    floor: Option<f64>,
+}
+
 /// The transfer from push `i − 1` to push `i`: lift, turn, descend.
 fn between<'a>(
     task: &Task,
     plan: &'a Plan,
     placements: &'a [Pose],
     i: usize,
-    top: f64,
+    ground: Ground,
     settings: &ExecuteSettings,
     segments: &mut Vec<Segment<'a>>,
 ) -> TransferGrip {
@@ -118,12 +129,20 @@ fn between<'a>(
             a.theta + (b.theta - a.theta) * s,
         )
     };
-    // Lift height: the lowest vertex during the turn, at height 0.
+    // Lift height: the lowest vertex during the turn, at height 0, over
+    // the ledge's top; with a floor, the fingers' lowest point over it.
+    let reach = task.object.polygon.diameter();
     let mut low = f64::INFINITY;
     let mut worst_grip: Option<f64> = None;
     for k in 0..=TURN_SAMPLES {
         let g = turn(k as f64 / TURN_SAMPLES as f64);
-        low = low.min(lowest(task, g.compose(q)) - top);
+        low = low.min(lowest(task, g.compose(q)) - ground.top);
+        if let Some(floor) = ground.floor {
+            // The fingers run from the pads (the gripper's origin) along
+            // its +z for the object's diameter, as wide as the pads.
+            let finger = g.z.min(g.z + reach * g.theta.cos()) - task.fingers.radius;
+            low = low.min(finger - floor);
+        }
         if let Some(m) = grasp_margin(task, g, q) {
             worst_grip = Some(worst_grip.map_or(m, |w: f64| w.min(m)));
         }

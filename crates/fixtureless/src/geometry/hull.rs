@@ -102,6 +102,12 @@ impl SupportHull {
 }
 
 impl Polygon {
+    /// `max v · d` over the polygon's vertices (its support function in
+    /// the direction `d`), in `O(log n)` on the hull built with it.
+    pub fn support(&self, d: [f64; 2]) -> f64 {
+        self.hull.support(d)
+    }
+
     /// Whether the line through the segment `a`–`b` supports the polygon
     /// within `tol` mm: every vertex on one side of it (the side of the
     /// polygon's centroid) or on it. A face on such a line can rest on a

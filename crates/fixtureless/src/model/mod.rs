@@ -12,16 +12,15 @@ pub mod validity;
 
 pub use carry::box_carry_margin;
 pub(crate) use carry::check_start_is_carried;
-pub use feature::{not_provided, not_provided_on, object_pose_on_feature};
+pub use feature::{not_provided, not_provided_on, object_pose_on_feature, Feature};
 pub use goal::{GoalBox, GoalRegion};
 pub use plan::{
     edge_cost, plan_cost, pusher_switches, Plan, PlanStep, Propagation, Segment, SAME_PUSHER_COST,
     SWITCH_COST,
 };
 pub use task::{
-    describe_balance, Feature, Fingers, ObjectModel, PadFit, Task, Uncertainty,
-    DEFAULT_ANGLE_TOLERANCE_DEG, DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT,
-    GEOMETRY_TOLERANCE,
+    describe_balance, Fingers, ObjectModel, PadFit, Task, Uncertainty, DEFAULT_ANGLE_TOLERANCE_DEG,
+    DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT, GEOMETRY_TOLERANCE,
 };
 pub use validity::{
     GravityOrientation, MotionFault, MotionValidator, PushModel, DYNAMICS_RESOLUTION,

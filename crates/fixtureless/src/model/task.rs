@@ -3,12 +3,12 @@
 //! (by [`crate::io::task_file`] for files); the mechanics and the planner
 //! trust it.
 
+use super::feature::Feature;
 use super::goal::GoalRegion;
 use crate::contact::{FingerLimitSurface, GravityBalance, Pusher, PusherGeometry};
 use crate::dynamics::PhysicalParameters;
 use crate::geometry::Polygon;
 use crate::se2::{Metric, Pose};
-use serde::Serialize;
 
 /// Default pressure constant `c` of a uniformly pressed circular pad.
 pub const DEFAULT_PRESSURE_CONSTANT: f64 = 0.6;
@@ -58,31 +58,6 @@ impl Fingers {
     }
 }
 
-/// The ledge a plan is executed against (docs/design.md, "Execution"): a
-/// horizontal surface whose top centre is at `position` in the world.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Feature {
-    /// World position of its top centre, mm.
-    pub position: [f64; 2],
-    /// Its width, mm.
-    pub width: f64,
-    /// Its depth along `Y` (the grasp axis), mm, when the task gives it
-    /// (`[feature] depth`); `None`: thinner than the object, as in the
-    /// paper's experiments, so the fingers pass beside it.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub depth: Option<f64>,
-}
-
-impl Feature {
-    /// Whether the fingers cannot pass beside the feature: it is at least
-    /// as deep as the object (of `thickness` along `Y`) is thick, so the
-    /// pads, and the fingers reaching up from them, must stay out of it
-    /// (docs/design.md §7, "Fingers and the feature").
-    pub fn blocks_fingers(&self, thickness: Option<f64>) -> bool {
-        matches!((self.depth, thickness), (Some(d), Some(t)) if d >= t)
-    }
-}
-
 /// A validated task.
 #[derive(Debug, Clone)]
 pub struct Task {
@@ -114,6 +89,8 @@ pub struct Task {
     pub feature_width: Option<f64>,
     /// Ledge depth along `Y`, mm, as written.
     pub feature_depth: Option<f64>,
+    /// Ledge height above the floor, mm, as written.
+    pub feature_height: Option<f64>,
     /// How far (rad) gravity may be off its planned direction in the
     /// gripper frame (`[uncertainty] orientation_error`; 0 when not given):
     /// a pusher is usable robustly only if it tolerates this much
@@ -235,6 +212,7 @@ impl Task {
                 .feature_width
                 .unwrap_or_else(|| self.longest_line_pusher().max(1.0)),
             depth: self.feature_depth,
+            height: self.feature_height,
         }
     }
 

@@ -19,8 +19,16 @@ pub(super) fn auto_pushers(
     polygon: &Polygon,
     explicit: &[PusherSection],
     moment_scale: f64,
+    ledge_friction: Option<super::schema::FrictionSpec>,
 ) -> Result<Vec<Pusher>, Error> {
-    let (mu, range) = friction_spec(file, "auto_pushers.friction", sec.friction)?;
+    let spec = sec.friction.or(ledge_friction).ok_or_else(|| {
+        Error::task(
+            file,
+            "auto_pushers.friction",
+            super::pusher::MISSING_FRICTION,
+        )
+    })?;
+    let (mu, range) = friction_spec(file, "auto_pushers.friction", spec)?;
     let with_range = |p: Pusher| match range {
         Some(r) => p.with_friction_range(r),
         None => p,

@@ -1,6 +1,7 @@
 //! Validation of one `[[pusher]]`: on the boundary, along it in the
 //! polygon's order, with an inward normal.
 
+use super::schema::FrictionSpec;
 use super::schema::PusherSection;
 use super::values::{finite, friction_spec};
 use crate::contact::Pusher;
@@ -8,6 +9,10 @@ use crate::error::Error;
 use crate::geometry::{segment_distance, Polygon};
 use crate::limits::printable;
 use crate::model::ObjectModel;
+
+/// A pusher (or `[auto_pushers]`) without a friction, and no `[feature]
+/// friction` to take.
+pub(super) const MISSING_FRICTION: &str = "is missing: give the pusher friction μ_p here, or `[feature] friction` (the ledge's) for every pusher that does not set its own";
 
 /// Whether edges of `polygon` on the line of `a → b`, running the same way
 /// (or the opposite way), cover the whole segment within `tol` mm.
@@ -41,6 +46,7 @@ pub(super) fn validate_pusher(
     i: usize,
     sec: &PusherSection,
     object: &ObjectModel,
+    ledge_friction: Option<FrictionSpec>,
 ) -> Result<Pusher, Error> {
     if !printable(&sec.name) {
         return Err(Error::task(
@@ -58,7 +64,11 @@ pub(super) fn validate_pusher(
         format!("pusher[{i}] \"{}\"", sec.name)
     };
     let field = |f: &str| format!("{label}.{f}");
-    let (mu, range) = friction_spec(file, &field("friction"), sec.friction)?;
+    let spec = sec
+        .friction
+        .or(ledge_friction)
+        .ok_or_else(|| Error::task(file, field("friction"), MISSING_FRICTION))?;
+    let (mu, range) = friction_spec(file, &field("friction"), spec)?;
     let with_range = |p: Pusher| match range {
         Some(r) => p.with_friction_range(r),
         None => p,

@@ -121,8 +121,9 @@ pub struct AutoPushersSection {
     /// index), its normal along the corner's inward bisector.
     #[serde(default)]
     pub vertices: bool,
-    /// Their pusher friction `μ_p`, or an interval of it.
-    pub friction: FrictionSpec,
+    /// Their pusher friction `μ_p`, or an interval of it; default the
+    /// feature's (`[feature] friction`).
+    pub friction: Option<FrictionSpec>,
 }
 
 /// `[feature]`: a horizontal ledge whose top surface is `z = 0` in the world.
@@ -137,6 +138,12 @@ pub struct FeatureSection {
     /// fingers pass beside it). At least the object's `thickness`: the
     /// fingers must stay out of it.
     pub depth: Option<f64>,
+    /// Ledge height above the floor, mm; default: the floor is out of
+    /// reach. Given, no push may put the object below the floor.
+    pub height: Option<f64>,
+    /// The friction `μ_p` of a contact with the ledge, or an interval: the
+    /// pushers' unless a pusher (or `[auto_pushers]`) sets its own.
+    pub friction: Option<FrictionSpec>,
 }
 
 /// `[object]`.
@@ -183,8 +190,9 @@ pub struct PusherSection {
     pub point: Option<Exact<2>>,
     /// Point pusher: the inward normal.
     pub normal: Option<Exact<2>>,
-    /// Pusher friction `μ_p`, or an interval of it.
-    pub friction: FrictionSpec,
+    /// Pusher friction `μ_p`, or an interval of it; default the feature's
+    /// (`[feature] friction`).
+    pub friction: Option<FrictionSpec>,
 }
 
 /// `[task] goal_region = { x = [min, max], z = [min, max], theta = [min, max] }`

@@ -39,7 +39,8 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         angle_tolerance,
     } = super::goal::start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
-    let (feature_position, feature_width, feature_depth) = feature(file, raw.feature.as_ref())?;
+    let (feature_position, feature_width, feature_depth, feature_height) =
+        feature(file, raw.feature.as_ref())?;
     if feature_depth.is_some() && object.thickness.is_none() {
         return Err(Error::task(
             file,
@@ -67,6 +68,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         feature_position,
         feature_width,
         feature_depth,
+        feature_height,
         orientation_error,
         uncertainty,
     };
@@ -219,12 +221,18 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             "no [[pusher]] given; a task needs at least one (or [auto_pushers])",
         ));
     }
+    // The ledge's friction, checked under its own name, for every pusher
+    // that does not set one.
+    let ledge_friction = raw.feature.as_ref().and_then(|f| f.friction);
+    if let Some(spec) = ledge_friction {
+        super::values::friction_spec(file, "feature.friction", spec)?;
+    }
     let mut pushers: Vec<Pusher> = Vec::with_capacity(raw.pusher.len());
     // Names to indices: a duplicate is found in O(1), not by a scan of all
     // the pushers before it (10,000 faces).
     let mut names: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
     for (i, sec) in raw.pusher.iter().enumerate() {
-        let p = validate_pusher(file, i, sec, object)?;
+        let p = validate_pusher(file, i, sec, object, ledge_friction)?;
         if let Some(&j) = names.get(p.name()) {
             return Err(Error::task(
                 file,
@@ -242,6 +250,7 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             &object.polygon,
             &raw.pusher,
             object.characteristic_length,
+            ledge_friction,
         )?;
         for p in auto {
             if let Some(&j) = names.get(p.name()) {
@@ -355,9 +364,9 @@ fn rest_on_ledge(
 fn feature(
     file: &str,
     f: Option<&FeatureSection>,
-) -> Result<(Option<[f64; 2]>, Option<f64>, Option<f64>), Error> {
+) -> Result<(Option<[f64; 2]>, Option<f64>, Option<f64>, Option<f64>), Error> {
     let Some(f) = f else {
-        return Ok((None, None, None));
+        return Ok((None, None, None, None));
     };
     let position = f.position.map(|p| p.0);
     if let Some(p) = position {
@@ -372,5 +381,9 @@ fn feature(
         .depth
         .map(|d| length(file, "feature.depth", d))
         .transpose()?;
-    Ok((position, w, depth))
+    let height = f
+        .height
+        .map(|h| length(file, "feature.height", h))
+        .transpose()?;
+    Ok((position, w, depth, height))
 }

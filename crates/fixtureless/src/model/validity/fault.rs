@@ -47,6 +47,15 @@ pub enum MotionFault {
         /// Clearance there, mm.
         clearance: f64,
     },
+    /// A pad, or the finger reaching up from it, reaches below the floor
+    /// (`[feature] height` given) at fraction `s`; `clearance` is its
+    /// height above the floor less the pad radius.
+    FingersBelowFloor {
+        /// Fraction of the motion, in `[0, 1]`.
+        s: f64,
+        /// Clearance there, mm.
+        clearance: f64,
+    },
 }
 
 impl MotionFault {
@@ -57,7 +66,8 @@ impl MotionFault {
             | MotionFault::Slips { s, .. }
             | MotionFault::PadUnproven { s }
             | MotionFault::PadOff { s, .. }
-            | MotionFault::FingersInFeature { s, .. } => s,
+            | MotionFault::FingersInFeature { s, .. }
+            | MotionFault::FingersBelowFloor { s, .. } => s,
         }
     }
 }
@@ -89,6 +99,12 @@ impl fmt::Display for MotionFault {
             MotionFault::FingersInFeature { s, clearance } => write!(
                 f,
                 "a finger runs into the feature at {:.1}% of the step (clearance {:.4} mm): the feature is at least as deep as the object is thick, so the fingers cannot pass beside it",
+                100.0 * s,
+                clearance
+            ),
+            MotionFault::FingersBelowFloor { s, clearance } => write!(
+                f,
+                "a finger reaches below the floor at {:.1}% of the step (clearance {:.4} mm): the ledge is not tall enough for the fingers to reach past it",
                 100.0 * s,
                 clearance
             ),

@@ -33,6 +33,14 @@ impl MotionValidator {
         self.finger_feature
     }
 
+    /// The same validator, with the pads and fingers kept above the floor
+    /// of `feature` (`None`, or a feature of unknown height: no floor).
+    /// [`MotionValidator::new`] takes the task's feature.
+    pub fn with_floor(mut self, feature: Option<Feature>) -> Self {
+        self.floor_feature = feature.filter(|f| f.floor().is_some());
+        self
+    }
+
     /// The finger at `q` in the world while `pusher` rests on `feature`.
     fn finger_at(&self, q: Pose, g_wo: Pose) -> FingerOutline {
         let a = g_wo.theta - q.theta;
@@ -57,16 +65,47 @@ impl MotionValidator {
     /// the push `from · exp(s v)` of `pusher`; `Ok` when they pass beside
     /// it.
     pub fn check_fingers(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
-        let Some(f) = self.finger_feature else {
+        let Some(f) = self.finger_feature.or(self.floor_feature) else {
             return Ok(());
         };
         let g = object_pose_on(pusher, &f);
         let path = PadPath::new(from, v);
         let speed = path.speed(v) + self.finger_length * v.omega.abs();
-        let at = |s: f64| finger_clearance(&self.finger_at(from.step(v.scale(s)), g), &f);
-        prove_clearance(speed, at).map_err(|e| match e {
-            Unproved::Below { s, clearance } => MotionFault::FingersInFeature { s, clearance },
-            Unproved::Stalled { s } => MotionFault::FingersInFeature { s, clearance: 0.0 },
+        // (clearance from the feature's solid, from the floor)
+        let both = |s: f64| {
+            let finger = self.finger_at(from.step(v.scale(s)), g);
+            let solid = self
+                .finger_feature
+                .map_or(f64::INFINITY, |b| finger_clearance(&finger, &b));
+            let floor = self
+                .floor_feature
+                .and_then(|b| b.floor())
+                .map_or(f64::INFINITY, |z| floor_clearance(&finger, z));
+            (solid, floor)
+        };
+        let fault = |s: f64, clearance: f64| {
+            let (solid, floor) = both(s);
+            if floor < solid {
+                MotionFault::FingersBelowFloor { s, clearance }
+            } else {
+                MotionFault::FingersInFeature { s, clearance }
+            }
+        };
+        prove_clearance(speed, |s| {
+            let (a, b) = both(s);
+            a.min(b)
+        })
+        .map_err(|e| match e {
+            Unproved::Below { s, clearance } => fault(s, clearance),
+            Unproved::Stalled { s } => fault(s, 0.0),
         })
     }
+}
+
+/// How far (mm) a finger is above the floor at height `floor`, less its
+/// half-width: its lowest point is one of the segment's ends. 1-Lipschitz
+/// in the finger's points, as the solid's clearance is.
+fn floor_clearance(finger: &FingerOutline, floor: f64) -> f64 {
+    let end = finger.pad[1] + finger.length * finger.up[1];
+    finger.pad[1].min(end) - floor - finger.radius
 }

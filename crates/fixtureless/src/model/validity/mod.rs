@@ -25,7 +25,8 @@ mod pad_path;
 
 pub use fault::MotionFault;
 
-use super::task::{Feature, Task, GEOMETRY_TOLERANCE};
+use super::feature::Feature;
+use super::task::{Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
 use crate::dynamics::{
@@ -61,6 +62,9 @@ pub struct MotionValidator {
     /// The feature the fingers must stay out of (see `fingers.rs`), or
     /// `None` when they pass beside it.
     finger_feature: Option<Feature>,
+    /// The feature whose floor the pads and fingers must stay above, when
+    /// its height is known.
+    floor_feature: Option<Feature>,
     /// How far the fingers reach from the pads (mm): the object's
     /// diameter, so that they reach past it to the palm.
     finger_length: f64,
@@ -80,6 +84,7 @@ impl MotionValidator {
             fingers: task.limit_surface(),
             orientation_error: task.orientation_error,
             finger_feature: task.finger_blocking_feature(),
+            floor_feature: Some(task.feature()).filter(|f| f.floor().is_some()),
             finger_length: task.object.polygon.diameter(),
         }
     }

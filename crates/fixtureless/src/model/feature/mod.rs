@@ -1,0 +1,191 @@
+//! The feature a plan is executed against, and which pushers it can
+//! provide (docs/design.md §7): a flat ledge `width` wide, solid below its
+//! top (down to the floor, when it is `height` tall). A line pusher rests on it with its face normal straight up and its
+//! midpoint on the ledge's top centre; the feature provides it only if the
+//! face is no longer than the ledge is wide and the object, so placed,
+//! stays out of the ledge (a concave face cannot rest on a wide ledge: the
+//! faces beside it would cut into the ledge). A point pusher needs a narrow
+//! feature (a rod, a knife edge), which a flat ledge is not. The planner,
+//! `verify` and `execute` share this one model.
+
+mod fingers;
+
+pub use fingers::{finger_clearance, FingerOutline};
+
+use super::task::Task;
+use crate::contact::Pusher;
+use crate::se2::Pose;
+use serde::Serialize;
+
+/// The ledge a plan is executed against (docs/design.md §7): a box whose
+/// top centre is at `position` in the world, `width` wide, `height` tall
+/// above the floor when the task says, `depth` along `Y` when it says. What
+/// the rest of the crate asks of a feature goes through its methods (its
+/// top, its span, its floor, its outline) and this module's functions (the
+/// faces it provides, where the object sits on it, a finger's clearance),
+/// so a second kind (a rod, a corner) is a change here and in the few
+/// places docs/design.md §7 lists.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Feature {
+    /// World position of its top centre, mm.
+    pub position: [f64; 2],
+    /// Its width, mm.
+    pub width: f64,
+    /// Its depth along `Y` (the grasp axis), mm, when the task gives it
+    /// (`[feature] depth`); `None`: thinner than the object, as in the
+    /// paper's experiments, so the fingers pass beside it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
+    /// Its height above the floor, mm, when the task gives it (`[feature]
+    /// height`); `None`: the floor is out of reach.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+}
+
+impl Feature {
+    /// Whether the fingers cannot pass beside the feature: it is at least
+    /// as deep as the object (of `thickness` along `Y`) is thick, so the
+    /// pads, and the fingers reaching up from them, must stay out of it
+    /// (docs/design.md §7, "Fingers and the feature").
+    pub fn blocks_fingers(&self, thickness: Option<f64>) -> bool {
+        matches!((self.depth, thickness), (Some(d), Some(t)) if d >= t)
+    }
+
+    /// The height of its top, world `z`, mm: what a push presses on, and
+    /// what a transfer lifts the object clear of.
+    pub fn top(&self) -> f64 {
+        self.position[1]
+    }
+
+    /// `[x_min, x_max]` of its top, world, mm.
+    pub fn span(&self) -> [f64; 2] {
+        let h = 0.5 * self.width;
+        [self.position[0] - h, self.position[0] + h]
+    }
+
+    /// The floor's height, world `z`, mm, when the task gives the
+    /// feature's height.
+    pub fn floor(&self) -> Option<f64> {
+        self.height.map(|h| self.top() - h)
+    }
+
+    /// Its outline in the world, counter-clockwise from the bottom left:
+    /// down to the floor, or `reach` mm below its top without one (for
+    /// pictures).
+    pub fn outline(&self, reach: f64) -> [[f64; 2]; 4] {
+        let [l, r] = self.span();
+        let bottom = self.floor().unwrap_or(self.top() - reach);
+        [[l, bottom], [r, bottom], [r, self.top()], [l, self.top()]]
+    }
+}
+
+/// `g_WO,j`: the object's world pose while pusher `j` rests on the
+/// feature: its normal turned to `+z` (`cos φ_j = n_z`, `sin φ_j = −n_x`),
+/// its contact midpoint on the ledge's top centre.
+pub fn object_pose_on_feature(task: &Task, j: usize, feature: &Feature) -> Pose {
+    pose_on(&task.pushers[j], feature)
+}
+
+/// `g_WO` while `pusher` rests on `feature` (see [`object_pose_on_feature`]).
+pub fn object_pose_on(p: &Pusher, feature: &Feature) -> Pose {
+    pose_on(p, feature)
+}
+
+fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
+    let n = p.normal();
+    let phi = (-n[0]).atan2(n[1]);
+    let m = p.midpoint();
+    let r = Pose::new(0.0, 0.0, phi).transform_point(m);
+    Pose::new(feature.position[0] - r[0], feature.top() - r[1], phi)
+}
+
+/// Why the task's feature cannot provide pusher `j`, or `None` when it can.
+pub fn not_provided(task: &Task, j: usize) -> Option<String> {
+    not_provided_on(task, j, &task.feature())
+}
+
+/// Why `feature` cannot provide pusher `j` of `task`, or `None`.
+pub fn not_provided_on(task: &Task, j: usize, feature: &Feature) -> Option<String> {
+    let p = &task.pushers[j];
+    if p.is_point() {
+        return Some(
+            "it is a point pusher, which needs a narrow feature (a rod, a knife edge), not a flat ledge"
+                .to_string(),
+        );
+    }
+    let c = p.contacts();
+    let len = (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1]);
+    if len > feature.width + 1e-9 {
+        return Some(format!(
+            "it is {len:.3} mm long but the ledge is {:.3} mm wide: the whole segment must rest on it",
+            feature.width
+        ));
+    }
+    let tol = 1e-6 * task.object.polygon.diameter();
+    // A face on the line of a hull edge: nothing reaches past that line,
+    // so nothing can cut into the ledge (O(log n); the scan below is O(n),
+    // and a 10,000-face part has 10,000 faces to ask about).
+    let cut = if task.object.polygon.is_supported_by(c[0], c[1], tol) {
+        None
+    } else {
+        cut_into(task, p, feature, tol)
+    };
+    cut.or_else(|| below_floor(task, p, feature, tol))
+}
+
+/// Why the object, with pusher `p` resting on `feature`, would reach below
+/// the floor (a feature of known height), or `None`. The lowest point is a
+/// support query on the hull (`O(log n)`).
+fn below_floor(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
+    let floor = feature.floor()?;
+    let g = pose_on(p, feature);
+    // The world's −z in the object's frame, and the lowest point along it.
+    let down = g.inverse().rotate_vector([0.0, -1.0]);
+    let lowest = g.z - task.object.polygon.support(down);
+    (lowest < floor - tol).then(|| {
+        format!(
+            "with it on the ledge the object would reach {:.3} mm below the floor (the ledge is {} mm tall): the part hangs lower than the ledge's side",
+            floor - lowest,
+            crate::limits::show(feature.height.unwrap_or(0.0))
+        )
+    })
+}
+
+/// Why the object would cut into `feature` with pusher `p` resting on it
+/// (an edge beside the face below the ledge's top within its width, by
+/// more than `tol`), or `None`: the scan of every edge.
+fn cut_into(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
+    let g = pose_on(p, feature);
+    let [l, r] = feature.span();
+    let (xl, xr) = (l + tol, r - tol);
+    let top = feature.top() - tol;
+    let v = task.object.polygon.vertices();
+    let n = v.len();
+    for i in 0..n {
+        let a = g.transform_point(v[i]);
+        let b = g.transform_point(v[(i + 1) % n]);
+        // The part of the edge over the ledge, and its lowest point there.
+        let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+        if hi[0] < xl || lo[0] > xr {
+            continue;
+        }
+        let at = |x: f64| {
+            if hi[0] == lo[0] {
+                lo[1].min(hi[1])
+            } else {
+                lo[1] + (hi[1] - lo[1]) * ((x - lo[0]) / (hi[0] - lo[0]))
+            }
+        };
+        let z = at(lo[0].max(xl)).min(at(hi[0].min(xr)));
+        if z < top {
+            return Some(format!(
+                "with it on the ledge the object would cut {:.3} mm into the ledge (edge {i}): the faces beside it stand below the ledge's top",
+                feature.top() - z
+            ));
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests;

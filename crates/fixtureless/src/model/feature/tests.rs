@@ -1,0 +1,93 @@
+//! Tests of the feature: which faces it provides, the fingers' clearance.
+
+use super::*;
+use crate::io::task_from_toml;
+
+const U: &str = r#"
+name = "u"
+[object]
+polygon = [[-30,-20],[30,-20],[30,20],[20,20],[20,-5],[-20,-5],[-20,20],[-30,20]]
+[fingers]
+radius = 4
+[[pusher]]
+name = "outer-bottom"
+a = [-30, -20]
+b = [30, -20]
+friction = 0.5
+[[pusher]]
+name = "groove-floor"
+a = [20, -5]
+b = [-20, -5]
+friction = 0.5
+[[pusher]]
+name = "tip"
+point = [0, -20]
+normal = [0, 1]
+friction = 0.5
+[task]
+start = [0, 12, 0]
+goal = [0, 11, 0]
+"#;
+
+/// The hull's shortcut never says "provided" where the scan of every
+/// edge finds a cut, on 60 family parts with every face a pusher.
+#[test]
+fn the_hull_shortcut_agrees_with_the_scan_of_every_edge() {
+    let (mut supported, mut scanned) = (0, 0);
+    for index in 0..60 {
+        let Some(text) = crate::examples::families::family_task(7, index, None) else {
+            continue;
+        };
+        let t = task_from_toml(&text, "family.toml").unwrap();
+        let f = t.feature();
+        let tol = 1e-6 * t.object.polygon.diameter();
+        for p in t.pushers.iter().filter(|p| !p.is_point()) {
+            let c = p.contacts();
+            if t.object.polygon.is_supported_by(c[0], c[1], tol) {
+                supported += 1;
+                assert_eq!(cut_into(&t, p, &f, tol), None, "{}: {}", index, p.name());
+            } else {
+                scanned += 1;
+            }
+        }
+    }
+    assert!(supported > 100 && scanned > 100, "{supported} {scanned}");
+}
+
+#[test]
+fn a_wide_ledge_provides_outer_faces_not_a_groove_floor_or_a_point() {
+    let t = task_from_toml(U, "u.toml").unwrap();
+    assert_eq!(not_provided(&t, 0), None);
+    let why = not_provided(&t, 1).unwrap();
+    assert!(
+        why.contains("cut") && why.contains("into the ledge"),
+        "{why}"
+    );
+    assert!(not_provided(&t, 2).unwrap().contains("point pusher"));
+    // A ledge narrower than the faces: each rests on the ledge-wide
+    // stretch under the centre of mass, and the narrow ledge fits
+    // inside the groove, so its floor is provided too.
+    let narrow = U.replace("[task]", "[feature]\nwidth = 30\n[task]");
+    let t = task_from_toml(&narrow, "u.toml").unwrap();
+    assert_eq!(t.pushers[1].contacts(), vec![[15.0, -5.0], [-15.0, -5.0]]);
+    assert_eq!(t.pushers[0].contacts(), vec![[-15.0, -20.0], [15.0, -20.0]]);
+    assert_eq!(not_provided(&t, 0), None);
+    assert_eq!(not_provided(&t, 1), None);
+    // Given another ledge than the task's, a face longer than it is not
+    // provided.
+    let other = Feature {
+        position: [0.0, 0.0],
+        width: 10.0,
+        depth: None,
+        height: None,
+    };
+    assert!(not_provided_on(&t, 0, &other)
+        .unwrap()
+        .contains("30.000 mm long"));
+    // Moved off the ledge's centre line, the outer face still rests on
+    // a wide ledge: the block below is what matters, not the world's
+    // lowest vertex.
+    let off = U.replace("[task]", "[feature]\nwidth = 80\nposition = [5, 0]\n[task]");
+    let t = task_from_toml(&off, "u.toml").unwrap();
+    assert_eq!(not_provided(&t, 0), None);
+}

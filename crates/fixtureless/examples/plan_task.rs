@@ -74,10 +74,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     // 6. Render: the paper's plan figure (SVG) and the animated page.
     std::fs::write(out.join("plan.svg"), plan_svg(&task, &outcome.plan)?)?;
     let tree = TreeView::Nodes(&outcome.tree);
-    std::fs::write(
-        out.join("plan.html"),
-        plan_html(&task, &outcome.plan, &motion, tree),
-    )?;
+    std::fs::write(out.join("plan.html"), plan_html(&verified, &motion, tree))?;
     println!(
         "wrote plan.json, plan.svg and plan.html to {}",
         out.display()

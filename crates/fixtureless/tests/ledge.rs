@@ -122,35 +122,43 @@ fn fingers_reaching_below_the_floor_are_refused() {
         .is_ok());
 }
 
-/// With a floor in reach the planner keeps every push above it, and the
-/// plan verifies and executes.
-#[test]
-fn the_t_plans_above_a_floor_and_executes() {
-    let l = load("[feature]\nfriction = 0.5\nheight = 30").unwrap();
+/// Plans `l`, verifies and executes the plan; the plan and the lowest
+/// point any finger reaches in the motion (the pads and the fingers
+/// reaching from them for the object's diameter, as the validator models
+/// them), pushes, lifts, turns and descents alike.
+fn plan_and_lowest_finger(l: &LoadedTask) -> (fixtureless::model::Plan, f64) {
     let out = TrrtStar::new(l.task.clone(), l.settings.clone())
         .unwrap()
         .solve();
     assert!(out.status.is_solved(), "{}", out.status);
     let v = verified(&l.task, out.plan.clone()).unwrap();
     let m = execute(&v, l.task.feature(), &ExecuteSettings::default()).unwrap();
+    assert!(m.waypoints.len() > 2);
+    let reach = l.task.object.polygon.diameter();
+    let r = l.task.fingers.radius;
+    let lowest = m
+        .waypoints
+        .iter()
+        .map(|w| w.gripper.z.min(w.gripper.z + reach * w.gripper.theta.cos()) - r)
+        .fold(f64::INFINITY, f64::min);
+    (out.plan, lowest)
+}
+
+/// With a floor in reach the planner keeps every push above it, and the
+/// plan verifies and executes with every finger above the floor.
+#[test]
+fn the_t_plans_above_a_floor_and_executes() {
+    let l = load("[feature]\nfriction = 0.5\nheight = 30").unwrap();
     let floor = l.task.feature().floor().unwrap();
     assert_eq!(floor, -30.0);
+    let (plan, lowest) = plan_and_lowest_finger(&l);
     let val = MotionValidator::new(&l.task);
-    for st in &out.plan.steps {
+    for st in &plan.steps {
         assert!(val
             .check_fingers(st.from, st.twist, &l.task.pushers[st.pusher])
             .is_ok());
     }
-    assert!(m.waypoints.len() > 2);
-    // Pushes, lifts, turns and descents alike: the pads and the fingers
-    // reaching from them (for the object's diameter) stay above the floor.
-    let reach = l.task.object.polygon.diameter();
-    let r = l.task.fingers.radius;
-    for w in &m.waypoints {
-        let g = w.gripper;
-        let finger_low = g.z.min(g.z + reach * g.theta.cos()) - r;
-        assert!(finger_low >= floor - 1e-6, "{w:?}");
-    }
+    assert!(lowest >= floor - 1e-6, "{lowest}");
 }
 
 /// The 24-gon on a ledge 5 mm tall: its transfers turn the gripper with the
@@ -163,20 +171,8 @@ fn transfers_lift_the_fingers_clear_of_the_floor() {
         .unwrap()
         .replace("[task]", "[feature]\nheight = 5\n[task]");
     let l = LoadedTask::from_toml_str(&text, "p24.toml").unwrap();
-    let out = TrrtStar::new(l.task.clone(), l.settings.clone())
-        .unwrap()
-        .solve();
-    assert!(out.status.is_solved(), "{}", out.status);
-    let v = verified(&l.task, out.plan.clone()).unwrap();
-    let m = execute(&v, l.task.feature(), &ExecuteSettings::default()).unwrap();
     let floor = l.task.feature().floor().unwrap();
-    let reach = l.task.object.polygon.diameter();
-    let r = l.task.fingers.radius;
-    let lowest = m
-        .waypoints
-        .iter()
-        .map(|w| w.gripper.z.min(w.gripper.z + reach * w.gripper.theta.cos()) - r)
-        .fold(f64::INFINITY, f64::min);
+    let (_, lowest) = plan_and_lowest_finger(&l);
     assert!(
         lowest >= floor - 1e-6,
         "a finger {} mm below the floor",

@@ -102,13 +102,9 @@ fn cone_svg_draws_every_usable_pusher_with_axes_and_the_desired_twist() {
 #[test]
 fn page_is_self_contained_and_carries_the_motion() {
     let (task, file, tree) = plan(2);
-    let motion = execute(
-        &fixtureless::verify::verified(&task, file.clone()).unwrap(),
-        task.feature(),
-        &ExecuteSettings::default(),
-    )
-    .unwrap();
-    let html = plan_html(&task, &file, &motion, TreeView::Nodes(&tree));
+    let verified = fixtureless::verify::verified(&task, file.clone()).unwrap();
+    let motion = execute(&verified, task.feature(), &ExecuteSettings::default()).unwrap();
+    let html = plan_html(&verified, &motion, TreeView::Nodes(&tree));
     assert!(html.starts_with("<!DOCTYPE html>"));
     // No external requests: no src/href attributes, no stylesheets, no
     // URLs other than the SVG namespace name.

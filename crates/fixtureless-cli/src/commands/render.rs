@@ -37,13 +37,13 @@ pub fn html(loaded: &LoadedTask, file: &PlanFile, verified: &VerifiedPlan<'_>) -
     let task = &loaded.task;
     let motion = execute(verified, task.feature(), &ExecuteSettings::default())
         .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?;
-    let plan = verified.plan();
+
     let tree = replan_tree(loaded, file);
     let view = match &tree {
         Ok(nodes) => TreeView::Nodes(nodes),
         Err(why) => TreeView::Unavailable(why.clone()),
     };
-    Ok(plan_html(task, plan, &motion, view))
+    Ok(plan_html(verified, &motion, view))
 }
 
 /// Renders by the output's extension.

@@ -130,6 +130,16 @@ impl Polygon {
 mod tests {
     use super::*;
 
+    /// An L, counter-clockwise: its inner corner is not on the hull.
+    const L: [[f64; 2]; 6] = [
+        [0.0, 0.0],
+        [40.0, 0.0],
+        [40.0, 20.0],
+        [20.0, 20.0],
+        [20.0, 40.0],
+        [0.0, 40.0],
+    ];
+
     /// The support function against a scan of every vertex, in many
     /// directions, on a 1000-gon and on an L.
     #[test]
@@ -141,15 +151,7 @@ mod tests {
                 [30.0 * t.cos() + 3.0, 20.0 * t.sin() - 1.0]
             })
             .collect();
-        let l = vec![
-            [0.0, 0.0],
-            [40.0, 0.0],
-            [40.0, 20.0],
-            [20.0, 20.0],
-            [20.0, 40.0],
-            [0.0, 40.0],
-        ];
-        for points in [disc, l] {
+        for points in [disc, L.to_vec()] {
             let hull = SupportHull::new(&points);
             for k in 0..997 {
                 let t = TAU * k as f64 / 997.0 - 7.0;
@@ -165,15 +167,7 @@ mod tests {
 
     #[test]
     fn an_outer_face_supports_an_l_and_an_inner_one_does_not() {
-        let l = Polygon::new(vec![
-            [0.0, 0.0],
-            [40.0, 0.0],
-            [40.0, 20.0],
-            [20.0, 20.0],
-            [20.0, 40.0],
-            [0.0, 40.0],
-        ])
-        .unwrap();
+        let l = Polygon::new(L.to_vec()).unwrap();
         assert!(l.is_supported_by([0.0, 0.0], [40.0, 0.0], 1e-9));
         assert!(l.is_supported_by([40.0, 0.0], [0.0, 0.0], 1e-9));
         assert!(l.is_supported_by([10.0, 0.0], [30.0, 0.0], 1e-9));
@@ -183,15 +177,7 @@ mod tests {
 
     #[test]
     fn the_hull_of_an_l_drops_the_inner_corner() {
-        let l = [
-            [0.0, 0.0],
-            [40.0, 0.0],
-            [40.0, 20.0],
-            [20.0, 20.0],
-            [20.0, 40.0],
-            [0.0, 40.0],
-        ];
-        let h = convex_hull(&l);
+        let h = convex_hull(&L);
         assert_eq!(
             h,
             vec![

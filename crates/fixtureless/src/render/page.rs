@@ -5,8 +5,8 @@
 
 use super::cone_figure::cone_svg_at;
 use crate::execute::Motion;
-use crate::model::{Plan, Task};
 use crate::planner::TreeNode;
+use crate::verify::VerifiedPlan;
 use serde::Serialize;
 
 const TEMPLATE: &str = include_str!("page.html");
@@ -73,8 +73,10 @@ struct PageData<'a> {
     cones: Vec<String>,
 }
 
-/// The page of a plan and its motion in the world.
-pub fn plan_html(task: &Task, plan: &Plan, motion: &Motion, tree: TreeView<'_>) -> String {
+/// The page of a verified plan and its motion in the world (the motion
+/// `execute` made of it).
+pub fn plan_html(verified: &VerifiedPlan<'_>, motion: &Motion, tree: TreeView<'_>) -> String {
+    let (task, plan) = (verified.task(), verified.plan());
     let segs = plan.segments();
     let frames: Vec<Frame> = motion
         .waypoints

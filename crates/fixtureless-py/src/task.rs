@@ -239,6 +239,16 @@ impl Task {
         Ok(Some(d))
     }
 
+    /// The ledge the plan is executed against, as `execute`'s motion
+    /// records it: a dict with `"position"` (`[x, z]` of its top centre,
+    /// mm), `"width"` (mm), and `"depth"` (mm along Y) and `"height"` (mm
+    /// above the floor) when the task gives them.
+    #[getter]
+    fn feature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = serde_json::to_string(&self.task.feature()).expect("features serialise");
+        json::loads(py, &text)
+    }
+
     /// The resolved task as a dict: exactly what `fixtureless check --json`
     /// prints (defaults filled in, derived quantities, the settings).
     fn check<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {

@@ -66,6 +66,11 @@ class Task:
     def goal_region(self) -> Optional[Dict[str, Tuple[float, float]]]:
         """``[task] goal_region``: ``{"x": (min, max), "z": ..., "theta": ...}``
         (mm, mm, deg), any pose of which will do; ``None`` for a goal pose."""
+    @property
+    def feature(self) -> Dict[str, Any]:
+        """The ledge: ``{"position": [x, z], "width": w}`` (mm), with
+        ``"depth"`` (along Y) and ``"height"`` (above the floor) when the
+        task gives them."""
     def check(self) -> Dict[str, Any]:
         """What ``fixtureless check --json`` prints."""
     def cone(self, at: Pose) -> Dict[str, Any]:

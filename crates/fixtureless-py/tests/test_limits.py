@@ -235,3 +235,33 @@ def test_keywords_change_only_their_own_settings(t):
         return d
 
     assert strip(a) == strip(b)
+
+
+@pytest.mark.parametrize(
+    "edit, field, words",
+    [
+        (("friction = 0.5", "frition = 0.5"), "pusher[0].frition", "unknown field `frition`"),
+        (("friction = 0.5", 'friction = "high"'), "pusher[0].friction", "invalid type"),
+    ],
+)
+def test_a_parse_error_names_its_field(edit, field, words):
+    base = """name = "p"
+[object]
+polygon = [[-20, -10], [20, -10], [20, 10], [-20, 10]]
+[fingers]
+radius = 4
+[[pusher]]
+name = "left"
+a = [-20, 10]
+b = [-20, -10]
+friction = 0.5
+[task]
+start = [0, 0, 0]
+goal = [5, 0, 0]
+"""
+    fx.Task.from_toml(base)
+    with pytest.raises(fx.TaskError) as e:
+        fx.Task.from_toml(base.replace(*edit))
+    # A typo or a wrong type names the field, as a value out of range does.
+    assert e.value.field == field
+    assert "line 10" in e.value.problem and words in e.value.problem

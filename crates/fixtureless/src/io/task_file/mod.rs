@@ -44,9 +44,27 @@ impl LoadedTask {
         if let Some(why) = crate::limits::toml_size_fault(text) {
             return Err(Error::task(source, "", why));
         }
-        let raw: TaskFile = toml::from_str(text)
-            .map_err(|e| Error::task(source, "", e.to_string().trim_end().replace('\n', "\n  ")))?;
+        // The parser's error says where in the text; the path says which
+        // field (`pusher[0].friction`), so callers (Python's `.field`) can
+        // name it as they name a value out of range.
+        let raw: TaskFile = serde_path_to_error::deserialize(toml::Deserializer::new(text))
+            .map_err(|e| {
+                let field = toml_field(&e.path().to_string());
+                let problem = e.into_inner().to_string();
+                Error::task(source, field, problem.trim_end().replace('\n', "\n  "))
+            })?;
         validate::validate(raw, source)
+    }
+}
+
+/// The path of a field as `serde_path_to_error` writes it (`pusher[0].a`,
+/// `.` for the whole file, `?` where it could not tell) as the task
+/// format names fields; empty when there is no field to name.
+fn toml_field(path: &str) -> String {
+    if path == "." || path.contains('?') {
+        String::new()
+    } else {
+        path.to_string()
     }
 }
 

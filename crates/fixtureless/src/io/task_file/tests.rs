@@ -168,3 +168,61 @@ fn auto_pushers_take_a_friction_interval_too() {
         assert_eq!((p.friction(), p.friction_range()), (0.4, Some([0.4, 0.6])));
     }
 }
+
+/// A parse error names its field (as a value out of range does): a typo, a
+/// wrong type, a short array element; Python's `TaskError.field` reads it.
+#[test]
+fn a_parse_error_names_the_field_it_is_in() {
+    let base = r#"name = "p"
+[object]
+polygon = [[-20, -10], [20, -10], [20, 10], [-20, 10]]
+[fingers]
+radius = 4
+[[pusher]]
+name = "bottom"
+a = [-20, -10]
+b = [20, -10]
+friction = 0.5
+[task]
+start = [0, 0, 0]
+goal = [5, 0, 0]
+"#;
+    assert!(task_from_toml(base, "p.toml").is_ok());
+    for (from, to, field, words) in [
+        (
+            "friction = 0.5",
+            "frition = 0.5",
+            "pusher[0].frition",
+            "unknown field `frition`",
+        ),
+        (
+            "friction = 0.5",
+            "friction = \"high\"",
+            "pusher[0].friction",
+            "invalid type",
+        ),
+        (
+            "[-20, 10]]",
+            "[-20]]",
+            "object.polygon[3]",
+            "expected exactly 2 numbers",
+        ),
+        (
+            "radius = 4",
+            "radius = \"4\"",
+            "fingers.radius",
+            "invalid type",
+        ),
+    ] {
+        let text = base.replace(from, to);
+        assert_ne!(text, base);
+        let e = task_from_toml(&text, "p.toml").unwrap_err();
+        assert_eq!(e.field(), field, "{e}");
+        assert!(e.problem().contains(words), "{e}");
+        // Where in the text, too.
+        assert!(e.problem().contains("line "), "{e}");
+    }
+    // A broken file has no field to name.
+    let e = task_from_toml("name = [", "p.toml").unwrap_err();
+    assert_eq!(e.field(), "", "{e}");
+}

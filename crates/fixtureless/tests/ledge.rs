@@ -163,7 +163,8 @@ fn the_t_plans_above_a_floor_and_executes() {
 
 /// The 24-gon on a ledge 5 mm tall: its transfers turn the gripper with the
 /// fingers pointing down, so they lift until the fingers clear the floor
-/// too (before, 27 waypoints of the motion had a finger below it).
+/// too (with the floor left out of the transfers, a finger reached 64.5 mm
+/// below it).
 #[test]
 fn transfers_lift_the_fingers_clear_of_the_floor() {
     let path = format!("{}/tasks/hard/polygon-24.toml", env!("CARGO_MANIFEST_DIR"));

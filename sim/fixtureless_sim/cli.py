@@ -202,11 +202,13 @@ def _replay_all(task, motion, points, args, results, started):
 
 def _successes(results):
     """Per run: no grasp lost, final pose within 1 mm and 1°, push drift
-    under 0.2 mm X and 0.1 mm Z (the paper's), no finger on the ledge."""
+    under 0.2 mm X and 0.1 mm Z (the paper's), no finger on the ledge, no
+    touch of a feature outside its push."""
     return [
         not r.grasp_lost and r.final_error_mm <= 1.0 and r.final_error_deg <= 1.0
         and all(s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 for s in r.segments)
         and r.finger_hit_ledge_s is None
+        and r.stray_touch is None
         for r in results
     ]
 
@@ -312,7 +314,15 @@ def run(argv=None):
             if r.finger_hit_ledge_s is not None:
                 print(f"a finger hit the ledge at t = {r.finger_hit_ledge_s:.3f} s (mass {r.mass:g} kg, "
                       f"grasp force {r.grasp_force:g} N): the ledge is at least as deep as the object is thick")
-        print(f"successes (no grasp lost, no finger on the ledge, final pose within 1 mm and 1°, push drift under 0.2 mm X and 0.1 mm Z): "
+            if r.stray_touch is not None:
+                s = r.stray_touch
+                print(f"the object touched feature {s['feature']} at t = {s['t']:.3f} s during a {s['phase']} "
+                      f"(mass {r.mass:g} kg, grasp force {r.grasp_force:g} N): outside a push on it")
+        features = sorted({s.feature for r in results for s in r.segments})
+        if len(features) > 1:
+            pushes = [f"{s.pusher} on {s.feature}" for s in results[0].segments]
+            print(f"pushes on {len(features)} features ({', '.join(features)}): {'; '.join(pushes)}")
+        print(f"successes (no grasp lost, no finger on the ledge, no feature touched outside its push, final pose within 1 mm and 1°, push drift under 0.2 mm X and 0.1 mm Z): "
               f"{sum(ok)} of {len(ok)}")
     if args.plot:
         nominal = [r for r in results if abs(r.mass - task.mass) < 1e-12

@@ -40,6 +40,8 @@ class Segment:
     pusher: str
     start: float
     end: float
+    # The feature the push used (the motion's name for it).
+    feature: str = "ledge"
     max_dx_mm: float = 0.0
     max_dz_mm: float = 0.0
     max_dtheta_deg: float = 0.0
@@ -61,6 +63,9 @@ class Result:
     # Only in a scene whose ledge the fingers cannot pass beside: the first
     # time (s) a finger touched the ledge, or None.
     finger_hit_ledge_s: object = None
+    # The first touch of a feature outside a push, or of another feature
+    # than the push's: {"t": s, "feature": name, "phase": phase}, or None.
+    stray_touch: object = None
     tilt_deg: float = 0.0
     push_grasp_force: object = None
     video_frames: int = 0
@@ -110,7 +115,9 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     ts = [w["t"] for w in wps]
     grip = [(w["gripper"][0], w["gripper"][1], math.radians(w["gripper"][2])) for w in wps]
     obj = [(w["object"][0], w["object"][1], math.radians(w["object"][2])) for w in wps]
-    xml = scene.build(task, motion["feature"], obj[0], grip[0], mass=mass,
+    features = scene.features_of(motion)
+    names = [f.get("name") or "ledge" for f in features]
+    xml = scene.build(task, features, obj[0], grip[0], mass=mass,
                       grasp_force=grasp_force, finger_friction=finger_friction,
                       ledge_friction=mu_p[wps[0]["pusher"]], visual=video is not None)
     model = mujoco.MjModel.from_xml_string(xml)
@@ -129,9 +136,10 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     tilt = math.radians(tilt_deg)
     world_gravity = (-9.81 * math.sin(tilt), 0.0, -9.81 * math.cos(tilt))
     model.opt.gravity[:] = world_gravity
-    ledge_pairs = [k for k in range(model.npair) if model.pair(k).name.startswith("ledge")]
+    feature_geoms = [model.geom(scene.feature_geom(k)).id for k in range(len(features))]
+    pairs_of = {names[k]: [p for p in range(model.npair) if model.pair_geom2[p] == g]
+                for k, g in enumerate(feature_geoms)}
     pad_geoms = {model.geom("pad_l").id, model.geom("pad_r").id}
-    ledge_geom = model.geom("ledge").id
     finger_geoms = {model.geom(n).id for n in ("finger_l", "finger_r")
                     if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) >= 0}
     obj_geoms = {g for g in range(model.ngeom) if model.geom_bodyid[g] == body_obj}
@@ -141,10 +149,12 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     if video is not None:
         from . import video as vid
 
-        f = motion["feature"]
-        reach = max(abs(o[1] - f["position"][1]) for o in obj) + 40.0
-        center = (f["position"][0] * 1e-3, (f["position"][1] + 0.4 * reach) * 1e-3)
-        span = max(f["width"] + 80.0, 1.2 * reach) * 1e-3
+        lo = min(f["position"][0] - f["width"] / 2 for f in features)
+        hi = max(f["position"][0] + f["width"] / 2 for f in features)
+        top = max(f["position"][1] for f in features)
+        reach = max(abs(o[1] - top) for o in obj) + 40.0
+        center = (0.5 * (lo + hi) * 1e-3, (top + 0.4 * reach) * 1e-3)
+        span = max(hi - lo + 80.0, 1.2 * reach) * 1e-3
         recorder = vid.Recorder(model, center=center, span=span, **video)
 
     def target(t):
@@ -172,20 +182,24 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
     seg_start_pose = None
     last_contact = {g: 0.0 for g in pad_geoms}
     theta_prev = None
+    last_push_feature = None
     t = 0.0
     t_end = ts[-1] + HOLD
     while t <= t_end + 1e-12:
         k, g, o_plan = target(t)
         w = wps[min(k + 1, len(wps) - 1)] if t > 0 else wps[0]
         phase, pusher = w["phase"], w["pusher"]
+        on = w.get("feature", names[0])
+        if phase == "push":
+            last_push_feature = on
         if phase == "push" and t <= ts[-1]:
             if segment is None or segment.pusher != pusher:
                 if segment is not None:
                     segment.end = t
-                segment = Segment(pusher, t, t)
+                segment = Segment(pusher, t, t, feature=on)
                 result.segments.append(segment)
                 seg_start_pose = None
-                for kp in ledge_pairs:
+                for kp in pairs_of.get(on, []):
                     model.pair_friction[kp, 0:2] = mu_p[pusher]
         elif segment is not None and phase != "push":
             segment.end = t
@@ -223,8 +237,20 @@ def replay(task: Task, motion, mass=None, grasp_force=None, finger_friction=None
             for pg in pad_geoms:
                 if pg in pair and pair & obj_geoms:
                     last_contact[pg] = t
-            if ledge_geom in pair and pair & finger_geoms and result.finger_hit_ledge_s is None:
-                result.finger_hit_ledge_s = t
+            for k, fg in enumerate(feature_geoms):
+                if fg not in pair:
+                    continue
+                if pair & finger_geoms and result.finger_hit_ledge_s is None:
+                    result.finger_hit_ledge_s = t
+                # The object on a feature: only the push's own, during it,
+                # the descent to it and the lift off it (which end and start
+                # at contact); turns and approaches clear every feature.
+                # A transfer's waypoints name the next push's pusher, so a
+                # lift leaves the last push's feature.
+                own = last_push_feature if phase == "lift" else on
+                stray = names[k] != own or phase in ("turn", "approach")
+                if pair & obj_geoms and stray and result.stray_touch is None:
+                    result.stray_touch = {"t": t, "feature": names[k], "phase": phase}
         # Squeezing almost nothing during pushes (`push_grasp_force`), the
         # pads may lift off the faces for a moment; the object's pose in the
         # grasp (tracked above) is what tells a lost grasp then.

@@ -36,10 +36,28 @@ def _fmt(v):
     return " ".join(f"{x:.9g}" for x in v)
 
 
+def features_of(motion):
+    """The features of a motion file: its `features` list, or the one
+    `feature` that earlier versions wrote."""
+    return motion.get("features") or [motion["feature"]]
+
+
+def feature_geom(k):
+    """The name of feature `k`'s box in the scene (the first is `ledge`, as
+    in a scene of one feature)."""
+    return "ledge" if k == 0 else f"ledge_{k}"
+
+
 def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force=None,
           finger_friction=None, ledge_friction=0.5, visual=False):
     """MJCF text for the task with the object at `object_pose` and the
     gripper at `gripper_pose` (world, mm and radians).
+
+    `feature` is one feature (a dict of the motion file's `feature`) or a
+    list of them (its `features`): each is a box `feature_geom(k)` as tall
+    as its `height` (else a 20 mm slab: what matters is its top), its
+    contact pairs with the object starting at its own friction (the low end
+    of `friction`, else `ledge_friction`).
 
     When the feature is at least as deep (`feature["depth"]`, mm along y)
     as the object is thick, the fingers cannot pass beside it: the ledge is
@@ -68,14 +86,22 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     iyy = mass * polar_moment_per_area(task.polygon, (cx, cz)) * MM * MM
     inertia = max(iyy, 1e-9)
     torsion = task.pressure_constant * task.pad_radius * MM * mu_c
-    fx, fz = feature["position"]
-    w = feature["width"] * MM
-    # The ledge is as tall as the task says (`[feature] height`), else a
-    # 20 mm slab: what matters is its top.
-    ledge_h = feature["height"] * MM if feature.get("height") else LEDGE_DEPTH
-    depth = feature.get("depth")
-    blocked = depth is not None and depth >= task.thickness
-    ledge_half_y = depth * MM / 2 if blocked else 0.05
+    features = feature if isinstance(feature, list) else [feature]
+    boxes = []
+    blocked_any = False
+    for k, f in enumerate(features):
+        fx, fz = f["position"]
+        w = f["width"] * MM
+        # As tall as the task says (`[feature] height`), else a 20 mm slab.
+        ledge_h = f["height"] * MM if f.get("height") else LEDGE_DEPTH
+        depth = f.get("depth")
+        blocked = depth is not None and depth >= task.thickness
+        blocked_any = blocked_any or blocked
+        half_y = depth * MM / 2 if blocked else 0.05
+        boxes.append(
+            f'    <geom name="{feature_geom(k)}" type="box" pos="{fx * MM} 0 {fz * MM - ledge_h / 2:.9g}" '
+            f'size="{w / 2} {half_y:.9g} {ledge_h / 2:.9g}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>')
+    blocked = blocked_any
     ox, oz, oth = object_pose
     gx, gz, gth = gripper_pose
     geoms = "\n".join(
@@ -84,21 +110,27 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     )
     pairs = []
     for k in range(len(pieces)):
-        pairs.append(
-            f'    <pair name="ledge{k}" geom1="obj{k}" geom2="ledge" condim="3" '
-            f'friction="{ledge_friction} {ledge_friction} 0.001 0.0001 0.0001" '
-            'solref="0.001 1" solimp="0.999 0.9999 0.0001"/>'
-        )
+        for fk, f in enumerate(features):
+            mu = (f.get("friction") or [ledge_friction])[0]
+            name = f"ledge{k}" if fk == 0 else f"ledge_{fk}_{k}"
+            pairs.append(
+                f'    <pair name="{name}" geom1="obj{k}" geom2="{feature_geom(fk)}" condim="3" '
+                f'friction="{mu} {mu} 0.001 0.0001 0.0001" '
+                'solref="0.001 1" solimp="0.999 0.9999 0.0001"/>'
+            )
         for side in ("l", "r"):
             pairs.append(
                 f'    <pair name="pad{side}{k}" geom1="obj{k}" geom2="pad_{side}" condim="4" '
                 f'friction="{mu_c} {mu_c} {torsion:.9g} 0.0001 0.0001" '
                 'solref="0.002 1" solimp="0.9 0.95 0.0001"/>'
             )
-    if blocked:
+    for fk, f in enumerate(features):
+        if f.get("depth") is None or f["depth"] < task.thickness:
+            continue
         for side in ("l", "r"):
+            name = f"finger_{side}" if fk == 0 else f"finger_{side}_{fk}"
             pairs.append(
-                f'    <pair name="finger_{side}" geom1="finger_{side}" geom2="ledge" condim="3" '
+                f'    <pair name="{name}" geom1="finger_{side}" geom2="{feature_geom(fk)}" condim="3" '
                 'friction="0.5 0.5 0.001 0.0001 0.0001"/>'
             )
     reach = diameter(task.polygon) * MM
@@ -139,8 +171,7 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     {chr(10).join('    ' + m for m in meshes).strip()}
   </asset>
   <worldbody>
-    <geom name="ledge" type="box" pos="{fx * MM} 0 {fz * MM - ledge_h / 2:.9g}"
-          size="{w / 2} {ledge_half_y:.9g} {ledge_h / 2:.9g}" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+{chr(10).join(boxes)}
     <body name="target" mocap="true" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}"/>
     <body name="palm" pos="{gx * MM} 0 {gz * MM}" quat="{_fmt(quat_y(gth))}" gravcomp="1">
       <freejoint name="palm"/>

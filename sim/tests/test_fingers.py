@@ -85,7 +85,8 @@ def test_a_plan_whose_fingers_pass_beside_runs_into_a_deep_ledge(fixtureless_bin
     # the faulted step's phase is the number of pusher changes before it.
     steps = json.loads(plan.read_text())["steps"]
     seg = sum(steps[i]["pusher"] != steps[i - 1]["pusher"] for i in range(1, first))
-    motion["feature"]["depth"] = 30.0
+    for f in scene.features_of(motion):
+        f["depth"] = 30.0
     motion = _through_push(motion, seg)
     r = replay.replay(task, motion)
     assert r.finger_hit_ledge_s is not None

@@ -79,7 +79,8 @@ fn execute_writes_exactly_the_motion_shape() {
     );
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    assert_eq!(keys, ["task", "feature", "waypoints"]);
+    assert_eq!(keys, ["task", "feature", "features", "waypoints"]);
+    assert_eq!(v["features"][0], v["feature"]);
     let fk: Vec<&str> = v["feature"]
         .as_object()
         .unwrap()
@@ -91,7 +92,8 @@ fn execute_writes_exactly_the_motion_shape() {
     assert_eq!(wps[0]["t"], 0.0);
     for w in wps {
         let k: Vec<&str> = w.as_object().unwrap().keys().map(String::as_str).collect();
-        assert_eq!(k, ["t", "phase", "pusher", "gripper", "object"]);
+        assert_eq!(k, ["t", "phase", "pusher", "feature", "gripper", "object"]);
+        assert_eq!(w["feature"], "ledge");
         let phase = w["phase"].as_str().unwrap();
         assert!(["approach", "descend", "push", "lift", "turn"].contains(&phase));
     }

@@ -9,11 +9,12 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// The plan run in the world against the task's ledge, as `fixtureless
+/// The plan run in the world against the task's features, as `fixtureless
 /// execute` does: a dict of `"t"` (`np.ndarray (m,)`, s), `"gripper"` and
 /// `"object"` (`np.ndarray (m, 3)`, world poses x mm, z mm, θ deg),
-/// `"phase"` and `"pusher"` (lists of `m` str), `"task"` and `"feature"`:
-/// the data of `motion.json`. A plan that does not verify raises
+/// `"phase"`, `"pusher"` and `"on_feature"` (lists of `m` str: the
+/// feature each waypoint's pusher rests on), `"task"`, `"features"` (every
+/// feature) and `"feature"` (the first): the data of `motion.json`. A plan that does not verify raises
 /// `PlanError`.
 #[pyfunction]
 pub fn execute<'py>(
@@ -26,13 +27,15 @@ pub fn execute<'py>(
     // `verify` rejects (another task's, a wrong cost or switch count) is
     // refused with its faults, not run.
     let core_plan = plan.get().file.verified(t, "<plan>").py()?;
-    let motion = core_execute(&core_plan, t.feature(), &ExecuteSettings::default()).py()?;
+    let motion = core_execute(&core_plan, &ExecuteSettings::default()).py()?;
     let file = MotionFile::new(t, &motion);
     let m = file.waypoints.len();
     let out = PyDict::new(py);
     out.set_item("task", &file.task)?;
-    let feature = serde_json::to_string(&file.feature).expect("features serialise");
+    let feature = serde_json::to_string(&file.features[0]).expect("features serialise");
     out.set_item("feature", crate::json::loads(py, &feature)?)?;
+    let features = serde_json::to_string(&file.features).expect("features serialise");
+    out.set_item("features", crate::json::loads(py, &features)?)?;
     let ts: Vec<f64> = file.waypoints.iter().map(|w| w.t).collect();
     out.set_item("t", PyArray1::from_vec(py, ts))?;
     for (key, pick) in [
@@ -58,5 +61,7 @@ pub fn execute<'py>(
     out.set_item("phase", phases)?;
     let pushers: Vec<String> = file.waypoints.iter().map(|w| w.pusher.clone()).collect();
     out.set_item("pusher", pushers)?;
+    let on: Vec<String> = file.waypoints.iter().map(|w| w.feature.clone()).collect();
+    out.set_item("on_feature", on)?;
     Ok(out)
 }

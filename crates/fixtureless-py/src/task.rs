@@ -239,14 +239,40 @@ impl Task {
         Ok(Some(d))
     }
 
-    /// The ledge the plan is executed against, as `execute`'s motion
-    /// records it: a dict with `"position"` (`[x, z]` of its top centre,
-    /// mm), `"width"` (mm), and `"depth"` (mm along Y) and `"height"` (mm
-    /// above the floor) when the task gives them.
+    /// The task's first feature (its only one, for a task with a single
+    /// `[feature]` table), as `execute`'s motion records it: a dict with
+    /// `"position"` (`[x, z]` of its top centre, mm), `"width"` (mm), and
+    /// `"depth"` (mm along Y), `"height"` (mm above the floor), `"name"`
+    /// and `"friction"` (`[low, high]`) when the task gives them.
     #[getter]
     fn feature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(&self.task.feature()).expect("features serialise");
+        let text = serde_json::to_string(&self.task.features[0]).expect("features serialise");
         json::loads(py, &text)
+    }
+
+    /// Every feature of the task, in its order: a list of dicts like
+    /// [`Task::feature`]'s (`[[feature]]` tables are named).
+    #[getter]
+    fn features<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = serde_json::to_string(&self.task.features).expect("features serialise");
+        json::loads(py, &text)
+    }
+
+    /// The name of the feature each pusher rests on, by pusher name
+    /// (`"ledge"` for a task's single unnamed one).
+    #[getter]
+    fn pusher_features(&self) -> std::collections::BTreeMap<String, String> {
+        self.task
+            .pushers
+            .iter()
+            .map(|p| {
+                let f = self.task.feature_of(p);
+                (
+                    p.name().to_string(),
+                    f.name.clone().unwrap_or_else(|| "ledge".to_string()),
+                )
+            })
+            .collect()
     }
 
     /// The resolved task as a dict: exactly what `fixtureless check --json`

@@ -37,10 +37,28 @@ def test_the_ledge_is_the_tasks_and_the_motion_records_it(tasks):
     text = (tasks / "t-shape.toml").read_text().replace(
         "[task]", "[feature]\nheight = 30\nfriction = 0.45\n\n[task]")
     task = fx.Task.from_toml(text)
-    assert task.feature == {"position": [0.0, 0.0], "width": 70.0, "height": 30.0}
+    assert task.feature == {"position": [0.0, 0.0], "width": 70.0, "height": 30.0,
+                            "friction": [0.45, 0.45]}
+    assert task.features == [task.feature]
     plan = fx.plan(task, seed=1)
     motion = fx.execute(task, plan)
     assert motion["feature"] == task.feature
+    assert set(motion["on_feature"]) == {"ledge"}
+
+
+def test_a_workcell_s_features_and_each_pusher_s_feature(tasks):
+    task = fx.Task.load(tasks / "workcell" / "square-edge-block.toml")
+    names = [f["name"] for f in task.features]
+    assert names == ["table-edge", "block"]
+    assert task.features[1]["height"] == 50.0 and task.features[0]["height"] == 40.0
+    assert task.pusher_features == {"bottom@table-edge": "table-edge", "left@block": "block",
+                                    "right@block": "block"}
+    plan = fx.plan(task, seed=1)
+    assert plan.solved
+    motion = fx.execute(task, plan)
+    pushing = {f for f, p in zip(motion["on_feature"], motion["phase"]) if p == "push"}
+    assert pushing == {"table-edge", "block"}
+    assert motion["features"] == task.features
 
 
 def test_from_toml_equals_load(tasks):

@@ -64,7 +64,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
 
     // 5. Execute: the gripper's motion against the ledge (a transfer per
     //    pusher switch).
-    let motion = execute(&verified, task.feature(), &ExecuteSettings::default())?;
+    let motion = execute(&verified, &ExecuteSettings::default())?;
     println!(
         "{} waypoints over {:.1} s",
         motion.waypoints.len(),

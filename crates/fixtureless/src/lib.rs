@@ -58,7 +58,6 @@
 //! let verified = fixtureless::verify::verified(&task, outcome.plan.clone()).unwrap();
 //! let motion = fixtureless::execute::execute(
 //!     &verified,
-//!     task.feature(),
 //!     &fixtureless::execute::ExecuteSettings::default(),
 //! )
 //! .unwrap();

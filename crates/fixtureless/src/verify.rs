@@ -34,7 +34,6 @@ const TWIST_TOLERANCE: f64 = 1e-7;
 #[derive(Debug, Clone)]
 pub struct StepChecker<'t> {
     task: &'t Task,
-    feature: crate::model::Feature,
     validator: MotionValidator,
     sampled: bool,
     model: Option<PushModel>,
@@ -51,7 +50,6 @@ impl<'t> StepChecker<'t> {
     ) -> Self {
         StepChecker {
             task,
-            feature: task.feature(),
             validator: MotionValidator::new(task),
             // Only robust plans need balanced pushers.
             sampled: propagation != Propagation::RobustCones,
@@ -108,7 +106,7 @@ impl<'t> StepChecker<'t> {
     pub fn check(&self, n: usize, st: &PlanStep, faults: &mut Vec<String>) {
         let j = st.pusher;
         let name = self.task.pushers[j].name();
-        if let Some(why) = crate::model::not_provided_on(self.task, j, &self.feature) {
+        if let Some(why) = crate::model::not_provided(self.task, j) {
             faults.push(format!(
                 "step {n}: pusher \"{name}\" cannot rest on the feature: {why}"
             ));

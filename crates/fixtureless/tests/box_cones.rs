@@ -64,7 +64,6 @@ fn the_l_bracket_has_a_box_plan_where_no_robust_plan_exists() {
         .any(|s| !t.task.balance(s.pusher).balanced));
     execute(
         &fixtureless::verify::verified(&t.task, plan.clone()).unwrap(),
-        t.task.feature(),
         &ExecuteSettings::default(),
     )
     .unwrap();

@@ -190,7 +190,6 @@ fn the_robot_time_objective_picks_a_faster_plan() {
         let settings = fixtureless::execute::ExecuteSettings::default();
         let m = fixtureless::execute::execute(
             &fixtureless::verify::verified(&loaded.task, out.plan.clone()).unwrap(),
-            loaded.task.feature(),
             &settings,
         )
         .unwrap();

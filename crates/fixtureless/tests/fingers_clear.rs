@@ -46,7 +46,7 @@ fn fingers_clear_all_along(t: &LoadedTask, p: &fixtureless::model::Plan) -> bool
 #[test]
 fn turning_a_square_on_a_deep_ledge_keeps_the_fingers_out_of_it() {
     let deep = square("[feature]\ndepth = 30");
-    assert!(deep.task.finger_blocking_feature().is_some());
+    assert!(!deep.task.finger_blocking_features().is_empty());
     for seed in 1..=5 {
         let p = plan(&deep, seed);
         assert!(
@@ -56,12 +56,12 @@ fn turning_a_square_on_a_deep_ledge_keeps_the_fingers_out_of_it() {
         );
         assert!(fingers_clear_all_along(&deep, &p), "seed {seed}");
         let v = fixtureless::verify::verified(&deep.task, p).unwrap();
-        execute(&v, deep.task.feature(), &ExecuteSettings::default()).unwrap();
+        execute(&v, &ExecuteSettings::default()).unwrap();
     }
 }
 
 #[test]
-fn a_plan_whose_fingers_cross_a_deep_ledge_is_refused_by_verify_and_execute() {
+fn a_plan_whose_fingers_cross_a_deep_ledge_is_refused_by_verify() {
     let thin = square("");
     let deep = square("[feature]\ndepth = 30");
     // A plan made for fingers that pass beside the ledge turns the square
@@ -78,23 +78,16 @@ fn a_plan_whose_fingers_cross_a_deep_ledge_is_refused_by_verify_and_execute() {
         "{:?}",
         report.faults
     );
-    // Verified for the thin ledge, then executed against the deep one:
-    // `execute`'s own check of the ledge it is given refuses it.
-    let v = fixtureless::verify::verified(&thin.task, p).unwrap();
-    let e = execute(&v, deep.task.feature(), &ExecuteSettings::default())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("finger runs into the feature") && e.contains("30 mm deep"),
-        "{e}"
-    );
+    // A verified plan is bound to its task (`VerifiedPlan` borrows it), so
+    // no plan verified for the thin ledge reaches `execute` with the deep
+    // one: there is no second check to make there.
 }
 
 #[test]
 fn a_feature_thinner_than_the_object_plans_byte_for_byte_as_before() {
     let before = square("");
     let thin = square("[feature]\ndepth = 24.9");
-    assert!(thin.task.finger_blocking_feature().is_none());
+    assert!(thin.task.finger_blocking_features().is_empty());
     for seed in 1..=3 {
         let (a, b) = (plan(&before, seed), plan(&thin, seed));
         assert_eq!(

@@ -32,7 +32,6 @@ fn an_interval_plans_as_its_low_end_byte_for_byte() {
         let plan = file.resolve(&task.task, "p.json").unwrap();
         execute(
             &fixtureless::verify::verified(&task.task, plan.clone()).unwrap(),
-            task.task.feature(),
             &ExecuteSettings::default(),
         )
         .unwrap();

@@ -45,7 +45,6 @@ fn a_plan_may_end_anywhere_in_the_region() {
     assert!(file.verify(&t.task).ok());
     execute(
         &fixtureless::verify::verified(&t.task, out.plan.clone()).unwrap(),
-        t.task.feature(),
         &ExecuteSettings::default(),
     )
     .unwrap();

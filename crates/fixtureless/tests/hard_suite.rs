@@ -49,7 +49,6 @@ fn every_solved_plan_of_the_suite_verifies_and_executes() {
             );
             execute(
                 &fixtureless::verify::verified(&task, out.plan.clone()).unwrap(),
-                task.feature(),
                 &ExecuteSettings::default(),
             )
             .unwrap_or_else(|e| panic!("{} seed {seed}: {e}", task.name));

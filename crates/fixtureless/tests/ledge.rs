@@ -132,7 +132,7 @@ fn plan_and_lowest_finger(l: &LoadedTask) -> (fixtureless::model::Plan, f64) {
         .solve();
     assert!(out.status.is_solved(), "{}", out.status);
     let v = verified(&l.task, out.plan.clone()).unwrap();
-    let m = execute(&v, l.task.feature(), &ExecuteSettings::default()).unwrap();
+    let m = execute(&v, &ExecuteSettings::default()).unwrap();
     assert!(m.waypoints.len() > 2);
     let reach = l.task.object.polygon.diameter();
     let r = l.task.fingers.radius;
@@ -149,7 +149,7 @@ fn plan_and_lowest_finger(l: &LoadedTask) -> (fixtureless::model::Plan, f64) {
 #[test]
 fn the_t_plans_above_a_floor_and_executes() {
     let l = load("[feature]\nfriction = 0.5\nheight = 30").unwrap();
-    let floor = l.task.feature().floor().unwrap();
+    let floor = l.task.floor().unwrap();
     assert_eq!(floor, -30.0);
     let (plan, lowest) = plan_and_lowest_finger(&l);
     let val = MotionValidator::new(&l.task);
@@ -172,7 +172,7 @@ fn transfers_lift_the_fingers_clear_of_the_floor() {
         .unwrap()
         .replace("[task]", "[feature]\nheight = 5\n[task]");
     let l = LoadedTask::from_toml_str(&text, "p24.toml").unwrap();
-    let floor = l.task.feature().floor().unwrap();
+    let floor = l.task.floor().unwrap();
     let (_, lowest) = plan_and_lowest_finger(&l);
     assert!(
         lowest >= floor - 1e-6,

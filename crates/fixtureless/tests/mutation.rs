@@ -137,7 +137,7 @@ proptest! {
                         let report = fixtureless::verify::verify(&task, &out.plan);
                         prop_assert!(report.ok(), "{:?}", report.faults);
                         let v = fixtureless::verify::verified(&task, out.plan.clone()).unwrap();
-                        if let Ok(m) = execute(&v, task.feature(), &ExecuteSettings::default()) {
+                        if let Ok(m) = execute(&v, &ExecuteSettings::default()) {
                             prop_assert!(m.waypoints.iter().all(|w| w.t.is_finite() && w.gripper.x.is_finite()));
                         }
                     }
@@ -172,7 +172,7 @@ proptest! {
             }
         }
         if let Ok(v) = verified {
-            let m = execute(&v, task.feature(), &ExecuteSettings::default()).unwrap();
+            let m = execute(&v, &ExecuteSettings::default()).unwrap();
             prop_assert!(m.waypoints.iter().all(|w| w.t.is_finite() && w.object.theta.is_finite()));
             let r = sweep(&v, &SweepGrid::around_task(&task).unwrap()).unwrap();
             prop_assert!(r.worst_margin.is_finite());

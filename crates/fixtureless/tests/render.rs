@@ -103,7 +103,7 @@ fn cone_svg_draws_every_usable_pusher_with_axes_and_the_desired_twist() {
 fn page_is_self_contained_and_carries_the_motion() {
     let (task, file, tree) = plan(2);
     let verified = fixtureless::verify::verified(&task, file.clone()).unwrap();
-    let motion = execute(&verified, task.feature(), &ExecuteSettings::default()).unwrap();
+    let motion = execute(&verified, &ExecuteSettings::default()).unwrap();
     let html = plan_html(&verified, &motion, TreeView::Nodes(&tree));
     assert!(html.starts_with("<!DOCTYPE html>"));
     // No external requests: no src/href attributes, no stylesheets, no

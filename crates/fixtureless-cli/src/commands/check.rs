@@ -4,7 +4,7 @@ use crate::format;
 use anyhow::Result;
 use fixtureless::contact::PusherGeometry;
 use fixtureless::io::ResolvedTask;
-use fixtureless::model::{describe_balance, not_provided_on, Task};
+use fixtureless::model::{describe_balance, not_provided, Task};
 use fixtureless::planner::PlannerSettings;
 use std::fmt::Write;
 use std::path::Path;
@@ -63,93 +63,29 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
             .map(|n| format!(", grasp force {n} N"))
             .unwrap_or_default()
     );
-    // Printed when the task gives the ledge's depth or height (older files
-    // print as they did).
-    let ledge = task.feature();
-    if let Some(h) = ledge.height {
-        let _ = writeln!(
-            s,
-            "feature: a ledge {} mm wide and {} mm tall (the floor at z = {}), top centre {}; no push puts the object, a pad or a finger below the floor",
-            format::short(ledge.width),
-            format::short(h),
-            format::short(ledge.floor().unwrap_or(0.0)),
-            format::point(ledge.position)
-        );
-    }
-    if let Some(d) = ledge.depth {
-        let fingers = match task.object.thickness {
-            Some(t) if d >= t => format!(
-                "at least the object's {t} mm thickness: the pads and the fingers reaching up from them must stay out of it"
-            ),
-            Some(t) => format!("thinner than the object ({t} mm): the fingers pass beside it"),
-            None => "the object's thickness is not given".to_string(),
-        };
-        let _ = writeln!(
-            s,
-            "feature: a ledge {} mm wide and {d} mm deep, top centre {}; {fingers}",
-            format::short(ledge.width),
-            format::point(ledge.position)
-        );
+    let many = task.features.iter().any(|f| f.name.is_some());
+    for f in &task.features {
+        feature_lines(&mut s, task, f, many);
     }
     let finger_validator = fixtureless::model::MotionValidator::new(task);
-    let _ = writeln!(s, "pushers:");
-    for (j, p) in task.pushers.iter().enumerate() {
-        let kind = match p.geometry() {
-            PusherGeometry::Line { a, b } => {
-                format!("line {} → {}", format::point(*a), format::point(*b))
-            }
-            PusherGeometry::Point { point } => format!("point {}", format::point(*point)),
-        };
-        let b = task.balance(j);
-        let mu = match p.friction_range() {
-            Some([lo, hi]) => format!("μ_p in [{lo}, {hi}] (planned with {lo}, the worst)"),
-            None => format!("μ_p = {}", p.friction()),
-        };
-        let _ = writeln!(
-            s,
-            "  {:<12} {kind}, normal {}, {mu}",
-            p.name(),
-            format::point(p.normal()),
-        );
-        let _ = writeln!(
-            s,
-            "  {:<12} {}: {}",
-            "",
-            if b.balanced {
-                "gravity-balanced"
-            } else {
-                "NOT gravity-balanced (left out of robust planning)"
-            },
-            describe_balance(p, b)
-        );
-        if let Some(d) = task.orientation_tolerance(j) {
-            let verdict = if task.tolerates_orientation_error(j) {
-                String::new()
-            } else {
-                format!(
-                    " (NOT the task's {:.3}°: left out of robust planning)",
-                    task.orientation_error.to_degrees()
-                )
-            };
+    for (k, f) in task.features.iter().enumerate() {
+        let on: Vec<usize> = (0..task.pushers.len())
+            .filter(|&j| task.pushers[j].feature() == k)
+            .collect();
+        if many {
+            let provided = on.iter().filter(|&&j| not_provided(task, j).is_none());
             let _ = writeln!(
                 s,
-                "  {:<12} tolerates a gripper orientation error up to {:.3}°{verdict}",
-                "",
-                d.to_degrees()
+                "pushers on {}: it can press {} of {} faces",
+                f.label(),
+                provided.count(),
+                on.len()
             );
+        } else {
+            let _ = writeln!(s, "pushers:");
         }
-        let feature = match not_provided_on(task, j, &ledge) {
-            None => "the ledge can provide it".to_string(),
-            Some(why) => format!("NOT provided by the ledge (left out of planning): {why}"),
-        };
-        let _ = writeln!(s, "  {:<12} {feature}", "");
-        if let Some(c) = finger_validator.finger_clearance(task.start, p) {
-            let verdict = if c >= 0.0 {
-                format!("clear of the ledge by {c:.3} mm")
-            } else {
-                "run into the ledge: this pusher cannot be used from the start".to_string()
-            };
-            let _ = writeln!(s, "  {:<12} fingers at the start: {verdict}", "");
+        for &j in &on {
+            pusher_lines(&mut s, task, j, &finger_validator);
         }
     }
     for (label, q) in [("start", task.start), ("goal", task.goal)] {
@@ -212,4 +148,145 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
         task.angle_tolerance.to_degrees()
     );
     s
+}
+
+/// The lines of one feature: always for a named one (`[[feature]]`); for
+/// a task's single ledge only its height and depth, when given (older
+/// files print as they did).
+fn feature_lines(s: &mut String, task: &Task, f: &fixtureless::model::Feature, many: bool) {
+    if many {
+        let mut what = format!(
+            "feature {}: a ledge {} mm wide, top centre {}",
+            f.name.as_deref().unwrap_or("ledge"),
+            format::short(f.width),
+            format::point(f.position)
+        );
+        if let Some(h) = f.height {
+            let _ = write!(what, ", {} mm tall", format::short(h));
+        }
+        if let Some(d) = f.depth {
+            let _ = write!(what, ", {} mm deep", format::short(d));
+        }
+        if let Some([lo, hi]) = f.friction {
+            if lo == hi {
+                let _ = write!(what, ", μ_p = {lo}");
+            } else {
+                let _ = write!(what, ", μ_p in [{lo}, {hi}]");
+            }
+        }
+        let _ = writeln!(s, "{what}");
+        if f.depth
+            .is_some_and(|d| task.object.thickness.is_some_and(|t| d >= t))
+        {
+            let _ = writeln!(
+                s,
+                "  at least the object's thickness deep: the pads and the fingers reaching up from them must stay out of it"
+            );
+        }
+        return;
+    }
+    if let Some(h) = f.height {
+        let _ = writeln!(
+            s,
+            "feature: a ledge {} mm wide and {} mm tall (the floor at z = {}), top centre {}; no push puts the object, a pad or a finger below the floor",
+            format::short(f.width),
+            format::short(h),
+            format::short(f.floor().unwrap_or(0.0)),
+            format::point(f.position)
+        );
+    }
+    if let Some(d) = f.depth {
+        let fingers = match task.object.thickness {
+            Some(t) if d >= t => format!(
+                "at least the object's {t} mm thickness: the pads and the fingers reaching up from them must stay out of it"
+            ),
+            Some(t) => format!("thinner than the object ({t} mm): the fingers pass beside it"),
+            None => "the object's thickness is not given".to_string(),
+        };
+        let _ = writeln!(
+            s,
+            "feature: a ledge {} mm wide and {d} mm deep, top centre {}; {fingers}",
+            format::short(f.width),
+            format::point(f.position)
+        );
+    }
+}
+
+/// The lines of pusher `j`: its geometry and friction, its balance, whether
+/// its feature can provide it, the fingers at the start.
+fn pusher_lines(
+    s: &mut String,
+    task: &Task,
+    j: usize,
+    finger_validator: &fixtureless::model::MotionValidator,
+) {
+    let p = &task.pushers[j];
+    let kind = match p.geometry() {
+        PusherGeometry::Line { a, b } => {
+            format!("line {} → {}", format::point(*a), format::point(*b))
+        }
+        PusherGeometry::Point { point } => format!("point {}", format::point(*point)),
+    };
+    let b = task.balance(j);
+    let mu = match p.friction_range() {
+        Some([lo, hi]) => format!("μ_p in [{lo}, {hi}] (planned with {lo}, the worst)"),
+        None => format!("μ_p = {}", p.friction()),
+    };
+    let _ = writeln!(
+        s,
+        "  {:<12} {kind}, normal {}, {mu}",
+        p.name(),
+        format::point(p.normal()),
+    );
+    let _ = writeln!(
+        s,
+        "  {:<12} {}: {}",
+        "",
+        if b.balanced {
+            "gravity-balanced"
+        } else {
+            "NOT gravity-balanced (left out of robust planning)"
+        },
+        describe_balance(p, b)
+    );
+    if let Some(d) = task.orientation_tolerance(j) {
+        let verdict = if task.tolerates_orientation_error(j) {
+            String::new()
+        } else {
+            format!(
+                " (NOT the task's {:.3}°: left out of robust planning)",
+                task.orientation_error.to_degrees()
+            )
+        };
+        let _ = writeln!(
+            s,
+            "  {:<12} tolerates a gripper orientation error up to {:.3}°{verdict}",
+            "",
+            d.to_degrees()
+        );
+    }
+    let on = task.feature_of(p);
+    let feature = match (not_provided(task, j), &on.name) {
+        (None, None) => "the ledge can provide it".to_string(),
+        (None, Some(_)) => format!("{} can press it", on.label()),
+        (Some(why), None) => format!("NOT provided by the ledge (left out of planning): {why}"),
+        (Some(why), Some(_)) => format!(
+            "NOT pressed by {} (left out of planning): {why}",
+            on.label()
+        ),
+    };
+    let _ = writeln!(s, "  {:<12} {feature}", "");
+    let solid = if on.name.is_none() {
+        "the ledge"
+    } else {
+        "every feature"
+    };
+    if let Some(c) = finger_validator.finger_clearance(task.start, p) {
+        let verdict = if c >= 0.0 {
+            format!("clear of {solid} by {c:.3} mm")
+        } else {
+            format!("run into {solid}: this pusher cannot be used from the start")
+        };
+        let _ = writeln!(s, "  {:<12} fingers at the start: {verdict}", "");
+    }
 }

@@ -38,7 +38,7 @@ pub fn run(
         ..ExecuteSettings::default()
     };
     let plan = super::verified(&file, &task, &plan_path.display().to_string())?;
-    let motion = execute(&plan, task.feature(), &settings).map_err(|e| {
+    let motion = execute(&plan, &settings).map_err(|e| {
         let flag = match e.field() {
             "linear_speed" => Some("--speed"),
             "angular_speed" => Some("--angular-speed"),
@@ -53,14 +53,32 @@ pub fn run(
     let text = MotionFile::new(&task, &motion).to_json();
     std::fs::write(output, text).with_context(|| format!("cannot write {}", output.display()))?;
     let last = motion.waypoints.last().expect("a motion has waypoints");
+    let against = match motion.features.as_slice() {
+        [f] if f.name.is_none() => format!(
+            "a ledge {} mm wide at ({}, {})",
+            f.width, f.position[0], f.position[1]
+        ),
+        fs => {
+            let names: Vec<String> = fs
+                .iter()
+                .map(|f| {
+                    format!(
+                        "{} ({} mm wide at ({}, {}))",
+                        f.name.as_deref().unwrap_or("ledge"),
+                        f.width,
+                        f.position[0],
+                        f.position[1]
+                    )
+                })
+                .collect();
+            format!("{} features: {}", fs.len(), names.join(", "))
+        }
+    };
     println!(
-        "{}: {} waypoints over {:.1} s against a ledge {} mm wide at ({}, {}); written to {}",
+        "{}: {} waypoints over {:.1} s against {against}; written to {}",
         task.name,
         motion.waypoints.len(),
         last.t,
-        motion.feature.width,
-        motion.feature.position[0],
-        motion.feature.position[1],
         output.display()
     );
     for t in &motion.transfers {

@@ -96,7 +96,7 @@ pub fn robot_time(task: &Task, o: &PlannerOutcome) -> Option<f64> {
     }
     let settings = fixtureless::execute::ExecuteSettings::default();
     let verified = fixtureless::verify::verified(task, o.plan.clone()).ok()?;
-    let motion = fixtureless::execute::execute(&verified, task.feature(), &settings).ok()?;
+    let motion = fixtureless::execute::execute(&verified, &settings).ok()?;
     motion.waypoints.last().map(|w| w.t)
 }
 

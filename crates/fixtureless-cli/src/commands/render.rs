@@ -35,7 +35,7 @@ pub fn replan_tree(
 /// The HTML page of a plan (`file`, verified as `plan`).
 pub fn html(loaded: &LoadedTask, file: &PlanFile, verified: &VerifiedPlan<'_>) -> Result<String> {
     let task = &loaded.task;
-    let motion = execute(verified, task.feature(), &ExecuteSettings::default())
+    let motion = execute(verified, &ExecuteSettings::default())
         .map_err(|e| anyhow::anyhow!("{}: {e}", task.source))?;
 
     let tree = replan_tree(loaded, file);

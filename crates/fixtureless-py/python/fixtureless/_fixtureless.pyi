@@ -68,9 +68,18 @@ class Task:
         (mm, mm, deg), any pose of which will do; ``None`` for a goal pose."""
     @property
     def feature(self) -> Dict[str, Any]:
-        """The ledge: ``{"position": [x, z], "width": w}`` (mm), with
-        ``"depth"`` (along Y) and ``"height"`` (above the floor) when the
-        task gives them."""
+        """The first feature (the only one of a task with one ``[feature]``
+        table): ``{"position": [x, z], "width": w}`` (mm), with ``"depth"``
+        (along Y), ``"height"`` (above the floor), ``"name"`` and
+        ``"friction"`` (``[low, high]``) when the task gives them."""
+    @property
+    def features(self) -> List[Dict[str, Any]]:
+        """Every feature, in the task's order (``[[feature]]`` tables are
+        named)."""
+    @property
+    def pusher_features(self) -> Dict[str, str]:
+        """The name of the feature each pusher rests on, by pusher name
+        (``"ledge"`` for a task's single unnamed one)."""
     def check(self) -> Dict[str, Any]:
         """What ``fixtureless check --json`` prints."""
     def cone(self, at: Pose) -> Dict[str, Any]:
@@ -171,8 +180,9 @@ def verify(task: Task, plan: Plan) -> List[str]:
     """The plan's faults; empty when certified."""
 
 def execute(task: Task, plan: Plan) -> Dict[str, Any]:
-    """The motion against the task's ledge: ``t`` (m,) s, ``gripper`` and
-    ``object`` (m, 3) world poses, ``phase`` and ``pusher`` lists."""
+    """The motion against the task's features: ``t`` (m,) s, ``gripper``
+    and ``object`` (m, 3) world poses, ``phase``, ``pusher`` and
+    ``on_feature`` lists, ``features`` and ``feature`` (the first)."""
 
 def _atlas(
     task: Task,

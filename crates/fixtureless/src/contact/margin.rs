@@ -25,6 +25,7 @@ impl Pusher {
             self.moment_scale(),
         )
         .expect("a smaller friction of a valid pusher is valid")
+        .on_feature(self.feature())
     }
 
     /// The largest margin `m` in `[0, max]` for which `holds(pusher held

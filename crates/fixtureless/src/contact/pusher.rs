@@ -62,6 +62,9 @@ pub struct Pusher {
     /// The interval `[low, high]` the task gave for `μ_p`, when it gave one;
     /// `friction` is then `low`, the worst value (docs/design.md §3).
     friction_range: Option<[f64; 2]>,
+    /// The index of the feature it rests on (`Task::features`; 0 for a
+    /// task with one).
+    feature: usize,
     generators: Vec<Vec3>,
     /// `W` with moments divided by `moment_scale`, for well-scaled margins.
     cone_scaled: PolyCone,
@@ -216,6 +219,7 @@ impl Pusher {
             tangent: t,
             friction,
             friction_range: None,
+            feature: 0,
             generators,
             cone_scaled,
             moment_scale: scale,
@@ -225,6 +229,12 @@ impl Pusher {
     /// The pusher's name.
     pub fn name(&self) -> &str {
         &self.name
+    }
+
+    /// The same pusher under another name (`face@feature`).
+    pub fn with_name(mut self, name: impl Into<String>) -> Self {
+        self.name = name.into();
+        self
     }
 
     /// Line or point, and where.
@@ -264,6 +274,19 @@ impl Pusher {
     pub fn with_friction_range(mut self, range: [f64; 2]) -> Self {
         debug_assert_eq!(range[0], self.friction);
         self.friction_range = Some(range);
+        self
+    }
+
+    /// The index of the feature it rests on, in the task's features (a
+    /// pusher is a face on a feature: docs/design.md §7).
+    pub fn feature(&self) -> usize {
+        self.feature
+    }
+
+    /// The same face resting on feature `k` (an index into the task's
+    /// features).
+    pub fn on_feature(mut self, k: usize) -> Self {
+        self.feature = k;
         self
     }
 

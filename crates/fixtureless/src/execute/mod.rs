@@ -113,8 +113,9 @@ pub struct TransferGrip {
 /// The motion of a plan in the world.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Motion {
-    /// The ledge used.
-    pub feature: Feature,
+    /// The task's features (each waypoint's pusher rests on one of them:
+    /// [`crate::contact::Pusher::feature`]).
+    pub features: Vec<Feature>,
     /// The waypoints, the first the start state.
     pub waypoints: Vec<Waypoint>,
     /// Each transfer (the approach first).
@@ -152,8 +153,8 @@ impl<'a> Segment<'a> {
 }
 
 /// Refuses what cannot be executed: an unsolved or empty plan, speeds and
-/// clearance that are not positive, a ledge without width.
-fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> Result<(), Error> {
+/// clearance that are not positive.
+fn check_inputs(plan: &Plan, settings: &ExecuteSettings) -> Result<(), Error> {
     if !plan.solved {
         return Err(Error::plan(
             "solved",
@@ -235,47 +236,21 @@ fn check_inputs(plan: &Plan, feature: &Feature, settings: &ExecuteSettings) -> R
             ));
         }
     }
-    if !feature
-        .position
-        .iter()
-        .all(|c| c.is_finite() && c.abs() <= limits::MAX_COORDINATE)
-    {
-        return Err(Error::argument(
-            "feature.position",
-            format!(
-                "the ledge position {:?} is outside ±{:e} mm",
-                feature.position,
-                limits::MAX_COORDINATE
-            ),
-        ));
-    }
-    if !(feature.width.is_finite() && feature.width > 0.0 && feature.width <= limits::MAX_LENGTH) {
-        return Err(Error::argument(
-            "feature.width",
-            format!("the ledge width must be > 0, got {}", feature.width),
-        ));
-    }
     Ok(())
 }
 
-/// Turns a verified plan into the gripper's motion against the ledge
-/// `feature` (the plan is not checked again: [`VerifiedPlan`] is only made
-/// by verifying). What the ledge itself decides is checked here: each
-/// pusher rests on it, and the fingers clear it.
-pub fn execute(
-    verified: &VerifiedPlan<'_>,
-    feature: Feature,
-    settings: &ExecuteSettings,
-) -> Result<Motion, Error> {
+/// Turns a verified plan into the gripper's motion against the task's
+/// features (the plan is not checked again: [`VerifiedPlan`] is only made
+/// by verifying, which finds each pusher resting on its feature and the
+/// fingers clear of the features and the floor).
+pub fn execute(verified: &VerifiedPlan<'_>, settings: &ExecuteSettings) -> Result<Motion, Error> {
     let (task, plan) = (verified.task(), verified.plan());
-    check_inputs(plan, &feature, settings)?;
-    placement::check_pushers(task, plan, &feature)?;
-    placement::check_fingers(task, plan, &feature)?;
-    let placements = placement::placements(task, plan, &feature)?;
-    let (segments, transfers) = transfer::segments(task, plan, &feature, &placements, settings);
+    check_inputs(plan, settings)?;
+    let placements = placement::placements(task, plan);
+    let (segments, transfers) = transfer::segments(task, plan, &placements, settings);
     let waypoints = timing::waypoints(&segments, settings)?;
     Ok(Motion {
-        feature,
+        features: task.features.clone(),
         waypoints,
         transfers,
     })

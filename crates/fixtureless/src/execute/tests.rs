@@ -5,7 +5,7 @@ use crate::examples::EXAMPLES;
 use crate::io::task_from_toml;
 use crate::model::Task;
 use crate::planner::TrrtStar;
-use crate::verify::{verified, VerifiedPlan};
+use crate::verify::verified;
 
 fn motion(k: usize) -> (Task, Plan, Motion) {
     let loaded = EXAMPLES[k].load().unwrap();
@@ -14,10 +14,8 @@ fn motion(k: usize) -> (Task, Plan, Motion) {
         .unwrap()
         .solve();
     let plan = out.plan;
-    let f = task.feature();
     let m = execute(
         &verified(&task, plan.clone()).unwrap(),
-        f,
         &ExecuteSettings::default(),
     )
     .unwrap();
@@ -26,22 +24,20 @@ fn motion(k: usize) -> (Task, Plan, Motion) {
 
 #[test]
 fn placement_turns_the_normal_up_and_puts_the_midpoint_on_the_ledge() {
-    let task = EXAMPLES[2].task().unwrap();
-    let f = Feature {
-        position: [10.0, 5.0],
-        width: 100.0,
-        depth: None,
-        height: None,
-    };
+    let text = EXAMPLES[2].toml.replace(
+        "[task]",
+        "[feature]\nposition = [10, 5]\nwidth = 100\n\n[task]",
+    );
+    let task = task_from_toml(&text, "t.toml").unwrap();
     for j in 0..task.pushers.len() {
-        let g = object_pose_on_feature(&task, j, &f);
+        let g = object_pose_on_feature(&task, j);
         let n = g.rotate_vector(task.pushers[j].normal());
         assert!(n[0].abs() < 1e-12 && (n[1] - 1.0).abs() < 1e-12);
         let m = g.transform_point(task.pushers[j].midpoint());
         assert!((m[0] - 10.0).abs() < 1e-9 && (m[1] - 5.0).abs() < 1e-9);
     }
     // docs/design.md §7: bottom 0°, left face −90°, right face +90°, top 180°.
-    let deg = |j: usize| object_pose_on_feature(&task, j, &f).theta.to_degrees();
+    let deg = |j: usize| object_pose_on_feature(&task, j).theta.to_degrees();
     assert!(deg(0).abs() < 1e-9);
     assert!((deg(1) + 90.0).abs() < 1e-9);
     assert!((deg(2) - 90.0).abs() < 1e-9);
@@ -56,8 +52,9 @@ fn during_pushes_the_object_is_still_with_its_pusher_on_the_ledge() {
             let p = &task.pushers[w.pusher];
             for c in p.contacts() {
                 let wc = w.object.transform_point(c);
-                assert!((wc[1] - m.feature.position[1]).abs() < 1e-9);
-                assert!((wc[0] - m.feature.position[0]).abs() <= m.feature.width / 2.0 + 1e-9);
+                let f = &m.features[p.feature()];
+                assert!((wc[1] - f.position[1]).abs() < 1e-9);
+                assert!((wc[0] - f.position[0]).abs() <= f.width / 2.0 + 1e-9);
             }
             // The gripper's pose composed with q gives the object.
             let g_inv = w.gripper.inverse().compose(w.object);
@@ -78,7 +75,7 @@ fn transfers_keep_every_vertex_above_the_ledge() {
             for v in task.object.polygon.vertices() {
                 let z = w.object.transform_point(*v)[1];
                 assert!(
-                    z >= m.feature.position[1] - 1e-9,
+                    z >= m.features[0].position[1] - 1e-9,
                     "{:?} at {}",
                     w.phase,
                     w.t
@@ -132,34 +129,18 @@ fn the_t_shape_transfer_lifts_high_enough_and_the_grasp_holds() {
 }
 
 #[test]
-fn refuses_a_ledge_narrower_than_a_pusher_and_point_pushers() {
-    let (task, plan, _) = motion(0);
-    let narrow = Feature {
-        position: [0.0, 0.0],
-        width: 10.0,
-        depth: None,
-        height: None,
-    };
-    let v = verified(&task, plan.clone()).unwrap();
-    let e = execute(&v, narrow, &ExecuteSettings::default()).unwrap_err();
-    assert!(
-        e.problem().contains("long but the ledge is 10.000 mm wide"),
-        "{e}"
-    );
-    assert_eq!(e.field(), "steps[0].pusher");
-
+fn refuses_a_point_pusher_on_a_flat_ledge() {
+    let (_, plan, _) = motion(0);
     // A point pusher needs a narrow feature, not a flat ledge.
     let text = EXAMPLES[0].toml.to_string()
         + "\n[[pusher]]\nname = \"tip\"\npoint = [0, -12.5]\nnormal = [0, 1]\nfriction = 0.5\n";
     let task = task_from_toml(&text, "tip.toml").unwrap();
     let mut plan = plan.clone();
     plan.steps[0].pusher = task.pusher_index("tip").unwrap();
-    // Past verify (which refuses it too), the ledge's own check says why.
-    assert!(verified(&task, plan.clone()).is_err());
-    let v = VerifiedPlan::checked(&task, plan);
-    let e = execute(&v, task.feature(), &ExecuteSettings::default()).unwrap_err();
+    // Verify refuses it, so execute never sees it, and says why.
+    let e = verified(&task, plan).unwrap_err().faults.join("; ");
     assert!(
-        e.problem().contains("point pusher") && e.problem().contains("narrow feature"),
+        e.contains("point pusher") && e.contains("narrow feature"),
         "{e}"
     );
 }

@@ -37,15 +37,19 @@ fn up(g: Pose, h: f64) -> Pose {
 pub(crate) fn segments<'a>(
     task: &'a Task,
     plan: &'a Plan,
-    feature: &Feature,
     placements: &'a [Pose],
     settings: &ExecuteSettings,
 ) -> (Vec<Segment<'a>>, Vec<TransferGrip>) {
     let mut segments: Vec<Segment> = Vec::new();
     let mut transfers = vec![approach(task, plan, placements, settings, &mut segments)];
     let ground = Ground {
-        top: feature.top(),
-        floor: feature.floor(),
+        top: task.highest_top(),
+        floor: task.floor(),
+        finger_top: task
+            .finger_blocking_features()
+            .iter()
+            .map(Feature::top)
+            .fold(f64::NEG_INFINITY, f64::max),
     };
     for i in 0..plan.steps.len() {
         let j = plan.steps[i].pusher;
@@ -100,12 +104,15 @@ fn approach<'a>(
     }
 }
 
-/// What a transfer must clear: the ledge's top (the object), and the floor
-/// when the ledge's height is known (the fingers too).
+/// What a transfer must clear: the highest feature's top (the object,
+/// which may pass over every feature), the floor when a feature's height
+/// gives it, and the highest top of the features the fingers cannot pass
+/// beside (the fingers: `−∞` when there is none).
 #[derive(Debug, Clone, Copy)]
 struct Ground {
     top: f64,
     floor: Option<f64>,
+    finger_top: f64,
 }
 
 /// The transfer from push `i − 1` to push `i`: lift, turn, descend.
@@ -130,19 +137,21 @@ fn between<'a>(
         )
     };
     // Lift height: the lowest vertex during the turn, at height 0, over
-    // the ledge's top; with a floor, the fingers' lowest point over it.
+    // the highest top; the fingers' lowest point over the floor and over
+    // the top of every feature they cannot pass beside.
     let reach = task.object.polygon.diameter();
     let mut low = f64::INFINITY;
     let mut worst_grip: Option<f64> = None;
     for k in 0..=TURN_SAMPLES {
         let g = turn(k as f64 / TURN_SAMPLES as f64);
         low = low.min(lowest(task, g.compose(q)) - ground.top);
+        // The fingers run from the pads (the gripper's origin) along its
+        // +z for the object's diameter, as wide as the pads.
+        let finger = g.z.min(g.z + reach * g.theta.cos()) - task.fingers.radius;
         if let Some(floor) = ground.floor {
-            // The fingers run from the pads (the gripper's origin) along
-            // its +z for the object's diameter, as wide as the pads.
-            let finger = g.z.min(g.z + reach * g.theta.cos()) - task.fingers.radius;
             low = low.min(finger - floor);
         }
+        low = low.min(finger - ground.finger_top);
         if let Some(m) = grasp_margin(task, g, q) {
             worst_grip = Some(worst_grip.map_or(m, |w: f64| w.min(m)));
         }

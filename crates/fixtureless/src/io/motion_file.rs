@@ -11,8 +11,11 @@ use serde::Serialize;
 pub struct MotionFile {
     /// Task name.
     pub task: String,
-    /// The ledge.
-    pub feature: Feature,
+    /// The feature, for a task with one (as earlier versions wrote it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feature: Option<Feature>,
+    /// Every feature of the task, in its order.
+    pub features: Vec<Feature>,
     /// The waypoints.
     pub waypoints: Vec<WaypointRecord>,
 }
@@ -26,6 +29,9 @@ pub struct WaypointRecord {
     pub phase: Phase,
     /// Pusher name.
     pub pusher: String,
+    /// The name of the feature the pusher rests on (`ledge` for a task's
+    /// single unnamed one).
+    pub feature: String,
     /// Gripper pose `[x mm, z mm, θ deg]` in the world.
     pub gripper: [f64; 3],
     /// Object pose `[x mm, z mm, θ deg]` in the world.
@@ -37,7 +43,8 @@ impl MotionFile {
     pub fn new(task: &Task, m: &Motion) -> Self {
         MotionFile {
             task: task.name.clone(),
-            feature: m.feature,
+            feature: (m.features.len() == 1).then(|| m.features[0].clone()),
+            features: m.features.clone(),
             waypoints: m
                 .waypoints
                 .iter()
@@ -45,6 +52,11 @@ impl MotionFile {
                     t: w.t,
                     phase: w.phase,
                     pusher: task.pushers[w.pusher].name().to_string(),
+                    feature: task
+                        .feature_of(&task.pushers[w.pusher])
+                        .name
+                        .clone()
+                        .unwrap_or_else(|| "ledge".to_string()),
                     gripper: w.gripper.to_mm_deg(),
                     object: w.object.to_mm_deg(),
                 })

@@ -5,7 +5,7 @@
 //! read this instead of parsing the TOML themselves.
 
 use crate::contact::PusherGeometry;
-use crate::model::{describe_balance, not_provided_on, Feature, PadFit, Task};
+use crate::model::{describe_balance, not_provided, Feature, PadFit, Task};
 use crate::planner::PlannerSettings;
 use serde::Serialize;
 
@@ -39,8 +39,12 @@ pub struct ResolvedTask {
     pub start_fit: ResolvedFit,
     /// The pad at the goal.
     pub goal_fit: ResolvedFit,
-    /// The ledge (defaults filled in).
-    pub feature: Feature,
+    /// The feature, for a task with one (defaults filled in; as earlier
+    /// versions wrote it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feature: Option<Feature>,
+    /// Every feature (defaults filled in), in the task's order.
+    pub features: Vec<Feature>,
     /// `[uncertainty]` (defaults filled in).
     pub uncertainty: ResolvedUncertainty,
     /// The planner settings (defaults filled in).
@@ -105,6 +109,10 @@ pub struct ResolvedFingers {
 pub struct ResolvedPusher {
     /// Its name.
     pub name: String,
+    /// The name of the feature it rests on (`[[feature]]`); absent for a
+    /// task's single unnamed ledge.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feature: Option<String>,
     /// `line` or `point`.
     pub kind: &'static str,
     /// Its contact points in O (`a`, `b` for a line; the point).
@@ -177,7 +185,6 @@ impl From<&crate::model::GoalBox> for ResolvedGoalRegion {
 impl ResolvedTask {
     /// The resolved form of `task` with the settings of its file.
     pub fn new(task: &Task, settings: &PlannerSettings) -> Self {
-        let feature = task.feature();
         let o = &task.object;
         let f = &task.fingers;
         ResolvedTask {
@@ -205,9 +212,10 @@ impl ResolvedTask {
                 .enumerate()
                 .map(|(j, p)| {
                     let b = task.balance(j);
-                    let why = not_provided_on(task, j, &feature);
+                    let why = not_provided(task, j);
                     ResolvedPusher {
                         name: p.name().to_string(),
+                        feature: task.feature_of(p).name.clone(),
                         kind: match p.geometry() {
                             PusherGeometry::Line { .. } => "line",
                             PusherGeometry::Point { .. } => "point",
@@ -235,7 +243,8 @@ impl ResolvedTask {
             angle_tolerance: task.angle_tolerance.to_degrees(),
             start_fit: task.pad_fit(task.start).into(),
             goal_fit: task.pad_fit(task.goal).into(),
-            feature: task.feature(),
+            feature: (task.features.len() == 1).then(|| task.features[0].clone()),
+            features: task.features.clone(),
             uncertainty: ResolvedUncertainty {
                 orientation_error: task.orientation_error.to_degrees(),
                 mass: task.uncertainty.mass,

@@ -83,14 +83,10 @@ pub struct Task {
     pub position_tolerance: f64,
     /// Goal angle tolerance, radians.
     pub angle_tolerance: f64,
-    /// The `[feature]` as written: position of the ledge's top centre.
-    pub feature_position: Option<[f64; 2]>,
-    /// Ledge width, mm, as written.
-    pub feature_width: Option<f64>,
-    /// Ledge depth along `Y`, mm, as written.
-    pub feature_depth: Option<f64>,
-    /// Ledge height above the floor, mm, as written.
-    pub feature_height: Option<f64>,
+    /// The features the pushers rest on (at least one): the `[feature]`
+    /// table, or each `[[feature]]`, with defaults filled in. Each pusher
+    /// names its own ([`Pusher::feature`]).
+    pub features: Vec<Feature>,
     /// How far (rad) gravity may be off its planned direction in the
     /// gripper frame (`[uncertainty] orientation_error`; 0 when not given):
     /// a pusher is usable robustly only if it tolerates this much
@@ -201,38 +197,33 @@ impl Task {
         self.pushers.iter().position(|p| p.name() == name)
     }
 
-    /// The ledge: the `[feature]` values, else position `[0, 0]` and a width
-    /// equal to the longest line pusher.
-    pub fn feature(&self) -> Feature {
-        Feature {
-            position: self.feature_position.unwrap_or([0.0, 0.0]),
-            // O(1) when the width is written; the default looks at every
-            // pusher, so loops over pushers take the feature once.
-            width: self
-                .feature_width
-                .unwrap_or_else(|| self.longest_line_pusher().max(1.0)),
-            depth: self.feature_depth,
-            height: self.feature_height,
-        }
+    /// The feature pusher `p` rests on.
+    pub fn feature_of(&self, p: &Pusher) -> &Feature {
+        &self.features[p.feature()]
     }
 
-    /// The length of the longest line pusher, mm (0 without one).
-    fn longest_line_pusher(&self) -> f64 {
-        self.pushers
+    /// The floor's height, world `z`, mm, when a feature's height gives it
+    /// (every feature with a height puts it at the same place).
+    pub fn floor(&self) -> Option<f64> {
+        self.features.iter().find_map(Feature::floor)
+    }
+
+    /// The features the fingers must stay out of ([`Feature::blocks_fingers`]).
+    pub fn finger_blocking_features(&self) -> Vec<Feature> {
+        self.features
             .iter()
-            .filter(|p| !p.is_point())
-            .map(|p| {
-                let c = p.contacts();
-                ((c[1][0] - c[0][0]).powi(2) + (c[1][1] - c[0][1]).powi(2)).sqrt()
-            })
-            .fold(0.0, f64::max)
+            .filter(|f| f.blocks_fingers(self.object.thickness))
+            .cloned()
+            .collect()
     }
 
-    /// The task's feature when the fingers must stay out of it
-    /// ([`Feature::blocks_fingers`]), else `None`.
-    pub fn finger_blocking_feature(&self) -> Option<Feature> {
-        let f = self.feature();
-        f.blocks_fingers(self.object.thickness).then_some(f)
+    /// The highest top of the features, world `z`, mm: what a transfer
+    /// lifts the object clear of.
+    pub fn highest_top(&self) -> f64 {
+        self.features
+            .iter()
+            .map(Feature::top)
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// The planner's metric, with this task's `L`.
@@ -267,30 +258,25 @@ impl Task {
     /// Indices of the pushers the feature can provide
     /// ([`super::not_provided`]): those any planning may use.
     pub fn provided_pushers(&self) -> Vec<usize> {
-        // The feature once, not once per pusher (it is O(pushers) itself).
-        let f = self.feature();
         (0..self.pushers.len())
-            .filter(|&j| super::not_provided_on(self, j, &f).is_none())
+            .filter(|&j| super::not_provided(self, j).is_none())
             .collect()
     }
 
     /// Indices of the pushers robust planning uses: gravity-balanced and
     /// provided by the feature.
     pub fn usable_pushers(&self) -> Vec<usize> {
-        let f = self.feature();
         (0..self.pushers.len())
-            .filter(|&j| self.is_usable(j, &f))
+            .filter(|&j| self.is_usable(j))
             .collect()
     }
 
-    /// Whether robust planning may use pusher `j` with `feature` (this
-    /// task's, [`Task::feature`], taken once by a caller looping over
-    /// pushers): gravity-balanced within the orientation error, and
-    /// provided by the feature.
-    pub fn is_usable(&self, j: usize, feature: &Feature) -> bool {
+    /// Whether robust planning may use pusher `j`: gravity-balanced within
+    /// the orientation error, and provided by its feature.
+    pub fn is_usable(&self, j: usize) -> bool {
         self.balance(j).balanced
             && self.tolerates_orientation_error(j)
-            && super::not_provided_on(self, j, feature).is_none()
+            && super::not_provided(self, j).is_none()
     }
 
     /// The largest orientation error (rad) pusher `j` tolerates while
@@ -311,11 +297,10 @@ impl Task {
 
     /// Warnings about the task: pushers left out of planning.
     pub fn warnings(&self) -> Vec<String> {
-        let f = self.feature();
         (0..self.pushers.len())
             .filter_map(|j| {
                 let name = self.pushers[j].name();
-                if let Some(why) = super::not_provided_on(self, j, &f) {
+                if let Some(why) = super::not_provided(self, j) {
                     return Some(format!(
                         "pusher \"{name}\" cannot rest on the feature ({why}); it is left out of planning"
                     ));

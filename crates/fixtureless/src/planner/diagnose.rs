@@ -198,13 +198,29 @@ fn usable_new_faces(task: &Task) -> usize {
             continue;
         }
         if let Ok(p) = crate::contact::Pusher::line(format!("face-{k}"), a, b, mu, scale) {
-            with.pushers.push(p);
+            // One on every feature (a face the task already has on one
+            // feature is skipped on all: a count, not a list).
+            for f in 0..task.features.len() {
+                with.pushers.push(p.clone().on_feature(f));
+            }
         }
     }
+    // A feature of no given width is as wide as the longest line pusher,
+    // so the new faces widen it, as they would in the task the hint asks
+    // for.
+    let longest = with.pushers[before..]
+        .iter()
+        .map(|p| {
+            let c = p.contacts();
+            (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1])
+        })
+        .fold(0.0, f64::max);
+    for f in with.features.iter_mut().filter(|f| !f.width_given) {
+        f.width = f.width.max(longest);
+    }
     // Only the new faces are tried (each check looks at every edge).
-    let feature = with.feature();
     (before..with.pushers.len())
-        .filter(|&j| with.is_usable(j, &feature))
+        .filter(|&j| with.is_usable(j))
         .count()
 }
 

@@ -31,7 +31,7 @@ impl Space {
         let Ok(verified) = crate::verify::verified(task, plan) else {
             return f64::INFINITY;
         };
-        match crate::execute::execute(&verified, task.feature(), &settings) {
+        match crate::execute::execute(&verified, &settings) {
             Ok(m) => m.waypoints.last().map_or(0.0, |w| w.t),
             Err(_) => f64::INFINITY,
         }

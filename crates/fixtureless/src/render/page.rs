@@ -64,7 +64,7 @@ struct PageData<'a> {
     title: String,
     subtitle: String,
     task: PageTask<'a>,
-    feature: crate::execute::Feature,
+    features: Vec<crate::execute::Feature>,
     /// The fingers cannot pass beside the feature ([`crate::model::Feature::blocks_fingers`]).
     fingers_blocked: bool,
     steps: usize,
@@ -157,8 +157,11 @@ pub fn plan_html(verified: &VerifiedPlan<'_>, motion: &Motion, tree: TreeView<'_
                 })
                 .collect(),
         },
-        feature: motion.feature,
-        fingers_blocked: motion.feature.blocks_fingers(task.object.thickness),
+        features: motion.features.clone(),
+        fingers_blocked: motion
+            .features
+            .iter()
+            .any(|f| f.blocks_fingers(task.object.thickness)),
         steps: plan.steps.len(),
         frames,
         tree,

@@ -62,7 +62,7 @@ fn ledge_outline(task: &Task, panel: &PanelPlan, q: Pose, depth: f64) -> [[f64; 
     } else {
         [n[1], -n[0]]
     };
-    let half = 0.5 * task.feature().width;
+    let half = 0.5 * task.feature_of(pusher).width;
     let p = |u: f64, v: f64| {
         panel.to_panel(
             q,

@@ -59,7 +59,7 @@ pub fn task_file(data: &[u8]) {
                 report.faults
             );
             let v = fixtureless::verify::verified(&task, out.plan.clone()).unwrap();
-            let _ = execute(&v, task.feature(), &ExecuteSettings::default());
+            let _ = execute(&v, &ExecuteSettings::default());
         }
     }
 }
@@ -82,7 +82,7 @@ pub fn plan_file(data: &[u8]) {
             assert!(!report.ok());
             continue;
         };
-        if let Ok(m) = execute(&plan, task.feature(), &ExecuteSettings::default()) {
+        if let Ok(m) = execute(&plan, &ExecuteSettings::default()) {
             for w in &m.waypoints {
                 assert!(w.t.is_finite() && w.gripper.x.is_finite() && w.object.theta.is_finite());
             }

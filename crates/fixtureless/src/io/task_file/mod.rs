@@ -5,6 +5,7 @@
 //! once.
 
 pub mod auto;
+mod features;
 mod goal;
 mod pusher;
 pub mod schema;

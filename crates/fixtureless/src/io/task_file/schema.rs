@@ -83,9 +83,10 @@ pub struct TaskFile {
     /// Planner settings, kept as written for the planner to read.
     #[serde(default)]
     pub planner: Option<toml::Table>,
-    /// The environment feature the plan is executed against.
+    /// The environment features the plan is executed against: one
+    /// `[feature]` table, or several `[[feature]]` tables.
     #[serde(default)]
-    pub feature: Option<FeatureSection>,
+    pub feature: Option<FeatureSections>,
     /// Pushers made from the polygon itself.
     #[serde(default)]
     pub auto_pushers: Option<AutoPushersSection>,
@@ -126,10 +127,50 @@ pub struct AutoPushersSection {
     pub friction: Option<FrictionSpec>,
 }
 
-/// `[feature]`: a horizontal ledge whose top surface is `z = 0` in the world.
+/// `[feature]` (one table: the task's single ledge, its pushers named as
+/// written) or `[[feature]]` (several, each named; a pusher on feature
+/// `fin` is named `face@fin`).
+#[derive(Debug, Clone)]
+pub enum FeatureSections {
+    /// `[feature]`.
+    One(FeatureSection),
+    /// `[[feature]]`.
+    Many(Vec<FeatureSection>),
+}
+
+impl<'de> Deserialize<'de> for FeatureSections {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::value::{MapAccessDeserializer, SeqAccessDeserializer};
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = FeatureSections;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a [feature] table or [[feature]] tables")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                a: A,
+            ) -> Result<Self::Value, A::Error> {
+                FeatureSection::deserialize(MapAccessDeserializer::new(a)).map(FeatureSections::One)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                a: A,
+            ) -> Result<Self::Value, A::Error> {
+                Vec::deserialize(SeqAccessDeserializer::new(a)).map(FeatureSections::Many)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// One feature: a horizontal ledge, its top centre at `position`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FeatureSection {
+    /// Its name: required in `[[feature]]` (pushers on it are named
+    /// `face@name`), optional in `[feature]`.
+    pub name: Option<String>,
     /// World position of the ledge's top centre `[x, z]`, mm; default `[0, 0]`.
     pub position: Option<Exact<2>>,
     /// Ledge width, mm; default: wide enough for every line pusher.
@@ -193,6 +234,9 @@ pub struct PusherSection {
     /// Pusher friction `μ_p`, or an interval of it; default the feature's
     /// (`[feature] friction`).
     pub friction: Option<FrictionSpec>,
+    /// With `[[feature]]`: the one feature it rests on (by name); default
+    /// every feature, one pusher `name@feature` on each.
+    pub feature: Option<String>,
 }
 
 /// `[task] goal_region = { x = [min, max], z = [min, max], theta = [min, max] }`

@@ -2,8 +2,9 @@
 //! in the file's order (so the first problem reported is the first in the
 //! file).
 
+use super::features::Draft;
 use super::pusher::validate_pusher;
-use super::schema::{Exact, FeatureSection, FingersSection, ObjectSection, TaskFile};
+use super::schema::{Exact, FingersSection, ObjectSection, PusherSection, TaskFile};
 use super::values::{bounded, bounded_with, coordinates, finite, friction, length, positive};
 use super::LoadedTask;
 use crate::contact::Pusher;
@@ -30,7 +31,10 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
     }
     let object = object(file, &raw.object)?;
     let fingers = fingers(file, &raw.fingers)?;
-    let pushers = pushers(file, &raw, &object)?;
+    let (drafts, many) = super::features::drafts(file, raw.feature.as_ref())?;
+    super::features::check_pusher_features(file, &raw.pusher, &drafts, many)?;
+    let (pushers, features) =
+        super::features::pushers_on_features(file, &raw, &object, &drafts, many)?;
     let super::goal::Ends {
         start,
         goal,
@@ -39,21 +43,17 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         angle_tolerance,
     } = super::goal::start_and_goal(file, &raw.task)?;
     let settings = planner(file, raw.planner)?;
-    let (feature_position, feature_width, feature_depth, feature_height) =
-        feature(file, raw.feature.as_ref())?;
-    if feature_depth.is_some() && object.thickness.is_none() {
-        return Err(Error::task(
-            file,
-            "feature.depth",
-            "needs the object's thickness (`[object] thickness`, mm along Y): the fingers pass beside a feature thinner than the object and must stay out of one at least as deep",
-        ));
+    if let Some(d) = drafts.iter().find(|d| d.depth.is_some()) {
+        if object.thickness.is_none() {
+            return Err(Error::task(
+                file,
+                format!("{}.depth", d.field),
+                "needs the object's thickness (`[object] thickness`, mm along Y): the fingers pass beside a feature thinner than the object and must stay out of one at least as deep",
+            ));
+        }
     }
     let (orientation_error, uncertainty) =
         super::uncertainty::uncertainty(file, raw.uncertainty.as_ref())?;
-    let pushers = match feature_width {
-        Some(w) => rest_on_ledge(file, pushers, w, &object)?,
-        None => pushers,
-    };
     let mut task = Task {
         name: raw.name,
         source: file.to_string(),
@@ -65,10 +65,7 @@ pub(super) fn validate(raw: TaskFile, file: &str) -> Result<LoadedTask, Error> {
         goal_box,
         position_tolerance,
         angle_tolerance,
-        feature_position,
-        feature_width,
-        feature_depth,
-        feature_height,
+        features,
         orientation_error,
         uncertainty,
     };
@@ -202,7 +199,16 @@ fn fingers(file: &str, f: &FingersSection) -> Result<Fingers, Error> {
     })
 }
 
-fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pusher>, Error> {
+/// The pushers `raw.pusher[i]` for `i` in `explicit` (those on feature
+/// `d`) and `raw`'s automatic ones, with `d`'s friction where they set
+/// none.
+pub(super) fn pushers(
+    file: &str,
+    raw: &TaskFile,
+    explicit: &[usize],
+    object: &ObjectModel,
+    d: &Draft,
+) -> Result<Vec<Pusher>, Error> {
     if raw.pusher.len() > limits::MAX_PUSHERS {
         return Err(Error::task(
             file,
@@ -221,18 +227,15 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
             "no [[pusher]] given; a task needs at least one (or [auto_pushers])",
         ));
     }
-    // The ledge's friction, checked under its own name, for every pusher
-    // that does not set one.
-    let ledge_friction = raw.feature.as_ref().and_then(|f| f.friction);
-    if let Some(spec) = ledge_friction {
-        super::values::friction_spec(file, "feature.friction", spec)?;
-    }
-    let mut pushers: Vec<Pusher> = Vec::with_capacity(raw.pusher.len());
+    // The feature's friction (checked under its own name) for every
+    // pusher that does not set one.
+    let ledge_friction = d.friction;
+    let mut pushers: Vec<Pusher> = Vec::with_capacity(explicit.len());
     // Names to indices: a duplicate is found in O(1), not by a scan of all
     // the pushers before it (10,000 faces).
     let mut names: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
-    for (i, sec) in raw.pusher.iter().enumerate() {
-        let p = validate_pusher(file, i, sec, object, ledge_friction)?;
+    for &i in explicit {
+        let p = validate_pusher(file, i, &raw.pusher[i], object, ledge_friction)?;
         if let Some(&j) = names.get(p.name()) {
             return Err(Error::task(
                 file,
@@ -244,11 +247,18 @@ fn pushers(file: &str, raw: &TaskFile, object: &ObjectModel) -> Result<Vec<Pushe
         pushers.push(p);
     }
     if let Some(sec) = &raw.auto_pushers {
+        // The explicit pushers on this feature replace automatic ones on
+        // the same face.
+        let on: std::borrow::Cow<[PusherSection]> = if explicit.len() == raw.pusher.len() {
+            std::borrow::Cow::Borrowed(&raw.pusher)
+        } else {
+            explicit.iter().map(|&i| raw.pusher[i].clone()).collect()
+        };
         let auto = super::auto::auto_pushers(
             file,
             sec,
             &object.polygon,
-            &raw.pusher,
+            &on,
             object.characteristic_length,
             ledge_friction,
         )?;
@@ -320,70 +330,4 @@ fn planner(file: &str, table: Option<toml::Table>) -> Result<PlannerSettings, Er
     })?;
     settings.validate().map_err(|e| e.in_task_file(file))?;
     Ok(settings)
-}
-
-/// A line pusher longer than the ledge is wide rests on part of its face:
-/// the ledge-wide stretch centred under the centre of mass (clamped to the
-/// face), whose ends become the pusher's contacts and friction cone
-/// (docs/design.md §7).
-fn rest_on_ledge(
-    file: &str,
-    pushers: Vec<Pusher>,
-    width: f64,
-    object: &ObjectModel,
-) -> Result<Vec<Pusher>, Error> {
-    pushers
-        .into_iter()
-        .map(|p| {
-            let crate::contact::PusherGeometry::Line { a, b } = *p.geometry() else {
-                return Ok(p);
-            };
-            let d = [b[0] - a[0], b[1] - a[1]];
-            let len = d[0].hypot(d[1]);
-            if len <= width + 1e-9 {
-                return Ok(p);
-            }
-            let t = [d[0] / len, d[1] / len];
-            let c = object.center_of_mass;
-            let along = (c[0] - a[0]) * t[0] + (c[1] - a[1]) * t[1];
-            let s0 = (along - 0.5 * width).clamp(0.0, len - width);
-            let at = |s: f64| [a[0] + s * t[0], a[1] + s * t[1]];
-            Pusher::line(
-                p.name().to_string(),
-                at(s0),
-                at(s0 + width),
-                p.friction(),
-                object.characteristic_length,
-            )
-            .map_err(|e| Error::task(file, format!("pusher \"{}\"", p.name()), e.to_string()))
-        })
-        .collect()
-}
-
-#[allow(clippy::type_complexity)]
-fn feature(
-    file: &str,
-    f: Option<&FeatureSection>,
-) -> Result<(Option<[f64; 2]>, Option<f64>, Option<f64>, Option<f64>), Error> {
-    let Some(f) = f else {
-        return Ok((None, None, None, None));
-    };
-    let position = f.position.map(|p| p.0);
-    if let Some(p) = position {
-        finite(file, "feature.position", &p)?;
-        coordinates(file, "feature.position", &p)?;
-    }
-    let w = f
-        .width
-        .map(|w| length(file, "feature.width", w))
-        .transpose()?;
-    let depth = f
-        .depth
-        .map(|d| length(file, "feature.depth", d))
-        .transpose()?;
-    let height = f
-        .height
-        .map(|h| length(file, "feature.height", h))
-        .transpose()?;
-    Ok((position, w, depth, height))
 }

@@ -78,10 +78,13 @@ mod tests {
 
     fn ledge() -> Feature {
         Feature {
+            name: None,
             position: [0.0, 0.0],
             width: 20.0,
+            width_given: true,
             depth: Some(30.0),
             height: None,
+            friction: None,
         }
     }
 
@@ -127,10 +130,8 @@ mod tests {
     #[test]
     fn only_a_feature_at_least_as_deep_as_the_object_blocks_the_fingers() {
         let mut f = Feature {
-            position: [0.0, 0.0],
-            width: 20.0,
             depth: None,
-            height: None,
+            ..ledge()
         };
         assert!(!f.blocks_fingers(Some(20.0)));
         f.depth = Some(19.9);

@@ -17,32 +17,59 @@ use crate::contact::Pusher;
 use crate::se2::Pose;
 use serde::Serialize;
 
-/// The ledge a plan is executed against (docs/design.md §7): a box whose
-/// top centre is at `position` in the world, `width` wide, `height` tall
-/// above the floor when the task says, `depth` along `Y` when it says. What
-/// the rest of the crate asks of a feature goes through its methods (its
-/// top, its span, its floor, its outline) and this module's functions (the
-/// faces it provides, where the object sits on it, a finger's clearance),
-/// so a second kind (a rod, a corner) is a change here and in the few
-/// places docs/design.md §7 lists.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// A feature a plan is executed against (docs/design.md §7): a ledge, a
+/// box whose top centre is at `position` in the world, `width` wide,
+/// `height` tall above the floor when the task says, `depth` along `Y` when
+/// it says. A task has one or more ([`Task::features`]); each pusher is a
+/// face resting on one of them ([`Pusher::feature`]). What the rest of the
+/// crate asks of a feature goes through its methods (its top, its span, its
+/// floor, its outline) and this module's functions (the faces it provides,
+/// where the object sits on it, a finger's clearance), so a second kind (a
+/// rod, a corner) is a change here and in the few places docs/design.md §7
+/// lists.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Feature {
+    /// Its name (`[[feature]] name`); `None` for the one ledge of a task
+    /// with a single `[feature]` table (or none), whose pushers keep their
+    /// own names.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
     /// World position of its top centre, mm.
     pub position: [f64; 2],
     /// Its width, mm.
     pub width: f64,
+    /// Whether the task gave the width; else it is the longest line
+    /// pusher's length, and grows with the faces a task adds
+    /// (`[auto_pushers]`).
+    #[serde(skip)]
+    pub width_given: bool,
     /// Its depth along `Y` (the grasp axis), mm, when the task gives it
     /// (`[feature] depth`); `None`: thinner than the object, as in the
     /// paper's experiments, so the fingers pass beside it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub depth: Option<f64>,
     /// Its height above the floor, mm, when the task gives it (`[feature]
-    /// height`); `None`: the floor is out of reach.
+    /// height`, or another feature's height puts the floor where this
+    /// one stands); `None`: the floor is out of reach.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub height: Option<f64>,
+    /// The friction `[low, high]` of a contact with it as the task gives it
+    /// (`[feature] friction`; a single value twice): every pusher on it
+    /// that sets no friction of its own has it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub friction: Option<[f64; 2]>,
 }
 
 impl Feature {
+    /// How messages name it: `the ledge` for a task's single unnamed
+    /// ledge, else `feature "fin"`.
+    pub fn label(&self) -> String {
+        match &self.name {
+            None => "the ledge".to_string(),
+            Some(n) => format!("feature \"{n}\""),
+        }
+    }
+
     /// Whether the fingers cannot pass beside the feature: it is at least
     /// as deep as the object (of `thickness` along `Y`) is thick, so the
     /// pads, and the fingers reaching up from them, must stay out of it
@@ -79,11 +106,12 @@ impl Feature {
     }
 }
 
-/// `g_WO,j`: the object's world pose while pusher `j` rests on the
+/// `g_WO,j`: the object's world pose while pusher `j` rests on its
 /// feature: its normal turned to `+z` (`cos φ_j = n_z`, `sin φ_j = −n_x`),
-/// its contact midpoint on the ledge's top centre.
-pub fn object_pose_on_feature(task: &Task, j: usize, feature: &Feature) -> Pose {
-    pose_on(&task.pushers[j], feature)
+/// its contact midpoint on the feature's top centre.
+pub fn object_pose_on_feature(task: &Task, j: usize) -> Pose {
+    let p = &task.pushers[j];
+    pose_on(p, task.feature_of(p))
 }
 
 /// `g_WO` while `pusher` rests on `feature` (see [`object_pose_on_feature`]).
@@ -99,14 +127,13 @@ fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
     Pose::new(feature.position[0] - r[0], feature.top() - r[1], phi)
 }
 
-/// Why the task's feature cannot provide pusher `j`, or `None` when it can.
+/// Why pusher `j` of `task` cannot rest on its feature, or `None` when it
+/// can: a line pusher no longer than the feature is wide, with the object,
+/// so placed, out of that feature's solid, of every other feature's and
+/// above the floor.
 pub fn not_provided(task: &Task, j: usize) -> Option<String> {
-    not_provided_on(task, j, &task.feature())
-}
-
-/// Why `feature` cannot provide pusher `j` of `task`, or `None`.
-pub fn not_provided_on(task: &Task, j: usize, feature: &Feature) -> Option<String> {
     let p = &task.pushers[j];
+    let feature = task.feature_of(p);
     if p.is_point() {
         return Some(
             "it is a point pusher, which needs a narrow feature (a rod, a knife edge), not a flat ledge"
@@ -116,8 +143,12 @@ pub fn not_provided_on(task: &Task, j: usize, feature: &Feature) -> Option<Strin
     let c = p.contacts();
     let len = (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1]);
     if len > feature.width + 1e-9 {
+        let what = match &feature.name {
+            None => "the ledge".to_string(),
+            Some(n) => format!("the ledge \"{n}\""),
+        };
         return Some(format!(
-            "it is {len:.3} mm long but the ledge is {:.3} mm wide: the whole segment must rest on it",
+            "it is {len:.3} mm long but {what} is {:.3} mm wide: the whole segment must rest on it",
             feature.width
         ));
     }
@@ -125,12 +156,54 @@ pub fn not_provided_on(task: &Task, j: usize, feature: &Feature) -> Option<Strin
     // A face on the line of a hull edge: nothing reaches past that line,
     // so nothing can cut into the ledge (O(log n); the scan below is O(n),
     // and a 10,000-face part has 10,000 faces to ask about).
-    let cut = if task.object.polygon.is_supported_by(c[0], c[1], tol) {
+    let supported = task.object.polygon.is_supported_by(c[0], c[1], tol);
+    let g = pose_on(p, feature);
+    let cut = if supported {
         None
     } else {
-        cut_into(task, p, feature, tol)
+        cut_into(task, g, feature, tol).map(|(depth, edge)| {
+            format!(
+                "with it on {l} the object would cut {depth:.3} mm into {l} (edge {edge}): the faces beside it stand below the ledge's top",
+                l = feature.label()
+            )
+        })
     };
     cut.or_else(|| below_floor(task, p, feature, tol))
+        .or_else(|| into_other(task, p, g, supported, tol))
+}
+
+/// Why the object at world pose `g` (pusher `p` resting on its feature)
+/// would overlap another feature of the task, or `None`. Each other feature
+/// is first ruled out in `O(log n)` by the object's extent (support queries
+/// on the hull), then by the scan of every edge.
+fn into_other(task: &Task, p: &Pusher, g: Pose, supported: bool, tol: f64) -> Option<String> {
+    let own = task.feature_of(p);
+    let poly = &task.object.polygon;
+    let extent = |d: [f64; 2]| poly.support(g.inverse().rotate_vector(d));
+    let (x_lo, x_hi) = (g.x - extent([-1.0, 0.0]), g.x + extent([1.0, 0.0]));
+    let z_lo = g.z - extent([0.0, -1.0]);
+    task.features
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| k != p.feature())
+        .find_map(|(_, other)| {
+            let [l, r] = other.span();
+            if x_hi <= l + tol || x_lo >= r - tol || z_lo >= other.top() - tol {
+                return None;
+            }
+            // On a supporting line at the own top, nothing reaches below
+            // it: a lower feature cannot be reached.
+            if supported && other.top() <= own.top() + tol {
+                return None;
+            }
+            cut_into(task, g, other, tol).map(|(depth, edge)| {
+                format!(
+                    "with it on {} the object would run {depth:.3} mm into {} (edge {edge})",
+                    own.label(),
+                    other.label()
+                )
+            })
+        })
 }
 
 /// Why the object, with pusher `p` resting on `feature`, would reach below
@@ -144,18 +217,18 @@ fn below_floor(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<S
     let lowest = g.z - task.object.polygon.support(down);
     (lowest < floor - tol).then(|| {
         format!(
-            "with it on the ledge the object would reach {:.3} mm below the floor (the ledge is {} mm tall): the part hangs lower than the ledge's side",
+            "with it on {l} the object would reach {:.3} mm below the floor ({l} is {} mm tall): the part hangs lower than the ledge's side",
             floor - lowest,
-            crate::limits::show(feature.height.unwrap_or(0.0))
+            crate::limits::show(feature.height.unwrap_or(0.0)),
+            l = feature.label()
         )
     })
 }
 
-/// Why the object would cut into `feature` with pusher `p` resting on it
-/// (an edge beside the face below the ledge's top within its width, by
-/// more than `tol`), or `None`: the scan of every edge.
-fn cut_into(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
-    let g = pose_on(p, feature);
+/// How deep (mm) the object at world pose `g` cuts into `feature`'s
+/// solid, and the first edge that does (an edge below its top within its
+/// width, by more than `tol`), or `None`: the scan of every edge.
+fn cut_into(task: &Task, g: Pose, feature: &Feature, tol: f64) -> Option<(f64, usize)> {
     let [l, r] = feature.span();
     let (xl, xr) = (l + tol, r - tol);
     let top = feature.top() - tol;
@@ -178,10 +251,7 @@ fn cut_into(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<Stri
         };
         let z = at(lo[0].max(xl)).min(at(hi[0].min(xr)));
         if z < top {
-            return Some(format!(
-                "with it on the ledge the object would cut {:.3} mm into the ledge (edge {i}): the faces beside it stand below the ledge's top",
-                feature.top() - z
-            ));
+            return Some((feature.top() - z, i));
         }
     }
     None

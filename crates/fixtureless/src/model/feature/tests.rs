@@ -39,13 +39,14 @@ fn the_hull_shortcut_agrees_with_the_scan_of_every_edge() {
             continue;
         };
         let t = task_from_toml(&text, "family.toml").unwrap();
-        let f = t.feature();
+        let f = t.features[0].clone();
         let tol = 1e-6 * t.object.polygon.diameter();
         for p in t.pushers.iter().filter(|p| !p.is_point()) {
             let c = p.contacts();
             if t.object.polygon.is_supported_by(c[0], c[1], tol) {
                 supported += 1;
-                assert_eq!(cut_into(&t, p, &f, tol), None, "{}: {}", index, p.name());
+                let g = object_pose_on(p, &f);
+                assert_eq!(cut_into(&t, g, &f, tol), None, "{}: {}", index, p.name());
             } else {
                 scanned += 1;
             }
@@ -73,17 +74,10 @@ fn a_wide_ledge_provides_outer_faces_not_a_groove_floor_or_a_point() {
     assert_eq!(t.pushers[0].contacts(), vec![[-15.0, -20.0], [15.0, -20.0]]);
     assert_eq!(not_provided(&t, 0), None);
     assert_eq!(not_provided(&t, 1), None);
-    // Given another ledge than the task's, a face longer than it is not
-    // provided.
-    let other = Feature {
-        position: [0.0, 0.0],
-        width: 10.0,
-        depth: None,
-        height: None,
-    };
-    assert!(not_provided_on(&t, 0, &other)
-        .unwrap()
-        .contains("30.000 mm long"));
+    // On a ledge narrower than a face, the face is trimmed to the ledge.
+    let tiny = U.replace("[task]", "[feature]\nwidth = 10\n[task]");
+    let t = task_from_toml(&tiny, "u.toml").unwrap();
+    assert_eq!(t.pushers[0].contacts(), vec![[-5.0, -20.0], [5.0, -20.0]]);
     // Moved off the ledge's centre line, the outer face still rests on
     // a wide ledge: the block below is what matters, not the world's
     // lowest vertex.

@@ -19,29 +19,19 @@ use crate::model::Feature;
 use crate::se2::{Pose, Twist};
 
 impl MotionValidator {
-    /// The same validator, with the fingers kept out of `feature` (`None`:
-    /// they pass beside it). [`MotionValidator::new`] takes the task's
-    /// [`crate::model::Task::finger_blocking_feature`]; `execute` checks
-    /// against the ledge it is given.
-    pub fn with_finger_feature(mut self, feature: Option<Feature>) -> Self {
-        self.finger_feature = feature;
-        self
+    /// Whether the fingers must stay out of some feature (one at least as
+    /// deep as the object is thick) or above a floor.
+    pub fn checks_fingers(&self) -> bool {
+        !self.finger_features.is_empty() || self.floor.is_some()
     }
 
-    /// The feature the fingers must stay out of, if any.
-    pub fn finger_feature(&self) -> Option<Feature> {
-        self.finger_feature
+    /// The features the fingers must stay out of (empty: they pass beside
+    /// every one).
+    pub fn finger_features(&self) -> &[Feature] {
+        &self.finger_features
     }
 
-    /// The same validator, with the pads and fingers kept above the floor
-    /// of `feature` (`None`, or a feature of unknown height: no floor).
-    /// [`MotionValidator::new`] takes the task's feature.
-    pub fn with_floor(mut self, feature: Option<Feature>) -> Self {
-        self.floor_feature = feature.filter(|f| f.floor().is_some());
-        self
-    }
-
-    /// The finger at `q` in the world while `pusher` rests on `feature`.
+    /// The finger at `q` in the world while the object is at `g_wo`.
     fn finger_at(&self, q: Pose, g_wo: Pose) -> FingerOutline {
         let a = g_wo.theta - q.theta;
         FingerOutline {
@@ -52,34 +42,45 @@ impl MotionValidator {
         }
     }
 
-    /// How far (mm) the finger at `q` is from the feature's solid while
-    /// `pusher` rests on it, less the pad radius; `None` when the fingers
-    /// pass beside the feature.
-    pub fn finger_clearance(&self, q: Pose, pusher: &Pusher) -> Option<f64> {
-        let f = self.finger_feature?;
-        let g = object_pose_on(pusher, &f);
-        Some(finger_clearance(&self.finger_at(q, g), &f))
+    /// The object's world pose while `pusher` rests on its feature.
+    fn placed(&self, pusher: &Pusher) -> Pose {
+        object_pose_on(pusher, &self.features[pusher.feature()])
     }
 
-    /// The pads (and the fingers above them) clear of the feature all along
-    /// the push `from · exp(s v)` of `pusher`; `Ok` when they pass beside
-    /// it.
+    /// How far (mm) the finger at `q` is from the nearest solid it must
+    /// stay out of while `pusher` rests on its feature, less the pad
+    /// radius; `None` when the fingers pass beside every feature.
+    pub fn finger_clearance(&self, q: Pose, pusher: &Pusher) -> Option<f64> {
+        if self.finger_features.is_empty() {
+            return None;
+        }
+        let finger = self.finger_at(q, self.placed(pusher));
+        Some(self.solid_clearance(&finger))
+    }
+
+    fn solid_clearance(&self, finger: &FingerOutline) -> f64 {
+        self.finger_features
+            .iter()
+            .map(|b| finger_clearance(finger, b))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The pads (and the fingers above them) clear of every feature they
+    /// cannot pass beside, and above the floor, all along the push `from ·
+    /// exp(s v)` of `pusher`; `Ok` when there is nothing to clear.
     pub fn check_fingers(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
-        let Some(f) = self.finger_feature.or(self.floor_feature) else {
+        if !self.checks_fingers() {
             return Ok(());
-        };
-        let g = object_pose_on(pusher, &f);
+        }
+        let g = self.placed(pusher);
         let path = PadPath::new(from, v);
         let speed = path.speed(v) + self.finger_length * v.omega.abs();
-        // (clearance from the feature's solid, from the floor)
+        // (clearance from the features' solids, from the floor)
         let both = |s: f64| {
             let finger = self.finger_at(from.step(v.scale(s)), g);
-            let solid = self
-                .finger_feature
-                .map_or(f64::INFINITY, |b| finger_clearance(&finger, &b));
+            let solid = self.solid_clearance(&finger);
             let floor = self
-                .floor_feature
-                .and_then(|b| b.floor())
+                .floor
                 .map_or(f64::INFINITY, |z| floor_clearance(&finger, z));
             (solid, floor)
         };

@@ -59,12 +59,14 @@ pub struct MotionValidator {
     /// The task's orientation error (rad): eq. (7) must hold for every
     /// gravity direction within it.
     orientation_error: f64,
-    /// The feature the fingers must stay out of (see `fingers.rs`), or
-    /// `None` when they pass beside it.
-    finger_feature: Option<Feature>,
-    /// The feature whose floor the pads and fingers must stay above, when
-    /// its height is known.
-    floor_feature: Option<Feature>,
+    /// The task's features, where the pushers rest (see `fingers.rs`).
+    features: std::sync::Arc<[Feature]>,
+    /// The features the fingers must stay out of: those they cannot pass
+    /// beside.
+    finger_features: std::sync::Arc<[Feature]>,
+    /// The floor the pads and fingers must stay above, when a feature's
+    /// height gives it.
+    floor: Option<f64>,
     /// How far the fingers reach from the pads (mm): the object's
     /// diameter, so that they reach past it to the palm.
     finger_length: f64,
@@ -83,8 +85,9 @@ impl MotionValidator {
             metric: task.metric(),
             fingers: task.limit_surface(),
             orientation_error: task.orientation_error,
-            finger_feature: task.finger_blocking_feature(),
-            floor_feature: Some(task.feature()).filter(|f| f.floor().is_some()),
+            features: task.features.clone().into(),
+            finger_features: task.finger_blocking_features().into(),
+            floor: task.floor(),
             finger_length: task.object.polygon.diameter(),
         }
     }

@@ -111,7 +111,7 @@ proptest! {
             .replace("[task]", "[feature]\ndepth = 30\n\n[task]");
         let task = crate::io::task_from_toml(&text, "square").unwrap();
         let val = MotionValidator::new(&task);
-        prop_assert!(val.finger_feature().is_some());
+        prop_assert!(!val.finger_features().is_empty());
         let p = &task.pushers[which];
         let from = Pose::new(x, z, th);
         let v = Twist::new(v.0, v.1, v.2);

@@ -1,0 +1,258 @@
+//! A workcell, not a ledge (issue 22): several `[[feature]]` tables, every
+//! face a pusher on each feature (`face@feature`), planning, verifying and
+//! executing across them.
+
+use fixtureless::execute::{execute, ExecuteSettings, Phase};
+use fixtureless::io::{LoadedTask, MotionFile, PlanFile};
+use fixtureless::model::not_provided;
+use fixtureless::planner::{PlannerStatus, TrrtStar};
+use fixtureless::verify::verified;
+
+const SQUARE: &str = r#"
+name = "square"
+[object]
+polygon = [[-20, -20], [20, -20], [20, 20], [-20, 20]]
+mass = 0.1
+thickness = 20
+[fingers]
+radius = 5
+friction = 0.8
+grasp_force = 15
+[[pusher]]
+name = "bottom"
+a = [-20, -20]
+b = [20, -20]
+[[pusher]]
+name = "left"
+a = [-20, 20]
+b = [-20, -20]
+friction = 0.3
+FEATURES
+[task]
+start = [0, 0, 0]
+goal = [5, 5, 0]
+"#;
+
+const TWO: &str = r#"
+[[feature]]
+name = "table-edge"
+position = [0, 0]
+width = 80
+friction = 0.5
+[[feature]]
+name = "fin"
+position = [150, 0]
+width = 6
+height = 40
+depth = 10
+friction = [0.7, 0.9]
+"#;
+
+fn square(features: &str) -> Result<LoadedTask, fixtureless::Error> {
+    LoadedTask::from_toml_str(&SQUARE.replace("FEATURES", features), "square.toml")
+}
+
+fn workcell() -> LoadedTask {
+    let text = include_str!("../tasks/workcell/l-bracket-edge-block.toml");
+    LoadedTask::from_toml_str(text, "l-bracket-edge-block.toml").unwrap()
+}
+
+#[test]
+fn every_face_is_a_pusher_on_every_feature_with_the_features_friction() {
+    let t = square(TWO).unwrap().task;
+    let names: Vec<&str> = t.pushers.iter().map(|p| p.name()).collect();
+    assert_eq!(
+        names,
+        [
+            "bottom@table-edge",
+            "left@table-edge",
+            "bottom@fin",
+            "left@fin"
+        ]
+    );
+    let on: Vec<usize> = t.pushers.iter().map(|p| p.feature()).collect();
+    assert_eq!(on, [0, 0, 1, 1]);
+    // The feature's friction unless the pusher sets its own.
+    assert_eq!(t.pushers[0].friction(), 0.5);
+    assert_eq!(t.pushers[1].friction(), 0.3);
+    assert_eq!(t.pushers[2].friction_range(), Some([0.7, 0.9]));
+    assert_eq!(t.pushers[3].friction(), 0.3);
+    // On the 6 mm fin each face rests on the 6 mm under the centre of mass.
+    assert_eq!(t.pushers[2].contacts(), vec![[-3.0, -20.0], [3.0, -20.0]]);
+    // One floor: the fin's height puts it at z = −40, and the table edge
+    // stands on it.
+    assert_eq!(t.floor(), Some(-40.0));
+    assert_eq!(t.features[0].height, Some(40.0));
+}
+
+#[test]
+fn a_pusher_may_name_its_one_feature() {
+    let text = SQUARE
+        .replace("FEATURES", TWO)
+        .replace("friction = 0.3\n", "friction = 0.3\nfeature = \"fin\"\n");
+    let t = LoadedTask::from_toml_str(&text, "square.toml")
+        .unwrap()
+        .task;
+    let names: Vec<&str> = t.pushers.iter().map(|p| p.name()).collect();
+    assert_eq!(names, ["bottom@table-edge", "bottom@fin", "left@fin"]);
+}
+
+#[test]
+fn one_feature_table_reads_as_before() {
+    let t = square("[feature]\nwidth = 70\nfriction = 0.5")
+        .unwrap()
+        .task;
+    let names: Vec<&str> = t.pushers.iter().map(|p| p.name()).collect();
+    assert_eq!(names, ["bottom", "left"]);
+    assert_eq!(t.features.len(), 1);
+    assert_eq!(t.features[0].name, None);
+}
+
+#[test]
+fn bad_features_are_refused_naming_the_field() {
+    let err = |features: &str| square(features).unwrap_err().to_string();
+    let e = err("[[feature]]\nwidth = 80\nfriction = 0.5");
+    assert!(
+        e.contains("feature[0].name") && e.contains("is missing"),
+        "{e}"
+    );
+    let e =
+        err("[[feature]]\nname = \"a\"\nfriction = 0.5\n[[feature]]\nname = \"a\"\nfriction = 0.5");
+    assert!(
+        e.contains("feature[1].name") && e.contains("duplicate"),
+        "{e}"
+    );
+    let e = err("[[feature]]\nname = \"a@b\"\nfriction = 0.5");
+    assert!(e.contains("feature[0].name") && e.contains("@"), "{e}");
+    let e = err("[[feature]]\nname = \"a\"\nheight = 40\nfriction = 0.5\n[[feature]]\nname = \"b\"\nposition = [100, 10]\nheight = 40\nfriction = 0.5");
+    assert!(
+        e.contains("feature[1].height") && e.contains("one floor"),
+        "{e}"
+    );
+    let e = err("[[feature]]\nname = \"a\"\nheight = 40\nfriction = 0.5\n[[feature]]\nname = \"b\"\nposition = [100, -50]\nfriction = 0.5");
+    assert!(
+        e.contains("feature[1].position") && e.contains("floor"),
+        "{e}"
+    );
+    let e = err("[[feature]]\nname = \"a\"\nfriction = 0.5\nwidht = 3");
+    assert!(e.contains("widht"), "{e}");
+    // A pusher naming a feature the task does not have, or naming one in a
+    // task of one [feature] table.
+    let text = SQUARE
+        .replace("FEATURES", TWO)
+        .replace("friction = 0.3\n", "friction = 0.3\nfeature = \"rod\"\n");
+    let e = LoadedTask::from_toml_str(&text, "square.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("pusher[1].feature") && e.contains("\"table-edge\", \"fin\""),
+        "{e}"
+    );
+    let text = SQUARE
+        .replace("FEATURES", "[feature]\nfriction = 0.5")
+        .replace("friction = 0.3\n", "friction = 0.3\nfeature = \"fin\"\n");
+    let e = LoadedTask::from_toml_str(&text, "square.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("pusher[1].feature") && e.contains("one [feature]"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_face_whose_object_would_run_into_another_feature_is_not_provided() {
+    // A tall block right beside the table edge: with the square on the
+    // edge, it stands where the square is.
+    let t = square(
+        "[[feature]]\nname = \"edge\"\nposition = [0, 0]\nwidth = 40\nfriction = 0.5\n[[feature]]\nname = \"wall\"\nposition = [22, 30]\nwidth = 10\nfriction = 0.5",
+    )
+    .unwrap()
+    .task;
+    let why = not_provided(&t, 0).unwrap();
+    assert!(
+        why.contains("run") && why.contains("into feature \"wall\""),
+        "{why}"
+    );
+    // Moved away, it is out of the way.
+    let t = square(
+        "[[feature]]\nname = \"edge\"\nposition = [0, 0]\nwidth = 40\nfriction = 0.5\n[[feature]]\nname = \"wall\"\nposition = [45, 30]\nwidth = 10\nfriction = 0.5",
+    )
+    .unwrap()
+    .task;
+    assert_eq!(not_provided(&t, 0), None);
+}
+
+#[test]
+fn the_l_bracket_needs_a_second_feature_and_plans_verifies_and_executes_with_it() {
+    // The edge alone: the faces inside the corner cannot rest on it.
+    let alone = LoadedTask::from_toml_str(
+        include_str!("../tasks/hard/l-bracket.toml"),
+        "l-bracket.toml",
+    )
+    .unwrap();
+    let out = TrrtStar::new(alone.task, alone.settings).unwrap().solve();
+    assert_eq!(out.status, PlannerStatus::GoalUnreachable);
+
+    let cell = workcell();
+    let task = &cell.task;
+    for seed in 1..=2 {
+        let mut settings = cell.settings.clone();
+        settings.seed = seed;
+        let out = TrrtStar::new(task.clone(), settings).unwrap().solve();
+        assert!(out.plan.solved, "seed {seed}: {:?}", out.status);
+        let used: std::collections::BTreeSet<usize> = out
+            .plan
+            .steps
+            .iter()
+            .map(|s| task.pushers[s.pusher].feature())
+            .collect();
+        assert_eq!(used.len(), 2, "seed {seed}: both features are needed");
+        let file = PlanFile::from_outcome(task, seed, &out);
+        assert!(file.verify(task).ok(), "{:?}", file.verify(task).faults);
+        let v = verified(task, out.plan.clone()).unwrap();
+        let m = execute(&v, &ExecuteSettings::default()).unwrap();
+        // During every turn the object is clear of the highest feature.
+        let top = task.highest_top();
+        for w in m.waypoints.iter().filter(|w| w.phase == Phase::Turn) {
+            for p in task.object.polygon.vertices() {
+                assert!(w.object.transform_point(*p)[1] > top + 9.9, "{:?}", w);
+            }
+        }
+        // The motion names the feature of every push.
+        let mf = MotionFile::new(task, &m);
+        assert_eq!(mf.features.len(), 2);
+        assert!(mf.feature.is_none());
+        for (w, r) in m.waypoints.iter().zip(&mf.waypoints) {
+            let name = task.feature_of(&task.pushers[w.pusher]).name.clone();
+            assert_eq!(Some(r.feature.clone()), name);
+        }
+    }
+}
+
+#[test]
+fn a_plan_naming_a_face_on_another_feature_does_not_verify() {
+    let cell = workcell();
+    let task = &cell.task;
+    let out = TrrtStar::new(task.clone(), cell.settings.clone())
+        .unwrap()
+        .solve();
+    let mut file = PlanFile::from_outcome(task, 1, &out);
+    let i = file
+        .steps
+        .iter()
+        .position(|s| s.pusher == "face-3@block" || s.pusher == "face-2@block")
+        .unwrap();
+    // The same face inside the corner on the table edge: the other arm
+    // cuts into it.
+    file.steps[i].pusher = file.steps[i].pusher.replace("@block", "@table-edge");
+    let report = file.verify(task);
+    assert!(
+        report
+            .faults
+            .iter()
+            .any(|f| f.contains("cannot rest on the feature")),
+        "{:?}",
+        report.faults
+    );
+}

@@ -183,7 +183,7 @@ enum Command {
         #[command(flatten)]
         planner: commands::plan::PlannerArgs,
     },
-    /// Turn a plan into the gripper's motion in the world against the ledge.
+    /// Turn a plan into the gripper's motion in the world against the task's features.
     Execute {
         /// The task file (TOML).
         task: PathBuf,

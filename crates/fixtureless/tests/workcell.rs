@@ -256,3 +256,35 @@ fn a_plan_naming_a_face_on_another_feature_does_not_verify() {
         report.faults
     );
 }
+
+/// Regression: T-RRT*'s unit steps under robust cones checked the cone and
+/// the pad but not the fingers, so with a floor (a feature's height) or a
+/// feature the fingers cannot pass beside, `plan` called solved plans whose
+/// fingers reached below the floor (an I-section on the cell of a
+/// table edge and a fin: 30 faults from `verify`).
+#[test]
+fn every_solved_plan_in_a_cell_with_a_floor_keeps_the_fingers_above_it() {
+    use fixtureless::examples::{family_task, Family};
+    let cell = "[[feature]]\nname = \"table-edge\"\nposition = [0, 0]\nwidth = 80\nfriction = 0.5\n[[feature]]\nname = \"fin\"\nposition = [150, 0]\nwidth = 6\nheight = 40\ndepth = 40\nfriction = [0.7, 0.9]\n";
+    let mut solved = 0;
+    for family in [Family::ISection, Family::USection, Family::ZSection] {
+        for index in 0..3 {
+            let Some(text) = family_task(2, index, Some(family)) else {
+                continue;
+            };
+            let text = text.replace("[task]", &format!("{cell}\n[task]"));
+            let loaded = LoadedTask::from_toml_str(&text, "family.toml").unwrap();
+            let out = TrrtStar::new(loaded.task.clone(), loaded.settings)
+                .unwrap()
+                .solve();
+            if !out.plan.solved {
+                continue;
+            }
+            solved += 1;
+            let file = PlanFile::from_outcome(&loaded.task, 1, &out);
+            let report = file.verify(&loaded.task);
+            assert!(report.ok(), "{}: {:?}", loaded.task.name, report.faults);
+        }
+    }
+    assert!(solved >= 4, "{solved} solved");
+}

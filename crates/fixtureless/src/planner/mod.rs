@@ -7,6 +7,7 @@
 
 pub mod batch;
 pub mod diagnose;
+mod dominance;
 mod fewest_switches;
 mod long_pushes;
 pub mod nearest;

@@ -79,10 +79,13 @@ impl Space {
             }
             PushModel::StablePush(_) | PushModel::BoxCones(_) => 0,
         };
+        let validator = MotionValidator::new(&task);
+        let tol = 1e-6 * task.object.polygon.diameter();
+        let usable = super::dominance::undominated(&task.pushers, &usable, &validator, tol);
         Ok(Space {
             min_switches,
             goal: task.goal_region(),
-            validator: MotionValidator::new(&task),
+            validator,
             pushers: task
                 .pushers
                 .iter()

@@ -112,10 +112,13 @@ impl MotionValidator {
     }
 
     /// The whole motion `q(s) = from · exp(s v)`: inside the cone of
-    /// `pusher` and with the pad on the object for all `s ∈ [0, 1]`.
+    /// `pusher`, with the pad on the object and the fingers clear of the
+    /// features and the floor ([`MotionValidator::check_fingers`]) for all
+    /// `s ∈ [0, 1]`.
     pub fn check_motion(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
         self.check_cone(from, v, pusher)?;
-        self.check_pad(from, v)
+        self.check_pad(from, v)?;
+        self.check_fingers(from, v, pusher)
     }
 
     /// Cone membership all along the motion (exact, see the module docs).

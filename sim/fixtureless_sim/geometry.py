@@ -94,6 +94,37 @@ def convex_pieces(poly):
     return [[poly[i] for i in piece] for piece in pieces]
 
 
+def slab_pieces(poly, holes):
+    """Splits a counter-clockwise polygon less its holes (each a simple
+    polygon inside it, apart) into convex pieces: vertical slabs through
+    every vertex, and in each slab the trapezoids between consecutive
+    crossings of the boundary (even-odd over every ring). Returns lists of
+    counter-clockwise vertices; their areas sum to the material's."""
+    rings = [[tuple(map(float, p)) for p in r] for r in [poly] + list(holes)]
+    edges = [(r[i], r[(i + 1) % len(r)]) for r in rings for i in range(len(r))]
+    xs = sorted({p[0] for r in rings for p in r})
+    pieces = []
+    for x0, x1 in zip(xs, xs[1:]):
+        if x1 - x0 <= 1e-12:
+            continue
+        xm = 0.5 * (x0 + x1)
+        spans = []
+        for a, b in edges:
+            lo, hi = min(a[0], b[0]), max(a[0], b[0])
+            if lo <= x0 + 1e-12 and hi >= x1 - 1e-12 and hi - lo > 1e-12:
+                at = lambda x: a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
+                spans.append((at(xm), at(x0), at(x1)))
+        spans.sort()
+        for k in range(0, len(spans) - 1, 2):
+            (_, b0, b1), (_, t0, t1) = spans[k], spans[k + 1]
+            quad = [(x0, b0), (x1, b1), (x1, t1), (x0, t0)]
+            # Drop repeated corners (a triangle where two edges meet).
+            piece = [p for i, p in enumerate(quad) if abs(p[1] - quad[i - 1][1]) > 1e-12 or p[0] != quad[i - 1][0]]
+            if len(piece) >= 3 and area(piece) > 0:
+                pieces.append(piece)
+    return pieces
+
+
 def diameter(poly):
     """The length of the bounding box's diagonal (mm), as the planner's
     `Polygon::diameter`: how far the fingers reach from the pads."""

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 
-from .geometry import area, convex_pieces, diameter
+from .geometry import area, convex_pieces, diameter, slab_pieces
 from .task import Task, polar_moment_per_area
 
 MM = 1e-3
@@ -73,7 +73,10 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     mass = task.mass if mass is None else mass
     mu_c = task.finger_friction if finger_friction is None else finger_friction
     t = task.thickness * MM
-    pieces = convex_pieces(task.polygon)
+    # With holes, vertical slabs cut into trapezoids (the holes left out);
+    # without, ear clipping merged into few convex pieces.
+    holes = task.holes or []
+    pieces = slab_pieces(task.polygon, holes) if holes else convex_pieces(task.polygon)
     meshes = []
     for k, piece in enumerate(pieces):
         if area(piece) <= 0:
@@ -83,7 +86,7 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
             verts += [x * MM, -t / 2, z * MM, x * MM, t / 2, z * MM]
         meshes.append(f'<mesh name="piece{k}" vertex="{_fmt(verts)}"/>')
     cx, cz = task.center_of_mass
-    iyy = mass * polar_moment_per_area(task.polygon, (cx, cz)) * MM * MM
+    iyy = mass * polar_moment_per_area(task.polygon, (cx, cz), holes) * MM * MM
     inertia = max(iyy, 1e-9)
     torsion = task.pressure_constant * task.pad_radius * MM * mu_c
     features = feature if isinstance(feature, list) else [feature]

@@ -50,6 +50,8 @@ class Task:
     # `[task] goal_region` ({"x", "z", "theta": [min, max]}, mm and deg):
     # any pose of it will do; `goal` is then the pose planned towards.
     goal_region: dict = None
+    # `[object] holes`: each a list of (x, z), counter-clockwise.
+    holes: list = None
 
     def goal_offset(self, x, z, theta_deg):
         """How far the pose (mm, mm, deg) is from the goal: the position
@@ -110,6 +112,7 @@ def from_resolved(d, source):
                          if k in ("mass", "grasp_force", "finger_friction")},
             goal_region=({k: tuple(map(float, d["goal_region"][k])) for k in ("x", "z", "theta")}
                          if d.get("goal_region") else None),
+            holes=[[tuple(map(float, p)) for p in h] for h in obj.get("holes", [])],
         )
     except (KeyError, TypeError) as e:
         raise TaskError(source, "", f"not a resolved task (`fixtureless check --json`): missing {e}") from None
@@ -130,8 +133,8 @@ def load(path):
     return from_resolved(d, path)
 
 
-def polar_moment_per_area(poly, about):
-    """J / A about point `about` (mm^2)."""
+def _moments(poly, about):
+    """(twice the signed area, 12 J) of a ring about `about`."""
     j = a = 0.0
     for i in range(len(poly)):
         x0, z0 = poly[i][0] - about[0], poly[i][1] - about[1]
@@ -139,6 +142,16 @@ def polar_moment_per_area(poly, about):
         c = x0 * z1 - x1 * z0
         a += c
         j += c * (x0 * x0 + x0 * x1 + x1 * x1 + z0 * z0 + z0 * z1 + z1 * z1)
+    return a, j
+
+
+def polar_moment_per_area(poly, about, holes=()):
+    """J / A about point `about` (mm^2), of the polygon less its holes."""
+    a, j = _moments(poly, about)
+    for h in holes:
+        ha, hj = _moments(h, about)
+        a -= abs(ha)
+        j -= abs(hj)
     return (j / 12.0) / (0.5 * a)
 
 

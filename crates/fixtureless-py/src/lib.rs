@@ -9,8 +9,11 @@ mod json;
 mod motion;
 mod plan;
 mod planning;
+mod region;
 mod settings;
 mod task;
+mod task_aim;
+mod task_text;
 
 use pyo3::prelude::*;
 

@@ -46,7 +46,7 @@ pub fn plan(
                 "give goal or goal_region, not both",
             ));
         }
-        let regioned = Bound::new(py, task.get().regioned(crate::task::region_of(d)?)?)?;
+        let regioned = Bound::new(py, task.get().regioned(crate::region::region_of(d)?)?)?;
         return plan(py, &regioned, seed, None, time_limit, None, settings_kwargs);
     }
     // The time limit counts from here: building the planner is part of it.

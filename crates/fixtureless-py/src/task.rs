@@ -6,7 +6,7 @@ use crate::json;
 use fixtureless::cone::MotionCone;
 use fixtureless::error::Error;
 use fixtureless::io::{LoadedTask, ResolvedTask};
-use fixtureless::model::{GoalBox, Task as CoreTask};
+use fixtureless::model::Task as CoreTask;
 use fixtureless::planner::PlannerSettings;
 use fixtureless::se2::Pose;
 use numpy::{PyArray1, PyArrayMethods};
@@ -42,65 +42,6 @@ impl Task {
             source,
             goal: None,
             region: None,
-        })
-    }
-
-    /// The same task aimed at `goal` (`[x mm, z mm, θ deg]`), checked as a
-    /// task file's goal is (the limits, the pad fitting there): a
-    /// `TaskError` naming `goal` otherwise.
-    pub fn aimed(&self, goal: [f64; 3]) -> PyResult<Task> {
-        let task = self
-            .task
-            .aimed_at(goal)
-            .map_err(|why| to_py(Error::task(&self.source, "goal", why)))?;
-        Ok(Task {
-            task: Arc::new(task),
-            settings: self.settings.clone(),
-            text: self.text.clone(),
-            source: self.source.clone(),
-            goal: Some(goal),
-            region: None,
-        })
-    }
-
-    /// `goal` checked as [`Task::aimed`] checks it, without making the
-    /// task: the pose to plan to.
-    pub fn checked_goal(&self, goal: [f64; 3]) -> PyResult<Pose> {
-        match self.task.goal_fault(goal) {
-            Some(why) => Err(to_py(Error::task(&self.source, "goal", why))),
-            None => Ok(Pose::from_mm_deg(goal)),
-        }
-    }
-
-    /// The same task with the goal region `[x, z, θ]` (`[min, max]` each,
-    /// mm, mm, deg): a `TaskError` naming `goal_region.x` (or `.z`,
-    /// `.theta`) when a range is invalid, or `goal_region` when the pad
-    /// fits at no pose of it.
-    pub fn regioned(&self, r: [[f64; 2]; 3]) -> PyResult<Task> {
-        let b = GoalBox::from_mm_deg(r[0], r[1], r[2]).map_err(|(axis, problem)| {
-            to_py(Error::task(
-                &self.source,
-                format!("goal_region.{axis}"),
-                problem,
-            ))
-        })?;
-        let task = self.task.with_goal_region(b).ok_or_else(|| {
-            to_py(Error::task(
-                &self.source,
-                "goal_region",
-                format!(
-                    "the finger pad (radius {} mm) fits inside the object at no pose of the region",
-                    self.task.fingers.radius
-                ),
-            ))
-        })?;
-        Ok(Task {
-            task: Arc::new(task),
-            settings: self.settings.clone(),
-            text: self.text.clone(),
-            source: self.source.clone(),
-            goal: None,
-            region: Some(r),
         })
     }
 }
@@ -140,6 +81,53 @@ impl Task {
     #[pyo3(signature = (text, name = None))]
     fn from_toml(text: String, name: Option<String>) -> PyResult<Self> {
         Task::from_text(text, name.unwrap_or_else(|| "<string>".to_string()))
+    }
+
+    /// A task from a dict of the task file's tables (`{"name": …,
+    /// "object": {"polygon": …}, "fingers": …, "pusher": [...], "task":
+    /// …}`), validated as a file is; `TaskError.field` names the key.
+    #[staticmethod]
+    #[pyo3(signature = (d, name = None))]
+    fn from_dict(d: &Bound<'_, PyAny>, name: Option<String>) -> PyResult<Self> {
+        let source = name.unwrap_or_else(|| "<dict>".to_string());
+        let text = json::dumps(d).map_err(|e| {
+            to_py(Error::task(
+                &source,
+                "",
+                format!("is not plain data (dicts, lists, numbers, strings): {e}"),
+            ))
+        })?;
+        let value: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| to_py(Error::task(&source, "", e.to_string())))?;
+        let toml = crate::task_text::toml_of_json(&value, &source).py()?;
+        Task::from_text(toml, source)
+    }
+
+    /// A task from a polygon: `outline` an `(n, 2)` array, a list of
+    /// points, or anything with `__geo_interface__` (a shapely Polygon,
+    /// its interiors the holes); `holes` a list of such rings. Keywords:
+    /// `start`, `goal` or `goal_region` (required), `fingers` (the pad
+    /// radius, or a dict of `[fingers]`), `pushers` (`"auto"`: every face;
+    /// or a list of `[[pusher]]` dicts), `friction`, `mass`, `thickness`,
+    /// `center_of_mass`, `features` (a list of `[[feature]]` dicts),
+    /// `planner` (a dict), `name`. Built by `fixtureless._build`.
+    #[staticmethod]
+    #[pyo3(signature = (outline, holes = None, **kwargs))]
+    fn from_polygon(
+        py: Python<'_>,
+        outline: &Bound<'_, PyAny>,
+        holes: Option<&Bound<'_, PyAny>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let build = py.import("fixtureless._build")?;
+        let d = build.getattr("task_dict")?.call((outline, holes), kwargs)?;
+        Task::from_dict(&d, Some("<polygon>".to_string()))
+    }
+
+    /// The task file's text: as read (comments kept), or with the goal of
+    /// `with_goal` / `with_goal_region` put in.
+    fn to_toml(&self) -> String {
+        crate::task_text::with_aim(&self.text, self.goal, self.region)
     }
 
     /// The same task with another goal (`[x mm, z mm, θ deg]`), the file's
@@ -361,28 +349,4 @@ impl Task {
         let args = (me.text.clone(), me.source.clone(), me.goal, me.region).into_pyobject(py)?;
         PyTuple::new(py, [ctor, args.into_any()])
     }
-}
-
-/// A `goal_region` keyword: a dict with `x`, `z` and `theta`, each
-/// `(min, max)` (mm, mm, deg); a `ValueError` naming what is wrong.
-pub fn region_of(d: &Bound<'_, PyDict>) -> PyResult<[[f64; 2]; 3]> {
-    let mut out = [[0.0; 2]; 3];
-    for (i, key) in ["x", "z", "theta"].into_iter().enumerate() {
-        let v = d.get_item(key)?.ok_or_else(|| {
-            pyo3::exceptions::PyValueError::new_err(format!(
-                "goal_region: needs \"{key}\" (a (min, max) pair; x and z in mm, theta in deg)"
-            ))
-        })?;
-        out[i] = v.extract().map_err(|_| {
-            pyo3::exceptions::PyValueError::new_err(format!(
-                "goal_region.{key}: must be a (min, max) pair of numbers"
-            ))
-        })?;
-    }
-    if d.len() > 3 {
-        return Err(pyo3::exceptions::PyValueError::new_err(
-            "goal_region: only \"x\", \"z\" and \"theta\" are allowed",
-        ));
-    }
-    Ok(out)
 }

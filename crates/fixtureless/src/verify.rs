@@ -147,7 +147,17 @@ impl<'t> StepChecker<'t> {
             None => self.validator.check_pad(st.from, twist),
         };
         if let Err(e) = checked {
-            faults.push(format!("step {n} (pusher \"{name}\"): {e}"));
+            // Over a hole: say which, and by how much.
+            let why = match e {
+                crate::model::MotionFault::PadOff { s, .. } => {
+                    self.task.pad_over_hole(st.from.step(twist.scale(s)), s)
+                }
+                _ => None,
+            };
+            faults.push(format!(
+                "step {n} (pusher \"{name}\"): {}",
+                why.unwrap_or_else(|| e.to_string())
+            ));
         }
     }
 }

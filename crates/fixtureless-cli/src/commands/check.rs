@@ -33,8 +33,13 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
     let _ = writeln!(s, "task {} ({})", task.name, task.source);
     let _ = writeln!(
         s,
-        "object: {} vertices, area {:.1} mm², centre of mass {} mm ({}), L = {:.3} mm ({}){}",
+        "object: {} vertices{}, area {:.1} mm², centre of mass {} mm ({}), L = {:.3} mm ({}){}",
         o.polygon.len(),
+        match o.polygon.holes().len() {
+            0 => String::new(),
+            1 => " and a hole (the area, centre and L without it)".to_string(),
+            k => format!(" and {k} holes (the area, centre and L without them)"),
+        },
         o.polygon.area(),
         format::point(o.center_of_mass),
         if o.center_of_mass_given {

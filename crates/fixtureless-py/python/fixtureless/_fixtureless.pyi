@@ -33,6 +33,33 @@ class Task:
     @staticmethod
     def from_toml(text: str, name: Optional[str] = None) -> Task:
         """Parses and validates a task from TOML text; ``name`` labels messages."""
+    @staticmethod
+    def from_dict(d: Dict[str, Any], name: Optional[str] = None) -> Task:
+        """A task from a dict of the task file's tables, validated as a
+        file; ``TaskError.field`` names the key (``None`` values are errors)."""
+    @staticmethod
+    def from_polygon(
+        outline: Any,
+        holes: Optional[Sequence[Any]] = None,
+        *,
+        start: Sequence[float],
+        goal: Optional[Sequence[float]] = None,
+        goal_region: Optional[Dict[str, Tuple[float, float]]] = None,
+        fingers: Union[float, Dict[str, Any]],
+        pushers: Union[str, Sequence[Dict[str, Any]]] = "auto",
+        friction: Optional[Union[float, Tuple[float, float]]] = None,
+        mass: Optional[float] = None,
+        thickness: Optional[float] = None,
+        center_of_mass: Optional[Sequence[float]] = None,
+        features: Optional[Union[Dict[str, Any], Sequence[Dict[str, Any]]]] = None,
+        planner: Optional[Dict[str, Any]] = None,
+        name: str = "polygon",
+    ) -> Task:
+        """A task from an outline (``(n, 2)`` array, list of points, or a
+        ``__geo_interface__`` Polygon whose interiors are the holes), turned
+        counter-clockwise; ``pushers="auto"`` makes every face a pusher."""
+    def to_toml(self) -> str:
+        """The task file's text (as read, or with ``with_goal``'s goal put in)."""
     def with_goal(self, goal: Pose) -> Task:
         """The same task aimed at ``goal`` (x mm, z mm, θ deg)."""
     def with_goal_region(

@@ -1,9 +1,11 @@
 //! Plane geometry of the object's cross-section in the grasp plane.
 
 mod faces;
+mod holes;
 mod hull;
 mod polygon;
 pub(crate) mod raster;
+mod segment;
 mod simple;
 
 pub use faces::{corners, faces};

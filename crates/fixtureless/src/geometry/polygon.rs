@@ -1,4 +1,5 @@
-//! A simple polygon, counter-clockwise as drawn (`x` right, `z` up).
+//! A simple polygon, counter-clockwise as drawn (`x` right, `z` up),
+//! optionally with holes (`holes.rs`): the object's cross-section.
 
 /// Why a vertex list is not a valid object polygon.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -30,16 +31,28 @@ pub enum PolygonError {
     /// The vertices run clockwise as drawn.
     #[error("runs clockwise; list the vertices counter-clockwise as drawn (x right, z up)")]
     Clockwise,
+    /// A hole is not a valid simple polygon.
+    #[error("hole {0} {1}")]
+    Hole(usize, Box<PolygonError>),
+    /// A hole's vertex lies outside the outline (or on it).
+    #[error("hole {0} is not inside the outline: its vertex {1} lies outside it or on it")]
+    HoleOutside(usize, usize),
+    /// A hole's edge touches or crosses the outline.
+    #[error("hole {0} touches or crosses the outline (its edge {1} and the outline's edge {2}): a hole must lie inside, apart from it")]
+    HoleTouchesOutline(usize, usize, usize),
+    /// Two holes touch, cross or nest.
+    #[error("holes {0} and {1} touch, cross or lie one inside the other: holes must lie apart")]
+    HolesTouch(usize, usize),
 }
 
 /// A validated simple polygon with counter-clockwise vertices.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polygon {
     vertices: Vec<[f64; 2]>,
-    area: f64,
-    centroid: [f64; 2],
+    pub(super) area: f64,
+    pub(super) centroid: [f64; 2],
     /// Polar second moment of area about the frame origin, mm⁴.
-    polar_moment_origin: f64,
+    pub(super) polar_moment_origin: f64,
     /// For a convex polygon, its edges' inward half-planes `(n, d)` with
     /// `n` a unit normal: `n · p − d` is the distance inside edge `i`'s
     /// line. `None` for a non-convex polygon.
@@ -50,60 +63,12 @@ pub struct Polygon {
     /// The convex hull, for support queries (`hull.rs`).
     pub(super) hull: super::hull::SupportHull,
     bounds: ([f64; 2], [f64; 2]),
+    /// The holes, each counter-clockwise, inside the outline and apart
+    /// (`holes.rs`); area, centroid and moment above already exclude them.
+    pub(super) holes: Vec<Polygon>,
 }
 
-#[inline]
-pub(crate) fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
-    a[0] * b[1] - a[1] * b[0]
-}
-
-#[inline]
-pub(crate) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-    [a[0] - b[0], a[1] - b[1]]
-}
-
-#[inline]
-pub(crate) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
-    a[0] * b[0] + a[1] * b[1]
-}
-
-/// Distance from `p` to segment `a b`.
-pub(crate) fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let ab = sub(b, a);
-    let ap = sub(p, a);
-    let len2 = dot(ab, ab);
-    let t = if len2 > 0.0 {
-        (dot(ap, ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let d = [ap[0] - t * ab[0], ap[1] - t * ab[1]];
-    dot(d, d).sqrt()
-}
-
-/// Whether closed segments `p1 p2` and `q1 q2` share a point.
-pub(crate) fn segments_touch(
-    p1: [f64; 2],
-    p2: [f64; 2],
-    q1: [f64; 2],
-    q2: [f64; 2],
-    eps: f64,
-) -> bool {
-    let d1 = cross(sub(q2, q1), sub(p1, q1));
-    let d2 = cross(sub(q2, q1), sub(p2, q1));
-    let d3 = cross(sub(p2, p1), sub(q1, p1));
-    let d4 = cross(sub(p2, p1), sub(q2, p1));
-    if ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps))
-        && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps))
-    {
-        return true;
-    }
-    let tol = eps.sqrt().max(1e-12);
-    point_segment_distance(p1, q1, q2) <= tol
-        || point_segment_distance(p2, q1, q2) <= tol
-        || point_segment_distance(q1, p1, p2) <= tol
-        || point_segment_distance(q2, p1, p2) <= tol
-}
+pub(crate) use super::segment::{cross, dot, point_segment_distance, segments_touch, sub};
 
 impl Polygon {
     /// Validates a vertex list: at least 3 finite vertices, no zero-length
@@ -203,6 +168,7 @@ impl Polygon {
             polar_moment_origin: polar / 12.0,
             half_planes,
             inverse_edge_length2,
+            holes: Vec::new(),
         })
     }
 
@@ -262,8 +228,15 @@ impl Polygon {
         ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2)).sqrt()
     }
 
-    /// Whether `p` lies inside or on the boundary (crossing number).
+    /// Whether `p` lies in the material: inside or on the outline, and in
+    /// no hole (its boundary counts as material).
     pub fn contains(&self, p: [f64; 2]) -> bool {
+        self.outline_contains(p) && self.holes.iter().all(|h| h.signed_distance(p) <= 0.0)
+    }
+
+    /// Whether `p` lies inside or on the outline, holes ignored (crossing
+    /// number).
+    fn outline_contains(&self, p: [f64; 2]) -> bool {
         let mut inside = false;
         let n = self.vertices.len();
         let mut j = n - 1;
@@ -281,7 +254,8 @@ impl Polygon {
         inside
     }
 
-    /// Distance from `p` to the nearest edge, and that edge's index.
+    /// Distance from `p` to the nearest edge of the outline (where pushers
+    /// live; holes are not asked), and that edge's index.
     pub fn distance_to_boundary(&self, p: [f64; 2]) -> (f64, usize) {
         let mut best = (f64::INFINITY, 0);
         for (i, (a, b)) in self.edges().enumerate() {
@@ -301,6 +275,9 @@ impl Polygon {
     /// inside the edges' lines, `min_i (n_i · p − d_i)` (the polygon is the
     /// intersection of their half-planes), one dot product per edge; the
     /// full [`Self::signed_distance`] is taken only outside.
+    ///
+    /// With holes, the disk must also stay out of every hole: the least of
+    /// the outline's clearance and each hole's (`−` its signed distance).
     #[inline]
     pub fn disk_clearance(&self, center: [f64; 2], r: f64) -> f64 {
         if let Some(planes) = &self.half_planes {
@@ -308,7 +285,7 @@ impl Polygon {
                 .iter()
                 .fold(f64::INFINITY, |m, &(n, d)| m.min(dot(n, center) - d));
             if depth >= 0.0 {
-                return depth - r;
+                return self.away_from_holes(center, depth) - r;
             }
         }
         self.signed_distance(center) - r
@@ -319,9 +296,26 @@ impl Polygon {
         self.half_planes.is_some()
     }
 
-    /// Signed distance from `p` to the boundary: positive inside, negative
-    /// outside (one pass over the edges; 1-Lipschitz in `p`).
+    /// Signed distance from `p` to the boundary, holes' included: positive
+    /// in the material, negative outside it or in a hole (one pass over the
+    /// edges; 1-Lipschitz in `p`). With holes it is `min(d_outline, −d_hole
+    /// for each hole)`: the holes lie inside the outline and apart.
     pub fn signed_distance(&self, p: [f64; 2]) -> f64 {
+        let d = self.outline_signed_distance(p);
+        self.away_from_holes(p, d)
+    }
+
+    /// `d`, or less when `p` is nearer a hole than that (inside one:
+    /// negative).
+    #[inline]
+    fn away_from_holes(&self, p: [f64; 2], d: f64) -> f64 {
+        self.holes
+            .iter()
+            .fold(d, |m, h| m.min(-h.outline_signed_distance(p)))
+    }
+
+    /// Signed distance to the outline alone.
+    pub(super) fn outline_signed_distance(&self, p: [f64; 2]) -> f64 {
         let n = self.vertices.len();
         let mut inside = false;
         let mut d2 = f64::INFINITY;

@@ -1,5 +1,5 @@
 //! Which centres of a regular grid lie at a given signed distance inside a
-//! polygon: [`Polygon::signed_distance`] at every cell, without the
+//! polygon (its holes included): [`Polygon::signed_distance`] at every cell, without the
 //! `O(cells · edges)` cost of calling it per cell.
 //!
 //! Inside-ness is found per row by a scanline (the crossing number of
@@ -40,18 +40,21 @@ impl CellGrid {
 /// boundary counts).
 pub(crate) fn cells_at_depth(polygon: &Polygon, grid: &CellGrid, depth: f64) -> Vec<bool> {
     let (nx, ny) = (grid.nx, grid.ny);
-    let vertices = polygon.vertices();
     let mut inside = vec![false; nx * ny];
-    let mut crossings: Vec<f64> = Vec::with_capacity(vertices.len());
+    let mut crossings: Vec<f64> = Vec::with_capacity(polygon.len());
     for iy in 0..ny {
         let y = grid.centre(0, iy)[1];
         crossings.clear();
-        let mut b = vertices[vertices.len() - 1];
-        for &a in vertices {
-            if (a[1] > y) != (b[1] > y) {
-                crossings.push(a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+        // Every ring, the holes' too: the holes lie inside the outline and
+        // apart, so an odd count of crossings is the material.
+        for vertices in polygon.rings() {
+            let mut b = vertices[vertices.len() - 1];
+            for &a in vertices {
+                if (a[1] > y) != (b[1] > y) {
+                    crossings.push(a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+                }
+                b = a;
             }
-            b = a;
         }
         crossings.sort_by(f64::total_cmp);
         // A centre is inside when an odd number of crossings lie strictly
@@ -76,7 +79,10 @@ pub(crate) fn cells_at_depth(polygon: &Polygon, grid: &CellGrid, depth: f64) -> 
             let last = ((hi + reach - o) / grid.cell - 0.5).ceil().max(0.0) as usize;
             (first.min(n), (last + 1).min(n))
         };
-        for (b, a) in polygon.edges() {
+        let ring_edges = polygon
+            .rings()
+            .flat_map(|v| (0..v.len()).map(move |i| (v[i], v[(i + 1) % v.len()])));
+        for (b, a) in ring_edges {
             let (x0, x1) = span(a[0].min(b[0]), a[0].max(b[0]), grid.origin[0], nx);
             let (y0, y1) = span(a[1].min(b[1]), a[1].max(b[1]), grid.origin[1], ny);
             for iy in y0..y1 {
@@ -117,6 +123,36 @@ mod tests {
             nx: cells + 4,
             ny: cells + 4,
         }
+    }
+
+    #[test]
+    fn a_plate_with_holes_agrees_with_the_signed_distance() {
+        let square = |c: [f64; 2], h: f64| {
+            vec![
+                [c[0] - h, c[1] - h],
+                [c[0] + h, c[1] - h],
+                [c[0] + h, c[1] + h],
+                [c[0] - h, c[1] + h],
+            ]
+        };
+        let plate = Polygon::with_holes(
+            square([0.0, 0.0], 30.0),
+            vec![square([-12.0, 0.0], 6.0), square([14.0, 8.0], 5.0)],
+        )
+        .unwrap();
+        let grid = grid_over(&plate, 48);
+        for depth in [-2.0, 0.0, 1.5, 4.0] {
+            let fast = cells_at_depth(&plate, &grid, depth);
+            assert_eq!(
+                fast,
+                by_signed_distance(&plate, &grid, depth),
+                "depth {depth}"
+            );
+        }
+        // The hole's centre is no cell of the material.
+        let ix = ((-12.0 - grid.origin[0]) / grid.cell) as usize;
+        let iy = ((0.0 - grid.origin[1]) / grid.cell) as usize;
+        assert!(!cells_at_depth(&plate, &grid, 0.0)[iy * grid.nx + ix]);
     }
 
     #[test]

@@ -75,6 +75,9 @@ pub struct ResolvedUncertainty {
 pub struct ResolvedObject {
     /// Vertices `[x, z]`, mm, counter-clockwise.
     pub polygon: Vec<[f64; 2]>,
+    /// The holes' vertices, each counter-clockwise (absent without holes).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub holes: Vec<Vec<[f64; 2]>>,
     /// Area, mm².
     pub area: f64,
     /// Centre of mass in O, mm.
@@ -192,6 +195,12 @@ impl ResolvedTask {
             source: task.source.clone(),
             object: ResolvedObject {
                 polygon: o.polygon.vertices().to_vec(),
+                holes: o
+                    .polygon
+                    .holes()
+                    .iter()
+                    .map(|h| h.vertices().to_vec())
+                    .collect(),
                 area: o.polygon.area(),
                 center_of_mass: o.center_of_mass,
                 center_of_mass_given: o.center_of_mass_given,

@@ -26,10 +26,31 @@ impl super::Task {
             .or_else(|| self.pad_fit_fault(Pose::from_mm_deg(goal)))
     }
 
-    /// Why the pad is not a grasp at `q`, if it is not: it does not fit
-    /// inside the object there (by how much it crosses the boundary).
+    /// Why the pad at `q`, at fraction `s` of a step, is off the material
+    /// because it lies over a hole (which, by how much), or `None`.
+    pub fn pad_over_hole(&self, q: Pose, s: f64) -> Option<String> {
+        let r = self.fingers.radius;
+        let (k, d) = self.object.polygon.hole_overlap(q.finger_center(), r)?;
+        Some(format!(
+            "the finger pad runs over hole {k} at {:.1}% of the step (by {d:.4} mm): a pad over a hole is not a grasp",
+            100.0 * s
+        ))
+    }
+
+    /// Why the pad does not fit at `q` (off the outline, or over a hole,
+    /// by how much), or `None`.
     pub fn pad_fit_fault(&self, q: Pose) -> Option<String> {
         let fit = self.pad_fit(q);
+        let hole = self
+            .object
+            .polygon
+            .hole_overlap(fit.finger_center, self.fingers.radius);
+        if let (false, Some((k, d))) = (fit.fits(), hole) {
+            return Some(format!(
+                "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame lies over hole {k}, by {d:.3} mm: a pad over a hole is not a grasp",
+                self.fingers.radius, fit.finger_center[0], fit.finger_center[1]
+            ));
+        }
         (!fit.fits()).then(|| {
             format!(
                 "the finger pad (radius {} mm) centred at ({:.3}, {:.3}) mm in the object frame does not fit inside the object: it crosses the boundary by {:.3} mm",

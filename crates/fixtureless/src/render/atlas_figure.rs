@@ -171,6 +171,18 @@ pub fn atlas_svg(task: &Task, atlas: &Atlas) -> String {
                 ("stroke-width", "1.5"),
             ],
         );
+        for hole in task.object.polygon.holes() {
+            let pts: Vec<[f64; 2]> = hole.vertices().iter().map(|&v| view.map(v)).collect();
+            svg.polygon(
+                &pts,
+                &[
+                    ("class", "hole"),
+                    ("fill", "#ffffff"),
+                    ("stroke", "#222"),
+                    ("stroke-width", "1.2"),
+                ],
+            );
+        }
         let r = (0.45 * step * view.scale).clamp(1.5, 14.0);
         for (k, c) in atlas.cells.iter().enumerate() {
             if k % per_theta != t {

@@ -24,6 +24,8 @@ pub enum TreeView<'a> {
 struct PageTask<'a> {
     name: &'a str,
     polygon: &'a [[f64; 2]],
+    /// The holes' vertices, each counter-clockwise.
+    holes: Vec<&'a [[f64; 2]]>,
     center_of_mass: [f64; 2],
     /// Along `Y`, mm, when the task gives it.
     thickness: Option<f64>,
@@ -144,6 +146,13 @@ pub fn plan_html(verified: &VerifiedPlan<'_>, motion: &Motion, tree: TreeView<'_
         task: PageTask {
             name: &task.name,
             polygon: task.object.polygon.vertices(),
+            holes: task
+                .object
+                .polygon
+                .holes()
+                .iter()
+                .map(|h| h.vertices())
+                .collect(),
             center_of_mass: task.object.center_of_mass,
             thickness: task.object.thickness,
             pad_radius: task.fingers.radius,

@@ -254,6 +254,23 @@ fn draw_panel(
                 ("stroke-opacity", &num(opacity)),
             ],
         );
+        for hole in task.object.polygon.holes() {
+            let pts: Vec<[f64; 2]> = hole
+                .vertices()
+                .iter()
+                .map(|v| view.map(panel.to_panel(q, *v)))
+                .collect();
+            svg.polygon(
+                &pts,
+                &[
+                    ("class", "hole"),
+                    ("fill", if last_one { "#ffffff" } else { "none" }),
+                    ("stroke", "#222"),
+                    ("stroke-width", "1"),
+                    ("stroke-opacity", &num(opacity)),
+                ],
+            );
+        }
         let c = pusher.contacts();
         let a = view.map(panel.to_panel(q, c[0]));
         let b = view.map(panel.to_panel(q, *c.last().expect("a contact")));

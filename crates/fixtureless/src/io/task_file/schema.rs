@@ -193,6 +193,10 @@ pub struct FeatureSection {
 pub struct ObjectSection {
     /// Vertices `[x, z]` in mm, counter-clockwise as drawn.
     pub polygon: Vec<Exact<2>>,
+    /// Holes: each a simple polygon `[[x, z], …]` (either orientation)
+    /// inside the outline, apart from it and from each other.
+    #[serde(default)]
+    pub holes: Vec<Vec<Exact<2>>>,
     /// Centre of mass in O, mm; default the area centroid.
     pub center_of_mass: Option<Exact<2>>,
     /// Mass, kg (never used by the robust planner).

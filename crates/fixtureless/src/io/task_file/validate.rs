@@ -107,12 +107,44 @@ fn object(file: &str, o: &ObjectSection) -> Result<ObjectModel, Error> {
             coordinates(file, &format!("object.polygon[{i}]"), v)?;
         }
     }
-    let polygon = Polygon::new(vertices).map_err(|e| {
-        let field = match e {
-            PolygonError::NonFinite(i) => format!("object.polygon[{i}]"),
-            _ => "object.polygon".to_string(),
+    let holes: Vec<Vec<[f64; 2]>> = o
+        .holes
+        .iter()
+        .map(|h| h.iter().map(|v| v.0).collect())
+        .collect();
+    let total = vertices.len() + holes.iter().map(Vec::len).sum::<usize>();
+    if total > limits::MAX_VERTICES {
+        return Err(Error::task(
+            file,
+            "object.holes",
+            format!(
+                "the outline and the holes have {total} vertices; at most {} are supported",
+                limits::MAX_VERTICES
+            ),
+        ));
+    }
+    for (k, h) in holes.iter().enumerate() {
+        for (i, v) in h.iter().enumerate() {
+            if v.iter().all(|c| c.is_finite()) {
+                coordinates(file, &format!("object.holes[{k}][{i}]"), v)?;
+            }
+        }
+    }
+    let polygon = Polygon::with_holes(vertices, holes).map_err(|e| {
+        let (field, problem) = match &e {
+            PolygonError::NonFinite(i) => {
+                (format!("object.polygon[{i}]"), format!("the polygon {e}"))
+            }
+            PolygonError::Hole(k, inner) => match **inner {
+                PolygonError::NonFinite(i) => (format!("object.holes[{k}][{i}]"), e.to_string()),
+                _ => (format!("object.holes[{k}]"), e.to_string()),
+            },
+            PolygonError::HoleOutside(k, _)
+            | PolygonError::HoleTouchesOutline(k, _, _)
+            | PolygonError::HolesTouch(_, k) => (format!("object.holes[{k}]"), e.to_string()),
+            _ => ("object.polygon".to_string(), format!("the polygon {e}")),
         };
-        Error::task(file, field, format!("the polygon {e}"))
+        Error::task(file, field, problem)
     })?;
     let (com, com_given) = match o.center_of_mass {
         Some(Exact(c)) => {

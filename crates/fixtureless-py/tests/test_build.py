@@ -1,0 +1,103 @@
+"""Tasks built in Python (issue 23, item 3): from a dict of the task
+file's tables, from a polygon (numpy, lists, __geo_interface__), back to
+TOML; holes in the cross-section."""
+
+import math
+
+import numpy as np
+import pytest
+
+import fixtureless as fx
+
+
+def square(c, h):
+    return [[c[0] - h, c[1] - h], [c[0] + h, c[1] - h], [c[0] + h, c[1] + h], [c[0] - h, c[1] + h]]
+
+
+class GeoPolygon:
+    """What shapely's Polygon gives: a closed exterior (here clockwise)
+    and closed interiors."""
+
+    def __init__(self, exterior, interiors):
+        self.__geo_interface__ = {
+            "type": "Polygon",
+            "coordinates": [tuple(map(tuple, exterior + exterior[:1]))]
+            + [tuple(map(tuple, r + r[:1])) for r in interiors],
+        }
+
+
+def test_from_polygon_takes_numpy_and_makes_every_face_a_pusher():
+    task = fx.Task.from_polygon(np.array(square([0, 0], 20)), fingers=5, friction=0.5,
+                                start=[0, 0, 0], goal=[5, 5, 0])
+    assert task.pushers == ["face-0", "face-1", "face-2", "face-3"]
+    plan = fx.plan(task, seed=1)
+    assert plan.solved and fx.verify(task, plan) == []
+
+
+def test_from_polygon_takes_a_geo_interface_with_holes_and_turns_it_counter_clockwise():
+    outline = list(reversed(square([0, 0], 30)))  # clockwise, as shapely may give it
+    geo = GeoPolygon(outline, [square([-15, 0], 6)])
+    task = fx.Task.from_polygon(geo, fingers={"radius": 5, "friction": 0.8, "grasp_force": 15},
+                                friction=0.5, mass=0.1, thickness=5, start=[-10, 0, 0], goal=[0, -15, 0])
+    d = task.check()
+    assert len(d["object"]["holes"]) == 1
+    assert d["object"]["area"] == pytest.approx(3600 - 144)
+    # The centre of mass moves away from the hole.
+    assert d["object"]["center_of_mass"][0] > 0
+
+
+def test_a_start_over_a_hole_is_a_task_error_naming_the_start():
+    with pytest.raises(fx.TaskError) as e:
+        fx.Task.from_polygon(square([0, 0], 30), holes=[square([0, 0], 6)], fingers=5, friction=0.5,
+                             start=[0, 0, 0], goal=[20, 0, 0])
+    assert e.value.field == "task.start" and "over hole 0" in e.value.problem
+
+
+def test_from_dict_is_the_task_file_and_names_the_field():
+    d = {
+        "name": "sq",
+        "object": {"polygon": square([0, 0], 20)},
+        "fingers": {"radius": 5},
+        "auto_pushers": {"edges": True, "friction": 0.5},
+        "task": {"start": [0, 0, 0], "goal": [5, 5, 0]},
+    }
+    task = fx.Task.from_dict(d)
+    assert task.pushers == ["face-0", "face-1", "face-2", "face-3"]
+    bad = dict(d, fingers={"radius": 5, "frition": 0.8})
+    with pytest.raises(fx.TaskError) as e:
+        fx.Task.from_dict(bad)
+    assert e.value.field.startswith("fingers") and "frition" in e.value.problem
+    with pytest.raises(fx.TaskError) as e:
+        fx.Task.from_dict(dict(d, object={"polygon": square([0, 0], 20), "mass": None}))
+    assert e.value.field == "object.mass"
+
+
+def test_to_toml_round_trips_with_the_goal_put_in(tasks):
+    task = fx.Task.load(tasks / "t-shape.toml")
+    assert fx.Task.from_toml(task.to_toml(), name=task.source) == task
+    moved = task.with_goal([20, 10, 0])
+    again = fx.Task.from_toml(moved.to_toml())
+    np.testing.assert_allclose(again.goal, [20, 10, 0])
+    built = fx.Task.from_polygon(square([0, 0], 20), fingers=5, friction=0.5, start=[0, 0, 0], goal=[5, 5, 0])
+    assert fx.Task.from_toml(built.to_toml()).pushers == built.pushers
+
+
+def test_bad_polygon_arguments_say_what_is_wrong():
+    with pytest.raises(ValueError, match="outline: expected \\(n, 2\\) points"):
+        fx.Task.from_polygon(np.zeros((4, 3)), fingers=5, start=[0, 0, 0], goal=[1, 0, 0])
+    with pytest.raises(ValueError, match="fingers"):
+        fx.Task.from_polygon(square([0, 0], 20), start=[0, 0, 0], goal=[1, 0, 0])
+    with pytest.raises(ValueError, match="goal"):
+        fx.Task.from_polygon(square([0, 0], 20), fingers=5, start=[0, 0, 0])
+
+
+def test_a_nut_with_its_bore_plans_with_the_pad_on_the_ring(tasks):
+    task = fx.Task.load(tasks / "holes" / "hex-nut-bore.toml")
+    plan = fx.plan(task, seed=1)
+    assert plan.solved and fx.verify(task, plan) == []
+    # Every pose's pad is on the ring: farther than the pad radius from
+    # the bore's centre plus its radius.
+    for q in plan.poses:
+        c, s = math.cos(math.radians(q[2])), math.sin(math.radians(q[2]))
+        p = (-(c * q[0] - s * q[1]), -(s * q[0] + c * q[1]))
+        assert math.hypot(*p) >= 6.0 + 3.5 - 1e-6

@@ -197,6 +197,9 @@ enum Command {
         #[command(flatten)]
         args: commands::execute::ExecuteArgs,
     },
+    /// Import a part: slice a mesh (STL, OBJ) by the grasp plane into a task
+    /// file (outline, holes, thickness, mass).
+    Import(commands::import::ImportArgs),
     /// Robustness sweep: does every step of a plan still stick over a grid
     /// of mass, grasp force and finger friction?
     Sweep {
@@ -357,6 +360,7 @@ fn main() -> ExitCode {
             goal,
             args,
         }) => commands::execute::run(&task, &plan, &output, &goal, &args),
+        Some(Command::Import(args)) => commands::import::run(&args),
         Some(Command::Sweep {
             task,
             plan,

@@ -7,6 +7,7 @@ mod cancel;
 mod errors;
 mod json;
 mod motion;
+mod part;
 mod plan;
 mod planning;
 mod region;
@@ -27,6 +28,7 @@ fn _fixtureless(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(planning::plan_many, m)?)?;
     m.add_function(wrap_pyfunction!(planning::verify, m)?)?;
     m.add_function(wrap_pyfunction!(motion::execute, m)?)?;
+    m.add_function(wrap_pyfunction!(part::import_part, m)?)?;
     m.add_function(wrap_pyfunction!(planning::_atlas, m)?)?;
     m.add("TaskError", py.get_type::<errors::TaskError>())?;
     m.add("PlanError", py.get_type::<errors::PlanError>())?;

@@ -33,6 +33,11 @@ pub struct Task {
 }
 
 impl Task {
+    /// A task from TOML text read under `source`.
+    pub fn from_toml_text(text: String, source: String) -> PyResult<Self> {
+        Task::from_text(text, source)
+    }
+
     fn from_text(text: String, source: String) -> PyResult<Self> {
         let LoadedTask { task, settings } = LoadedTask::from_toml_str(&text, &source).py()?;
         Ok(Task {

@@ -101,3 +101,54 @@ def test_a_nut_with_its_bore_plans_with_the_pad_on_the_ring(tasks):
         c, s = math.cos(math.radians(q[2])), math.sin(math.radians(q[2]))
         p = (-(c * q[0] - s * q[1]), -(s * q[0] + c * q[1]))
         assert math.hypot(*p) >= 6.0 + 3.5 - 1e-6
+
+
+def _extruded_stl(path, outline, holes, t):
+    """A binary STL of `outline` less `holes` extruded along y: the walls
+    and, for the caps, vertical slabs (trapezoids) between the rings."""
+    import struct
+
+    rings = [outline] + holes
+    tris = []
+    for k, r in enumerate(rings):
+        area = sum(r[i][0] * r[(i + 1) % len(r)][1] - r[(i + 1) % len(r)][0] * r[i][1] for i in range(len(r)))
+        if (area > 0) != (k == 0):
+            r = r[::-1]
+        for i in range(len(r)):
+            (px, pz), (qx, qz) = r[i], r[(i + 1) % len(r)]
+            tris.append([(px, -t / 2, pz), (qx, t / 2, qz), (qx, -t / 2, qz)])
+            tris.append([(px, -t / 2, pz), (px, t / 2, pz), (qx, t / 2, qz)])
+    edges = [(r[i], r[(i + 1) % len(r)]) for r in rings for i in range(len(r))]
+    xs = sorted({p[0] for r in rings for p in r})
+    for x0, x1 in zip(xs, xs[1:]):
+        xm = 0.5 * (x0 + x1)
+        spans = sorted(
+            (a[1] + (b[1] - a[1]) * (xm - a[0]) / (b[0] - a[0]),
+             a[1] + (b[1] - a[1]) * (x0 - a[0]) / (b[0] - a[0]),
+             a[1] + (b[1] - a[1]) * (x1 - a[0]) / (b[0] - a[0]))
+            for a, b in edges if min(a[0], b[0]) <= x0 and max(a[0], b[0]) >= x1 and a[0] != b[0])
+        for (_, b0, b1), (_, t0, t1) in zip(spans[0::2], spans[1::2]):
+            q = [(x0, b0), (x1, b1), (x1, t1), (x0, t0)]
+            for i in (1, 2):
+                a, b, c = q[0], q[i], q[i + 1]
+                tris.append([(a[0], -t / 2, a[1]), (b[0], -t / 2, b[1]), (c[0], -t / 2, c[1])])
+                tris.append([(a[0], t / 2, a[1]), (c[0], t / 2, c[1]), (b[0], t / 2, b[1])])
+    with open(path, "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(tris)))
+        for tri in tris:
+            f.write(struct.pack("<3f", 0, 0, 0))
+            for v in tri:
+                f.write(struct.pack("<3f", *v))
+            f.write(b"\0\0")
+
+
+def test_import_part_slices_a_mesh_into_a_task(tmp_path):
+    hole = [[10 + 4 * math.cos(a), 4 * math.sin(a)] for a in np.linspace(0, 2 * math.pi, 24, endpoint=False)]
+    _extruded_stl(tmp_path / "plate.stl", square([0, 0], 25), [hole], 8.0)
+    task = fx.import_part(tmp_path / "plate.stl", normal=[0, 1, 0], point=[0, 0, 0])
+    d = task.check()
+    assert len(d["object"]["holes"]) == 1 and d["object"]["thickness"] == pytest.approx(8.0)
+    assert "Imported by `fixtureless import`" in task.to_toml()
+    with pytest.raises(fx.TaskError) as e:
+        fx.import_part(tmp_path / "plate.stl", normal=[0, 1, 0], point=[0, 40, 0])
+    assert "misses the part" in e.value.problem

@@ -28,6 +28,7 @@ const LAYERS: &[(&str, u32)] = &[
     // Presentation and files.
     ("render", 7),
     ("io", 7),
+    ("cad", 7),
     ("examples", 8),
 ];
 

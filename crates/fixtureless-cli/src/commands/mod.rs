@@ -5,6 +5,7 @@ pub mod bench;
 pub mod check;
 pub mod cone;
 pub mod execute;
+pub mod import;
 pub mod interrupt;
 pub mod map;
 pub mod plan;

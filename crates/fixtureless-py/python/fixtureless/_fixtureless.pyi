@@ -225,3 +225,17 @@ def _atlas(
 ) -> Dict[str, Any]:
     """The atlas as ``atlas.json`` holds it; ``cells``: a shard's range;
     ``regions``: each cell its goal region."""
+
+def import_part(
+    path: Union[str, "PathLike[str]"],
+    *,
+    normal: Optional[Sequence[float]] = None,
+    point: Optional[Sequence[float]] = None,
+    density: float = 2700.0,
+    pad_radius: Optional[float] = None,
+    friction: float = 0.5,
+    simplify: Optional[float] = None,
+) -> Task:
+    """The task of a mesh (``.stl``, binary or ASCII, or ``.obj``) sliced by
+    the grasp plane (default: through the solid's centroid, normal to its
+    thinnest principal axis), as ``fixtureless import`` writes it."""

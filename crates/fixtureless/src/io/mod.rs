@@ -15,6 +15,28 @@ pub use plan_file::{ParametersRecord, PlanFile, PlanStats, StepRecord, Uncertain
 pub use resolved::ResolvedTask;
 pub use task_file::{load_task, task_from_toml, LoadedTask};
 
+/// Largest part file `fixtureless import` reads, bytes (512 MiB: a binary
+/// STL of 5,000,000 triangles is 250 MB).
+pub const MAX_PART_BYTES: u64 = 512 << 20;
+
+/// The bytes of a part file (a mesh), or why not (a message for the file's
+/// name): unreadable, or larger than [`MAX_PART_BYTES`].
+pub fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read the file: {e}"))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_PART_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read the file: {e}"))?;
+    if bytes.len() as u64 > MAX_PART_BYTES {
+        return Err(format!(
+            "is larger than {} MiB, the limit for part files",
+            MAX_PART_BYTES >> 20
+        ));
+    }
+    Ok(bytes)
+}
+
 /// The text of a task or plan file: at most
 /// [`crate::limits::MAX_FILE_BYTES`], UTF-8. The error is the problem, for
 /// the caller to name the file.

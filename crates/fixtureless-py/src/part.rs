@@ -15,7 +15,8 @@ use pyo3::prelude::*;
 /// is the file `fixtureless import` writes. Raises `TaskError` naming the
 /// file and the problem.
 #[pyfunction]
-#[pyo3(signature = (path, *, normal = None, point = None, density = ALUMINIUM_DENSITY, pad_radius = None, friction = 0.5, simplify = None))]
+#[pyo3(signature = (path, *, normal = None, point = None, density = ALUMINIUM_DENSITY, pad_radius = None, friction = 0.5, simplify = None, thickness = None, tolerance = 0.05))]
+#[allow(clippy::too_many_arguments)]
 pub fn import_part(
     path: std::path::PathBuf,
     normal: Option<[f64; 3]>,
@@ -24,6 +25,8 @@ pub fn import_part(
     pad_radius: Option<f64>,
     friction: f64,
     simplify: Option<f64>,
+    thickness: Option<f64>,
+    tolerance: f64,
 ) -> PyResult<Task> {
     let plane = match (normal, point) {
         (Some(n), Some(p)) => Some((n, p)),
@@ -52,6 +55,8 @@ pub fn import_part(
         pad_radius,
         friction,
         simplify,
+        thickness,
+        tolerance,
     };
     let part = import(&path, &settings).py()?;
     Task::from_toml_text(part.toml, path.display().to_string())

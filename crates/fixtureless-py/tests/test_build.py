@@ -152,3 +152,14 @@ def test_import_part_slices_a_mesh_into_a_task(tmp_path):
     with pytest.raises(fx.TaskError) as e:
         fx.import_part(tmp_path / "plate.stl", normal=[0, 1, 0], point=[0, 40, 0])
     assert "misses the part" in e.value.problem
+
+
+def test_import_part_reads_an_svg_drawing(tmp_path):
+    (tmp_path / "washer.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="40mm" height="40mm" viewBox="0 0 40 40">'
+        '<path d="M 0 20 A 20 20 0 1 0 40 20 A 20 20 0 1 0 0 20 Z M 14 20 A 6 6 0 1 0 26 20 A 6 6 0 1 0 14 20 Z"/>'
+        "</svg>")
+    task = fx.import_part(tmp_path / "washer.svg", thickness=3, tolerance=0.01)
+    d = task.check()
+    assert d["object"]["area"] == pytest.approx(math.pi * (400 - 36), rel=1e-3)
+    assert d["object"]["thickness"] == 3 and len(d["object"]["holes"]) == 1

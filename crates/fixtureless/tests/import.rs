@@ -248,11 +248,11 @@ fn the_default_plane_is_the_thinnest_axis_through_the_centroid() {
     let path = write(dir.path(), "l.stl", &binary_stl(&tris));
     let part = import(&path, &ImportSettings::default()).unwrap();
     assert!(
-        (part.plane.normal[1] - 1.0).abs() < 1e-9,
+        (part.plane.unwrap().normal[1] - 1.0).abs() < 1e-9,
         "{:?}",
-        part.plane.normal
+        part.plane.unwrap().normal
     );
-    assert!((part.plane.point[1] - 11.0).abs() < 1e-6);
+    assert!((part.plane.unwrap().point[1] - 11.0).abs() < 1e-6);
     assert!(
         part.toml.contains("thinnest principal axis"),
         "{}",
@@ -360,4 +360,70 @@ fn hostile_files_are_refused_with_the_file_and_the_problem() {
     assert!(e.contains(".step"), "{e}");
     let e = err("garbage.obj", b"v 1 2\nf 1 2 9\n", &y0_plane());
     assert!(e.contains("garbage.obj"), "{e}");
+}
+
+/// A 60 × 40 mm plate with a 10 mm hole drawn with arcs, at `scale` user
+/// units per mm, in a document `width` long in `unit`.
+fn plate_svg(unit: &str, scale: f64) -> String {
+    let s = |v: f64| v * scale;
+    format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}{unit}" height="{h}{unit}" viewBox="0 0 {vw} {vh}">
+  <path d="M {a} {b} H {c} V {d} H {a} Z M {e} {f} A {r} {r} 0 1 0 {g} {f} A {r} {r} 0 1 0 {e} {f} Z" fill-rule="evenodd"/>
+  <path d="M 0 0 L {c} 0" stroke="black"/>
+</svg>"#,
+        w = if unit == "mm" { 80.0 } else { s(80.0) },
+        h = if unit == "mm" { 60.0 } else { s(60.0) },
+        vw = s(80.0),
+        vh = s(60.0),
+        a = s(10.0),
+        b = s(10.0),
+        c = s(70.0),
+        d = s(50.0),
+        e = s(35.0),
+        f = s(30.0),
+        g = s(45.0),
+        r = s(5.0),
+    )
+}
+
+#[test]
+fn an_svg_in_mm_and_in_px_gives_the_plate_and_its_hole() {
+    let dir = tempfile::tempdir().unwrap();
+    let exact = 60.0 * 40.0 - std::f64::consts::PI * 25.0;
+    // In mm; and in px at 96 per inch (the same plate).
+    for (name, text) in [
+        ("mm.svg", plate_svg("mm", 1.0)),
+        ("px.svg", plate_svg("", 96.0 / 25.4)),
+    ] {
+        let path = write(dir.path(), name, text.as_bytes());
+        let part =
+            import(&path, &ImportSettings::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(part.holes.len(), 1, "{name}");
+        let got = Polygon::with_holes(part.outline.clone(), part.holes.clone()).unwrap();
+        assert!(
+            (got.area() - exact).abs() < 1e-3 * exact,
+            "{name}: {} against {exact}",
+            got.area()
+        );
+        // The hole's centre, z up: 30 mm below the top edge at 0.
+        let c = got.holes()[0].centroid();
+        assert!(
+            (c[0] - 40.0).abs() < 0.05 && (c[1] + 30.0).abs() < 0.05,
+            "{name}: {c:?}"
+        );
+        assert!(
+            part.toml.contains("Thickness 10 mm: assumed"),
+            "{}",
+            part.toml
+        );
+        LoadedTask::from_toml_str(&part.toml, name).unwrap();
+    }
+    let open = write(dir.path(), "open.svg", br#"<svg xmlns="http://www.w3.org/2000/svg" width="10mm" height="10mm"><path d="M 0 0 L 5 5" stroke="black"/></svg>"#);
+    let e = import(&open, &ImportSettings::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("open.svg") && e.contains("no closed path"),
+        "{e}"
+    );
 }

@@ -9,7 +9,7 @@ use std::process::ExitCode;
 /// `import`'s arguments.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ImportArgs {
-    /// The part: a mesh, .stl (binary or ASCII) or .obj.
+    /// The part: a mesh, .stl (binary or ASCII) or .obj, or a drawing, .svg.
     pub part: PathBuf,
     /// The task file to write.
     #[arg(short = 'o', long = "output", value_name = "TASK.toml")]
@@ -51,6 +51,18 @@ pub struct ImportArgs {
     /// finely tessellated outline becomes fewer faces.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub simplify: Option<f64>,
+    /// A drawing's (SVG) part thickness, mm (default 10, said in the file).
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    pub thickness: Option<f64>,
+    /// How far a drawing's flattened curves may be from its arcs and
+    /// Béziers, mm.
+    #[arg(
+        long,
+        value_name = "TOL",
+        default_value_t = 0.05,
+        allow_negative_numbers = true
+    )]
+    pub tolerance: f64,
 }
 
 fn three(flag: &str, v: &[f64]) -> Result<[f64; 3]> {
@@ -119,7 +131,19 @@ pub fn run(args: &ImportArgs) -> Result<ExitCode> {
             bail!("--simplify: must be a positive distance (mm), got {t}");
         }
     }
+    for (flag, v) in [
+        ("--thickness", args.thickness),
+        ("--tolerance", Some(args.tolerance)),
+    ] {
+        if let Some(v) = v {
+            if !(v.is_finite() && v > 0.0) {
+                bail!("{flag}: must be a positive length (mm), got {v}");
+            }
+        }
+    }
     let settings = ImportSettings {
+        thickness: args.thickness,
+        tolerance: args.tolerance,
         simplify: args.simplify,
         plane: plane(args)?,
         density: args.density,

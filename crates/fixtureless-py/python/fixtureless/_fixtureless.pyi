@@ -235,7 +235,11 @@ def import_part(
     pad_radius: Optional[float] = None,
     friction: float = 0.5,
     simplify: Optional[float] = None,
+    thickness: Optional[float] = None,
+    tolerance: float = 0.05,
 ) -> Task:
     """The task of a mesh (``.stl``, binary or ASCII, or ``.obj``) sliced by
     the grasp plane (default: through the solid's centroid, normal to its
-    thinnest principal axis), as ``fixtureless import`` writes it."""
+    thinnest principal axis), or of an SVG drawing (``thickness`` mm thick,
+    curves flattened to ``tolerance`` mm), as ``fixtureless import`` writes
+    it."""

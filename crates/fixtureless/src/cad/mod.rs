@@ -10,6 +10,7 @@
 //! a polygon with holes (nesting decides which is which), chooses the pad
 //! and its start, and writes the TOML.
 
+pub mod drawing;
 pub mod mesh;
 mod pad;
 pub mod part;
@@ -23,6 +24,8 @@ use std::path::Path;
 pub const ALUMINIUM_DENSITY: f64 = 2700.0;
 /// The default finger pad radius, mm (a common soft pad).
 pub const DEFAULT_PAD_RADIUS: f64 = 5.0;
+/// A drawing's part thickness when none is given, mm.
+pub const DEFAULT_THICKNESS: f64 = 10.0;
 
 /// How to cut and describe the part.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +44,12 @@ pub struct ImportSettings {
     /// distance, mm: a curved, finely tessellated outline becomes fewer
     /// faces. `None`: as cut.
     pub simplify: Option<f64>,
+    /// A drawing's part thickness, mm (a drawing cannot say); `None`:
+    /// [`DEFAULT_THICKNESS`], said in the file.
+    pub thickness: Option<f64>,
+    /// How far a drawing's curves (arcs, Béziers) may be from their
+    /// flattened polylines, mm.
+    pub tolerance: f64,
 }
 
 impl Default for ImportSettings {
@@ -51,6 +60,8 @@ impl Default for ImportSettings {
             pad_radius: None,
             friction: 0.5,
             simplify: None,
+            thickness: None,
+            tolerance: 0.05,
         }
     }
 }
@@ -68,8 +79,8 @@ pub struct ImportedPart {
     pub thickness: f64,
     /// The solid's volume, mm³.
     pub volume: f64,
-    /// The plane cut by.
-    pub plane: slice::Plane,
+    /// The plane cut by (a mesh's; `None` for a drawing).
+    pub plane: Option<slice::Plane>,
     /// Triangles read.
     pub triangles: usize,
 }
@@ -87,6 +98,12 @@ pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Er
             let bytes = crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
             mesh::Mesh::read_stl(&file, &bytes)?
         }
+        "svg" => {
+            let bytes = crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
+            let loops = drawing::svg_loops(&file, &bytes, settings.tolerance)?;
+            let header = drawing::header(&file, "SVG", settings);
+            return part::from_drawing(&file, &loops, header, settings);
+        }
         "obj" => {
             crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
             mesh::Mesh::read_obj(&file, path)?
@@ -96,7 +113,7 @@ pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Er
                 &file,
                 "",
                 format!(
-                    "is not a part file this version reads: .{ext} (read: .stl, binary or ASCII, and .obj)"
+                    "is not a part file this version reads: .{ext} (read: .stl, binary or ASCII, .obj and .svg)"
                 ),
             ))
         }

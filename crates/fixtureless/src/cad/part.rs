@@ -142,6 +142,80 @@ pub fn from_mesh(
             (a.min(x), b.max(x))
         });
     let thickness = hi - lo;
+    let (outline, holes, polygon) = section_of(
+        file,
+        &loops,
+        settings.simplify,
+        "cut it elsewhere (--plane)",
+    )?;
+    let show = |v: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", v[0], v[1], v[2]);
+    let header = vec![
+        format!(
+            "Imported by `fixtureless import` from {} ({} triangles; units: mm,",
+            file.replace('\n', " "),
+            mesh.triangles.len()
+        ),
+        "as the file's numbers are: STL and OBJ carry no unit).".to_string(),
+        format!(
+            "The grasp plane ({plane_said}): through {} mm, normal {};",
+            show(plane.point),
+            show(plane.normal)
+        ),
+        format!(
+            "the section's x axis is {}, its z axis {}.",
+            show(plane.u),
+            show(plane.w)
+        ),
+    ];
+    let com = plane.to_section(props.centroid);
+    let mass = settings.density * props.volume * 1e-9;
+    let mut part = finish(
+        file, header, &outline, &holes, &polygon, thickness, mass, com, settings,
+    )?;
+    part.volume = props.volume;
+    part.plane = Some(plane);
+    part.triangles = mesh.triangles.len();
+    Ok(part)
+}
+
+/// The part of a drawing's closed loops (mm, `z` up): `thickness` mm thick
+/// (the drawing cannot say), its mass that prism's at the density.
+pub(super) fn from_drawing(
+    file: &str,
+    loops: &[Vec<[f64; 2]>],
+    header: Vec<String>,
+    settings: &ImportSettings,
+) -> Result<ImportedPart, Error> {
+    let (outline, holes, polygon) = section_of(file, loops, settings.simplify, "draw one part")?;
+    let thickness = settings.thickness.unwrap_or(super::DEFAULT_THICKNESS);
+    let mass = settings.density * polygon.area() * thickness * 1e-9;
+    let mut part = finish(
+        file,
+        header,
+        &outline,
+        &holes,
+        &polygon,
+        thickness,
+        mass,
+        polygon.centroid(),
+        settings,
+    )?;
+    part.volume = polygon.area() * thickness;
+    Ok(part)
+}
+
+/// The outline and holes of `loops` (nesting decides: a loop inside an
+/// even number of others bounds material), cleaned, simplified when asked,
+/// rounded to 1e-6 mm and validated; `hint` ends the message of a section
+/// that is not one piece.
+#[allow(clippy::type_complexity)]
+fn section_of(
+    file: &str,
+    loops: &[Vec<[f64; 2]>],
+    simplify: Option<f64>,
+    hint: &str,
+) -> Result<(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>, Polygon), Error> {
+    let fail = |p: String| Error::task(file, "", p);
     let size = loops
         .iter()
         .flatten()
@@ -154,9 +228,7 @@ pub fn from_mesh(
         .filter(|l| l.len() >= 3 && area(l).abs() > tol * tol)
         .collect();
     if rings.is_empty() {
-        return Err(fail(
-            "the plane cuts the part in no closed area".to_string(),
-        ));
+        return Err(fail("holds no closed area".to_string()));
     }
     // Nesting: a ring inside an even number of others is material's
     // boundary (an outline), inside an odd number a hole.
@@ -170,13 +242,13 @@ pub fn from_mesh(
     let outlines: Vec<usize> = (0..rings.len()).filter(|&i| depth[i] % 2 == 0).collect();
     if outlines.len() != 1 {
         return Err(fail(format!(
-            "the plane cuts the part into {} separate pieces; a task holds one: cut it elsewhere (--plane)",
+            "the section has {} separate pieces; a task holds one: {hint}",
             outlines.len()
         )));
     }
     if let Some(i) = (0..rings.len()).find(|&i| depth[i] > 1) {
         return Err(fail(format!(
-            "the section has material inside a hole (loop {i}); a task holds one piece with holes: cut it elsewhere (--plane)"
+            "the section has material inside a hole (loop {i}); a task holds one piece with holes: {hint}"
         )));
     }
     let mut outline = std::mem::take(&mut rings[outlines[0]]);
@@ -198,7 +270,7 @@ pub fn from_mesh(
             .map(|p| p.map(|c| (c * 1e6).round() / 1e6 + 0.0))
             .collect()
     };
-    let (outline, holes) = match settings.simplify {
+    let (outline, holes) = match simplify {
         Some(eps) => simplified(&outline, &holes, eps),
         None => (outline, holes),
     };
@@ -223,23 +295,36 @@ pub fn from_mesh(
             "its section is not a valid polygon: the polygon {e}"
         ))
     })?;
-    let com3 = plane.to_section(props.centroid);
-    let depths = Depths::new(&polygon);
+    Ok((outline, holes, polygon))
+}
+
+/// The task file of a section: the pad and its start chosen, the text
+/// written.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    file: &str,
+    header: Vec<String>,
+    outline: &[[f64; 2]],
+    holes: &[Vec<[f64; 2]>],
+    polygon: &Polygon,
+    thickness: f64,
+    mass: f64,
+    com: [f64; 2],
+    settings: &ImportSettings,
+) -> Result<ImportedPart, Error> {
+    let depths = Depths::new(polygon);
     let (radius, radius_said) = pad(&depths, settings.pad_radius, file)?;
-    let start = start_pad(&polygon, &depths, radius);
+    let start = start_pad(polygon, &depths, radius);
     let far = far_pad(&depths, radius, start);
-    let mass = settings.density * props.volume * 1e-9;
     let toml = text(&TextParts {
         file,
-        mesh,
-        plane: &plane,
-        plane_said,
-        outline: &outline,
-        holes: &holes,
+        header,
+        outline,
+        holes,
         thickness,
         mass,
         density: settings.density,
-        com: com3,
+        com,
         radius,
         radius_said,
         friction: settings.friction,
@@ -248,15 +333,14 @@ pub fn from_mesh(
     });
     Ok(ImportedPart {
         toml,
-        outline,
-        holes,
+        outline: outline.to_vec(),
+        holes: holes.to_vec(),
         thickness,
-        volume: props.volume,
-        plane,
-        triangles: mesh.triangles.len(),
+        volume: 0.0,
+        plane: None,
+        triangles: 0,
     })
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;

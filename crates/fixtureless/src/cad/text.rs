@@ -1,16 +1,13 @@
 //! The imported part's task file: its tables, and comments saying where it
 //! came from (the file, the plane, the units, what was assumed).
 
-use super::mesh::Mesh;
-use super::slice::Plane;
 use std::fmt::Write;
 
 /// What the task file says.
 pub(super) struct TextParts<'a> {
     pub(super) file: &'a str,
-    pub(super) mesh: &'a Mesh,
-    pub(super) plane: &'a Plane,
-    pub(super) plane_said: &'a str,
+    /// Comment lines: where it came from.
+    pub(super) header: Vec<String>,
     pub(super) outline: &'a [[f64; 2]],
     pub(super) holes: &'a [Vec<[f64; 2]>],
     pub(super) thickness: f64,
@@ -52,31 +49,10 @@ pub(super) fn text(t: &TextParts) -> String {
         .chars()
         .filter(|c| !c.is_control())
         .collect::<String>();
-    let show = |v: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", v[0], v[1], v[2]);
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "# Imported by `fixtureless import` from {} ({} triangles; units: mm,",
-        t.file.replace('\n', " "),
-        t.mesh.triangles.len()
-    );
-    let _ = writeln!(
-        s,
-        "# as the file's numbers are: STL and OBJ carry no unit)."
-    );
-    let _ = writeln!(
-        s,
-        "# The grasp plane ({}): through {} mm, normal {};",
-        t.plane_said,
-        show(t.plane.point),
-        show(t.plane.normal)
-    );
-    let _ = writeln!(
-        s,
-        "# the section's x axis is {}, its z axis {}.",
-        show(t.plane.u),
-        show(t.plane.w)
-    );
+    for line in &t.header {
+        let _ = writeln!(s, "# {line}");
+    }
     let _ = writeln!(
         s,
         "name = {:?}\n",

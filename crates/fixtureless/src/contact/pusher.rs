@@ -314,6 +314,14 @@ impl Pusher {
         same_normal && inside(c) && inside(d) && other.friction <= self.friction
     }
 
+    /// The length of a line pusher's segment, mm (0 for a point pusher).
+    pub fn length(&self) -> f64 {
+        match self.geometry {
+            PusherGeometry::Line { a, b } => (b[0] - a[0]).hypot(b[1] - a[1]),
+            PusherGeometry::Point { .. } => 0.0,
+        }
+    }
+
     /// The contact points: `[a, b]` or `[point]`.
     pub fn contacts(&self) -> Vec<[f64; 2]> {
         match self.geometry {

@@ -5,6 +5,7 @@
 
 use super::settings::{PlannerSettings, Stop};
 use super::status::PlannerOutcome;
+use crate::contact::Pusher;
 use crate::model::Task;
 
 /// How the notes spell a setting: as the CLI's flags or as Python's
@@ -197,7 +198,7 @@ fn usable_new_faces(task: &Task) -> usize {
         if is_pusher(a, b) {
             continue;
         }
-        if let Ok(p) = crate::contact::Pusher::line(format!("face-{k}"), a, b, mu, scale) {
+        if let Ok(p) = Pusher::line(format!("face-{k}"), a, b, mu, scale) {
             // One on every feature (a face the task already has on one
             // feature is skipped on all: a count, not a list).
             for f in 0..task.features.len() {
@@ -210,10 +211,7 @@ fn usable_new_faces(task: &Task) -> usize {
     // for.
     let longest = with.pushers[before..]
         .iter()
-        .map(|p| {
-            let c = p.contacts();
-            (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1])
-        })
+        .map(Pusher::length)
         .fold(0.0, f64::max);
     for f in with.features.iter_mut().filter(|f| !f.width_given) {
         f.width = f.width.max(longest);

@@ -260,14 +260,7 @@ pub(super) fn check_pusher_features(
 /// The length of the longest line pusher, mm (0 without one): a feature's
 /// default width.
 pub(super) fn longest_line(pushers: &[Pusher]) -> f64 {
-    pushers
-        .iter()
-        .filter(|p| !p.is_point())
-        .map(|p| {
-            let c = p.contacts();
-            (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1])
-        })
-        .fold(0.0, f64::max)
+    pushers.iter().map(Pusher::length).fold(0.0, f64::max)
 }
 
 /// Every pusher on every feature, each trimmed to its feature's width

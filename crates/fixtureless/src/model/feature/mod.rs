@@ -141,7 +141,7 @@ pub fn not_provided(task: &Task, j: usize) -> Option<String> {
         );
     }
     let c = p.contacts();
-    let len = (c[1][0] - c[0][0]).hypot(c[1][1] - c[0][1]);
+    let len = p.length();
     if len > feature.width + 1e-9 {
         let what = match &feature.name {
             None => "the ledge".to_string(),

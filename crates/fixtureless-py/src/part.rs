@@ -1,12 +1,15 @@
-//! `fx.import_part`: a mesh (STL, OBJ) sliced by the grasp plane into a
-//! task, as `fixtureless import` does.
+//! `fx.import_part`: a mesh (STL, OBJ) sliced by the grasp plane, or a
+//! drawing (SVG, DXF), made a task, as `fixtureless import` does.
 
 use crate::errors::IntoPy;
 use crate::task::Task;
 use fixtureless::cad::{import, ImportSettings, ALUMINIUM_DENSITY};
 use pyo3::prelude::*;
 
-/// The task of the part at `path` (`.stl`, binary or ASCII, or `.obj`):
+/// The task of the part at `path` (`.stl`, binary or ASCII, `.obj`, or a
+/// drawing, `.svg` or `.dxf`, `thickness` mm thick, its curves flattened
+/// to `tolerance` mm, a DXF's `units` (`"mm"`, `"in"`, …) instead of the
+/// file's):
 /// sliced by the plane `normal` through `point` (default: through the
 /// solid's centroid, normal to its thinnest principal axis), `density`
 /// kg/m³ for the mass (aluminium's by default), `pad_radius` mm (default 5,
@@ -15,7 +18,7 @@ use pyo3::prelude::*;
 /// is the file `fixtureless import` writes. Raises `TaskError` naming the
 /// file and the problem.
 #[pyfunction]
-#[pyo3(signature = (path, *, normal = None, point = None, density = ALUMINIUM_DENSITY, pad_radius = None, friction = 0.5, simplify = None, thickness = None, tolerance = 0.05))]
+#[pyo3(signature = (path, *, normal = None, point = None, density = ALUMINIUM_DENSITY, pad_radius = None, friction = 0.5, simplify = None, thickness = None, tolerance = 0.05, units = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn import_part(
     path: std::path::PathBuf,
@@ -27,6 +30,7 @@ pub fn import_part(
     simplify: Option<f64>,
     thickness: Option<f64>,
     tolerance: f64,
+    units: Option<String>,
 ) -> PyResult<Task> {
     let plane = match (normal, point) {
         (Some(n), Some(p)) => Some((n, p)),
@@ -49,7 +53,16 @@ pub fn import_part(
             )));
         }
     }
+    let units = match units {
+        None => None,
+        Some(u) => Some(fixtureless::cad::units::unit_mm(&u).ok_or_else(|| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "units: expected one of mm, cm, dm, m, in, ft, mil, um, got {u:?}"
+            ))
+        })?),
+    };
     let settings = ImportSettings {
+        units,
         plane,
         density,
         pad_radius,

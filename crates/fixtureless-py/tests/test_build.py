@@ -163,3 +163,26 @@ def test_import_part_reads_an_svg_drawing(tmp_path):
     d = task.check()
     assert d["object"]["area"] == pytest.approx(math.pi * (400 - 36), rel=1e-3)
     assert d["object"]["thickness"] == 3 and len(d["object"]["holes"]) == 1
+
+
+def _dxf_circle(x, y, r):
+    return f"0\nCIRCLE\n8\n0\n10\n{x}\n20\n{y}\n30\n0\n40\n{r}\n"
+
+
+def test_import_part_reads_a_dxf_drawing_in_the_units_asked(tmp_path):
+    # The simplest DXF an exporter writes: no header, so no units (mm).
+    path = tmp_path / "washer.dxf"
+    path.write_text("0\nSECTION\n2\nENTITIES\n" + _dxf_circle(20, 20, 20)
+                    + _dxf_circle(20, 20, 6) + "0\nENDSEC\n0\nEOF\n")
+    d = fx.import_part(path, thickness=3).check()
+    assert d["object"]["area"] == pytest.approx(math.pi * (400 - 36), rel=1e-3)
+    assert len(d["object"]["holes"]) == 1
+    d = fx.import_part(path, thickness=3, units="cm").check()
+    assert d["object"]["area"] == pytest.approx(100 * math.pi * (400 - 36), rel=1e-3)
+    with pytest.raises(ValueError, match="units"):
+        fx.import_part(path, units="furlong")
+    (tmp_path / "open.dxf").write_text(
+        "0\nSECTION\n2\nENTITIES\n0\nLINE\n8\n0\n10\n0\n20\n0\n30\n0\n11\n5\n21\n0\n31\n0\n0\nENDSEC\n0\nEOF\n")
+    with pytest.raises(fx.TaskError) as e:
+        fx.import_part(tmp_path / "open.dxf")
+    assert "no closed loop" in e.value.problem

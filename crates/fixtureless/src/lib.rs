@@ -93,6 +93,7 @@ pub mod sweep;
 pub mod verify;
 
 // Layer 3: presentation and files.
+#[cfg(feature = "import")]
 pub mod cad;
 pub mod examples;
 pub mod io;

@@ -11,6 +11,9 @@ use fixtureless::planner::TrrtStar;
 use fixtureless::verify::verified;
 use std::path::{Path, PathBuf};
 
+mod common;
+use common::hausdorff;
+
 type Ring = Vec<[f64; 2]>;
 
 fn circle(c: [f64; 2], r: f64, n: usize) -> Ring {
@@ -321,11 +324,26 @@ fn a_gear_of_twenty_thousand_triangles_imports() {
     assert!(tris.len() >= 20_000, "{}", tris.len());
     let path = write(dir.path(), "gear.stl", &binary_stl(&tris));
     let part = import(&path, &y0_plane()).unwrap();
+    let mut cut = vec![part.outline.clone()];
+    cut.extend(part.holes.iter().cloned());
     let (got, truth) = (
         Polygon::with_holes(part.outline, part.holes).unwrap(),
         exact(&rings),
     );
     assert!((got.area() - truth.area()).abs() < 1e-3 * truth.area());
+    // The section is the true one (rounded to 1e-6 mm).
+    assert!(hausdorff(&cut, &rings) < 1e-4);
+    // Simplified, it stays within the distance asked for, with fewer faces.
+    let settings = ImportSettings {
+        simplify: Some(0.05),
+        ..y0_plane()
+    };
+    let simple = import(&path, &settings).unwrap();
+    assert!(simple.outline.len() < n / 2, "{}", simple.outline.len());
+    let mut cut = vec![simple.outline.clone()];
+    cut.extend(simple.holes.iter().cloned());
+    let h = hausdorff(&cut, &rings);
+    assert!(h <= 0.05 + 1e-6, "{h}");
 }
 
 #[test]
@@ -426,4 +444,42 @@ fn an_svg_in_mm_and_in_px_gives_the_plate_and_its_hole() {
         e.contains("open.svg") && e.contains("no closed path"),
         "{e}"
     );
+}
+
+/// A 40 mm washer with a 20 mm bore, drawn with arcs: at the default
+/// tolerance and finer its area is within 0.1 % and its outline within the
+/// tolerance (the flattening keeps the area: chords alone lose 0.2 % at
+/// 0.05 mm).
+#[test]
+fn an_svg_washer_keeps_its_area_and_stays_within_the_tolerance() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="50mm" height="50mm" viewBox="0 0 50 50">
+  <path d="M 5 25 A 20 20 0 1 0 45 25 A 20 20 0 1 0 5 25 Z M 15 25 A 10 10 0 1 0 35 25 A 10 10 0 1 0 15 25 Z" fill-rule="evenodd"/>
+</svg>"#;
+    let path = write(dir.path(), "washer.svg", svg.as_bytes());
+    for tol in [0.05, 0.01] {
+        let settings = ImportSettings {
+            tolerance: tol,
+            ..ImportSettings::default()
+        };
+        let part = import(&path, &settings).unwrap();
+        let got = Polygon::with_holes(part.outline.clone(), part.holes.clone()).unwrap();
+        let exact = std::f64::consts::PI * (400.0 - 100.0);
+        assert!(
+            (got.area() - exact).abs() < 1e-3 * exact,
+            "tol {tol}: {} against {exact}",
+            got.area()
+        );
+        // The true circles, z up: centred at (25, -25).
+        let truth = vec![
+            circle([25.0, -25.0], 20.0, 4000),
+            circle([25.0, -25.0], 10.0, 2000),
+        ];
+        let mut cut = vec![part.outline.clone()];
+        cut.extend(part.holes.iter().cloned());
+        // usvg draws an arc as cubics, each up to 2.7e-4 of the radius off
+        // the circle: the flattening is within `tol` of those.
+        let h = hausdorff(&cut, &truth);
+        assert!(h <= tol + 2.7e-4 * 20.0, "tol {tol}: {h}");
+    }
 }

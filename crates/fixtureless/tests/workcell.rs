@@ -231,6 +231,54 @@ fn the_l_bracket_needs_a_second_feature_and_plans_verifies_and_executes_with_it(
 }
 
 #[test]
+fn the_plan_figure_names_every_other_feature_in_every_panel() {
+    let cell = workcell();
+    let task = &cell.task;
+    let out = TrrtStar::new(task.clone(), cell.settings.clone())
+        .unwrap()
+        .solve();
+    assert!(out.plan.solved);
+    let svg = fixtureless::render::plan_svg(task, &out.plan).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let panels: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("panel"))
+        .collect();
+    assert_eq!(panels.len(), out.plan.segments().len());
+    for panel in &panels {
+        let pusher = panel.attribute("data-pusher").unwrap();
+        let own = pusher.split('@').nth(1).unwrap();
+        // The other feature is drawn (cut to the panel) ...
+        let drawn: Vec<&str> = panel
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("other-feature"))
+            .filter_map(|n| n.attribute("data-feature"))
+            .collect();
+        let other = if own == "block" {
+            "table-edge"
+        } else {
+            "block"
+        };
+        assert_eq!(drawn, vec![other], "{pusher}");
+        // ... and, 150 mm away, named at the panel's edge toward it.
+        let named = panel
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("other-feature-label"))
+            .filter_map(|n| n.text())
+            .any(|t| t.contains(other));
+        assert!(named, "{pusher}");
+    }
+    // A task of one feature draws none.
+    let one =
+        LoadedTask::from_toml_str(include_str!("../tasks/t-shape.toml"), "t-shape.toml").unwrap();
+    let out = TrrtStar::new(one.task.clone(), one.settings)
+        .unwrap()
+        .solve();
+    let svg = fixtureless::render::plan_svg(&one.task, &out.plan).unwrap();
+    assert!(!svg.contains("other-feature"));
+}
+
+#[test]
 fn a_plan_naming_a_face_on_another_feature_does_not_verify() {
     let cell = workcell();
     let task = &cell.task;

@@ -1,5 +1,6 @@
 //! `fixtureless import PART -o task.toml`: a mesh (STL, binary or ASCII;
-//! OBJ) sliced by the grasp plane into a task file that `check` accepts.
+//! OBJ) sliced by the grasp plane, or a drawing (SVG, DXF), made a task file
+//! that `check` accepts.
 
 use anyhow::{bail, Context, Result};
 use fixtureless::cad::{import, ImportSettings, ALUMINIUM_DENSITY};
@@ -9,7 +10,8 @@ use std::process::ExitCode;
 /// `import`'s arguments.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ImportArgs {
-    /// The part: a mesh, .stl (binary or ASCII) or .obj, or a drawing, .svg.
+    /// The part: a mesh, .stl (binary or ASCII) or .obj, or a drawing, .svg
+    /// or .dxf.
     pub part: PathBuf,
     /// The task file to write.
     #[arg(short = 'o', long = "output", value_name = "TASK.toml")]
@@ -51,7 +53,7 @@ pub struct ImportArgs {
     /// finely tessellated outline becomes fewer faces.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub simplify: Option<f64>,
-    /// A drawing's (SVG) part thickness, mm (default 10, said in the file).
+    /// A drawing's (SVG, DXF) part thickness, mm (default 10, said in the file).
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     pub thickness: Option<f64>,
     /// How far a drawing's flattened curves may be from its arcs and
@@ -63,6 +65,10 @@ pub struct ImportArgs {
         allow_negative_numbers = true
     )]
     pub tolerance: f64,
+    /// A DXF drawing's unit (mm, cm, dm, m, in, ft, mil, um), instead of
+    /// the one the file says ($INSUNITS; a unitless drawing is read in mm).
+    #[arg(long, value_name = "UNIT")]
+    pub units: Option<String>,
 }
 
 fn three(flag: &str, v: &[f64]) -> Result<[f64; 3]> {
@@ -141,7 +147,14 @@ pub fn run(args: &ImportArgs) -> Result<ExitCode> {
             }
         }
     }
+    let units = match &args.units {
+        None => None,
+        Some(u) => Some(fixtureless::cad::units::unit_mm(u).with_context(|| {
+            format!("--units: expected one of mm, cm, dm, m, in, ft, mil, um, got {u:?}")
+        })?),
+    };
     let settings = ImportSettings {
+        units,
         thickness: args.thickness,
         tolerance: args.tolerance,
         simplify: args.simplify,
@@ -152,6 +165,7 @@ pub fn run(args: &ImportArgs) -> Result<ExitCode> {
     };
     let part = import(&args.part, &settings).map_err(|e| match e.field() {
         "pad_radius" => anyhow::anyhow!("--pad-radius: {}", e.problem()),
+        "units" => anyhow::anyhow!("--units: {}", e.problem()),
         _ => anyhow::anyhow!("{e}"),
     })?;
     // The file must pass `check`: validated before it is written.
@@ -163,14 +177,20 @@ pub fn run(args: &ImportArgs) -> Result<ExitCode> {
         )
     })?;
     std::fs::write(&args.output, &part.toml).with_context(|| format!("cannot write {out}"))?;
+    let read = match part.plane {
+        Some(_) => format!("{} triangles", part.triangles),
+        None => "drawing".to_string(),
+    };
     println!(
-        "{}: {} triangles; section of {} vertices and {} hole{}, {:.3} mm thick; written to {out}",
+        "{}: {read}; section of {} vertices and {} hole{}, {:.3} mm thick; written to {out}",
         args.part.display(),
-        part.triangles,
         part.outline.len(),
         part.holes.len(),
         if part.holes.len() == 1 { "" } else { "s" },
         part.thickness
     );
+    for note in &part.notes {
+        println!("note: {note}");
+    }
     Ok(ExitCode::SUCCESS)
 }

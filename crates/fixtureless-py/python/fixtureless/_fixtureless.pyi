@@ -237,9 +237,11 @@ def import_part(
     simplify: Optional[float] = None,
     thickness: Optional[float] = None,
     tolerance: float = 0.05,
+    units: Optional[str] = None,
 ) -> Task:
     """The task of a mesh (``.stl``, binary or ASCII, or ``.obj``) sliced by
     the grasp plane (default: through the solid's centroid, normal to its
-    thinnest principal axis), or of an SVG drawing (``thickness`` mm thick,
-    curves flattened to ``tolerance`` mm), as ``fixtureless import`` writes
+    thinnest principal axis), or of an SVG or DXF drawing (``thickness`` mm
+    thick, curves flattened to ``tolerance`` mm, a DXF's ``units`` -- ``"mm"``,
+    ``"in"``, ... -- instead of the file's), as ``fixtureless import`` writes
     it."""

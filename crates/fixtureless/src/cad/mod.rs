@@ -8,14 +8,20 @@
 //! [`self::slice`] cuts it by the plane (by default through the solid's centroid,
 //! normal to its thinnest principal axis), and [`part`] turns the loops into
 //! a polygon with holes (nesting decides which is which), chooses the pad
-//! and its start, and writes the TOML.
+//! and its start, and writes the TOML. A drawing gives its loops directly:
+//! [`svg`] and [`self::dxf`], their curves flattened by [`curve`], a DXF's
+//! loose lines and arcs joined by [`chain`].
 
-pub mod drawing;
+mod chain;
+pub mod curve;
+pub mod dxf;
 pub mod mesh;
 mod pad;
 pub mod part;
 pub mod slice;
+pub mod svg;
 mod text;
+pub mod units;
 
 use crate::error::Error;
 use std::path::Path;
@@ -48,8 +54,11 @@ pub struct ImportSettings {
     /// [`DEFAULT_THICKNESS`], said in the file.
     pub thickness: Option<f64>,
     /// How far a drawing's curves (arcs, Béziers) may be from their
-    /// flattened polylines, mm.
+    /// flattened polylines, mm; a DXF's loose ends this close meet.
     pub tolerance: f64,
+    /// A DXF drawing's unit in mm, instead of the one its `$INSUNITS`
+    /// says (a unitless drawing is read in mm). `None`: the file's.
+    pub units: Option<f64>,
 }
 
 impl Default for ImportSettings {
@@ -62,6 +71,7 @@ impl Default for ImportSettings {
             simplify: None,
             thickness: None,
             tolerance: 0.05,
+            units: None,
         }
     }
 }
@@ -83,9 +93,13 @@ pub struct ImportedPart {
     pub plane: Option<slice::Plane>,
     /// Triangles read.
     pub triangles: usize,
+    /// What the file held that is not in the part (a drawing's open
+    /// chains, splines), one sentence each; also in the file's header.
+    pub notes: Vec<String>,
 }
 
-/// Imports the mesh at `path` (`.stl` or `.obj`, by extension).
+/// Imports the part at `path`: a mesh (`.stl`, `.obj`) or a drawing
+/// (`.svg`, `.dxf`), by extension.
 pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Error> {
     let file = path.display().to_string();
     let ext = path
@@ -100,9 +114,26 @@ pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Er
         }
         "svg" => {
             let bytes = crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
-            let loops = drawing::svg_loops(&file, &bytes, settings.tolerance)?;
-            let header = drawing::header(&file, "SVG", settings);
+            if settings.units.is_some() {
+                return Err(Error::task(
+                    &file,
+                    "units",
+                    "an SVG says its own units (width=\"80mm\", or px at 96 to the inch); --units is for DXF",
+                ));
+            }
+            let loops = svg::svg_loops(&file, &bytes, settings.tolerance)?;
+            let header = drawing_header(&file, "SVG", "its units turned to mm at 96 px to the inch", settings);
             return part::from_drawing(&file, &loops, header, settings);
+        }
+        "dxf" => {
+            let bytes = crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
+            let found = self::dxf::dxf_loops(&file, &bytes, settings.tolerance, settings.units)?;
+            let mut header = drawing_header(&file, "DXF", &format!("units: {}", found.units), settings);
+            header.extend(found.left_out.iter().map(|l| format!("Left out: {l}.")));
+            let notes = found.left_out.iter().map(|l| format!("left out: {l}")).collect();
+            let mut part = part::from_drawing(&file, &found.loops, header, settings)?;
+            part.notes = notes;
+            return Ok(part);
         }
         "obj" => {
             crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
@@ -113,10 +144,31 @@ pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Er
                 &file,
                 "",
                 format!(
-                    "is not a part file this version reads: .{ext} (read: .stl, binary or ASCII, .obj and .svg)"
+                    "is not a part file this version reads: .{ext} (read: .stl, binary or ASCII, .obj, .svg and .dxf)"
                 ),
             ))
         }
     };
     part::from_mesh(&file, &mesh, settings)
+}
+
+/// The comment lines of a drawing's task file: where it came from, its
+/// units, the tolerance, the thickness assumed.
+fn drawing_header(file: &str, kind: &str, units: &str, s: &ImportSettings) -> Vec<String> {
+    vec![
+        format!(
+            "Imported by `fixtureless import` from {} ({kind}, {units};",
+            file.replace('\n', " ")
+        ),
+        format!(
+            "curves flattened to within {} mm, --tolerance).",
+            s.tolerance
+        ),
+        match s.thickness {
+            Some(t) => format!("Thickness {t} mm (--thickness)."),
+            None => format!(
+                "Thickness {DEFAULT_THICKNESS} mm: assumed, a drawing cannot say (--thickness)."
+            ),
+        },
+    ]
 }

@@ -228,7 +228,10 @@ fn section_of(
         .filter(|l| l.len() >= 3 && area(l).abs() > tol * tol)
         .collect();
     if rings.is_empty() {
-        return Err(fail("holds no closed area".to_string()));
+        return Err(fail(
+            "holds no closed area: its loops enclose none, or cross themselves so that their areas cancel"
+                .to_string(),
+        ));
     }
     // Nesting: a ring inside an even number of others is material's
     // boundary (an outline), inside an odd number a hole.
@@ -339,6 +342,7 @@ fn finish(
         volume: 0.0,
         plane: None,
         triangles: 0,
+        notes: Vec::new(),
     })
 }
 #[cfg(test)]

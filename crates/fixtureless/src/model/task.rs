@@ -295,32 +295,58 @@ impl Task {
                 .is_some_and(|d| d >= self.orientation_error - 1e-12)
     }
 
-    /// Warnings about the task: pushers left out of planning.
+    /// Warnings about the task: pushers left out of planning. More than
+    /// [`WARNINGS_NAMED_ONE_BY_ONE`] pushers left out for one reason (the
+    /// faces of a curved, imported outline) make one warning naming them
+    /// all; `check` says why for each.
     pub fn warnings(&self) -> Vec<String> {
-        (0..self.pushers.len())
-            .filter_map(|j| {
-                let name = self.pushers[j].name();
-                if let Some(why) = super::not_provided(self, j) {
-                    return Some(format!(
-                        "pusher \"{name}\" cannot rest on the feature ({why}); it is left out of planning"
-                    ));
-                }
-                let b = self.balance(j);
-                if !b.balanced {
-                    return Some(format!(
-                        "pusher \"{name}\" is not gravity-balanced ({}); it is left out of robust planning",
-                        describe_balance(&self.pushers[j], b)
-                    ));
-                }
-                (!self.tolerates_orientation_error(j)).then(|| {
-                    format!(
-                        "pusher \"{name}\" balances gravity only within {:.3}° of its planned direction, less than the task's orientation error of {:.3}°; it is left out of robust planning",
-                        self.orientation_tolerance(j).unwrap_or(0.0).to_degrees(),
-                        self.orientation_error.to_degrees()
-                    )
-                })
-            })
-            .collect()
+        // (reason kind, pusher name, sentence), in pusher order.
+        let mut found: Vec<(usize, String, String)> = Vec::new();
+        for j in 0..self.pushers.len() {
+            let name = self.pushers[j].name();
+            if let Some(why) = super::not_provided(self, j) {
+                found.push((0, name.to_string(), format!(
+                    "pusher \"{name}\" cannot rest on the feature ({why}); it is left out of planning"
+                )));
+                continue;
+            }
+            let b = self.balance(j);
+            if !b.balanced {
+                found.push((1, name.to_string(), format!(
+                    "pusher \"{name}\" is not gravity-balanced ({}); it is left out of robust planning",
+                    describe_balance(&self.pushers[j], b)
+                )));
+                continue;
+            }
+            if !self.tolerates_orientation_error(j) {
+                found.push((2, name.to_string(), format!(
+                    "pusher \"{name}\" balances gravity only within {:.3}° of its planned direction, less than the task's orientation error of {:.3}°; it is left out of robust planning",
+                    self.orientation_tolerance(j).unwrap_or(0.0).to_degrees(),
+                    self.orientation_error.to_degrees()
+                )));
+            }
+        }
+        let summary = [
+            "cannot rest on the feature; they are left out of planning",
+            "are not gravity-balanced; they are left out of robust planning",
+            "do not balance gravity over the task's orientation error; they are left out of robust planning",
+        ];
+        let mut out = Vec::new();
+        for (kind, what) in summary.iter().enumerate() {
+            let of_kind: Vec<&(usize, String, String)> =
+                found.iter().filter(|f| f.0 == kind).collect();
+            if of_kind.len() <= WARNINGS_NAMED_ONE_BY_ONE {
+                out.extend(of_kind.iter().map(|f| f.2.clone()));
+            } else {
+                let names: Vec<String> = of_kind.iter().map(|f| format!("\"{}\"", f.1)).collect();
+                out.push(format!(
+                    "{} pushers {what} (`check` says why for each): {}",
+                    names.len(),
+                    names.join(", ")
+                ));
+            }
+        }
+        out
     }
 
     /// Mass, grasp force and finger friction, when the task gives all three.
@@ -332,6 +358,10 @@ impl Task {
         })
     }
 }
+
+/// How many pushers left out for one reason are warned of one by one; more
+/// make one warning ([`Task::warnings`]).
+pub const WARNINGS_NAMED_ONE_BY_ONE: usize = 3;
 
 /// A sentence on a pusher's gravity balance.
 pub fn describe_balance(p: &Pusher, b: GravityBalance) -> String {

@@ -8,6 +8,7 @@ mod atlas_figure;
 mod atlas_page;
 mod cone_figure;
 mod page;
+mod plan_features;
 mod plan_figure;
 pub mod svg;
 

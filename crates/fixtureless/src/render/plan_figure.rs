@@ -7,6 +7,7 @@
 //! in its frame). The pad (green) is fixed; the object is drawn at
 //! successive poses (faint to solid) with its active pusher in magenta.
 
+use super::plan_features::{draw_features, feature_labels, ledge_outline};
 use super::svg::{axes, num, Svg, View};
 use crate::error::Error;
 use crate::model::{Plan, Segment, Task};
@@ -35,44 +36,16 @@ const BAND: f64 = 30.0;
 const CAPTIONS: f64 = 92.0;
 
 /// One panel: its segment, the frame it is drawn in, and its snapshots.
-struct PanelPlan {
-    segment: Segment,
-    frame: Pose,
-    poses: Vec<Pose>,
+pub(super) struct PanelPlan {
+    pub(super) segment: Segment,
+    pub(super) frame: Pose,
+    pub(super) poses: Vec<Pose>,
 }
 
 impl PanelPlan {
-    fn to_panel(&self, q: Pose, s: [f64; 2]) -> [f64; 2] {
+    pub(super) fn to_panel(&self, q: Pose, s: [f64; 2]) -> [f64; 2] {
         self.frame.transform_point(q.transform_point(s))
     }
-}
-
-/// The ledge's top corners and depth (mm, panel frame) under the active
-/// pusher at configuration `q`: the ledge's width centred on the pusher's
-/// contact midpoint, along the face, reaching `depth` below it.
-fn ledge_outline(task: &Task, panel: &PanelPlan, q: Pose, depth: f64) -> [[f64; 2]; 4] {
-    let pusher = &task.pushers[panel.segment.pusher];
-    let c = pusher.contacts();
-    let m = pusher.midpoint();
-    let n = pusher.normal();
-    let along = if c.len() == 2 {
-        let d = [c[1][0] - c[0][0], c[1][1] - c[0][1]];
-        let l = d[0].hypot(d[1]).max(1e-12);
-        [d[0] / l, d[1] / l]
-    } else {
-        [n[1], -n[0]]
-    };
-    let half = 0.5 * task.feature_of(pusher).width;
-    let p = |u: f64, v: f64| {
-        panel.to_panel(
-            q,
-            [
-                m[0] + u * along[0] - v * n[0],
-                m[1] + u * along[1] - v * n[1],
-            ],
-        )
-    };
-    [p(-half, 0.0), p(half, 0.0), p(half, depth), p(-half, depth)]
 }
 
 /// The SVG of a plan (the paper's Figs. 4–6): one panel per push segment,
@@ -158,8 +131,13 @@ pub fn plan_svg(task: &Task, plan: &Plan) -> Result<String, Error> {
         let view = View::fit(origin, PANEL, lo, hi);
         draw_panel(&mut svg, task, panel, &view, k, ledge_depth);
     }
+    let first_key = if task.features.len() > 1 {
+        "pad (green) fixed in the gripper; object at successive poses (faint to solid), its active pusher in magenta, its feature (grey) under the last, the others (dashed) beside it;"
+    } else {
+        "pad (green) fixed in the gripper; object at successive poses (faint to solid), its active pusher in magenta, the ledge (grey) under the last;"
+    };
     for (i, line) in [
-        "pad (green) fixed in the gripper; object at successive poses (faint to solid), its active pusher in magenta, the ledge (grey) under the last;",
+        first_key,
         "dashed: the object at the goal (blue), the pad's start (grey) and goal (green) on the object;",
         "each panel in its pusher's frame at the segment's start (gravity down), all on the same axes",
     ]
@@ -201,19 +179,7 @@ fn draw_panel(
     ]);
     axes(svg, view, "x (mm)", "z (mm)");
     let q_last = *qs.last().expect("a pose");
-    // The ledge under the last snapshot's pusher.
-    let ledge: Vec<[f64; 2]> = ledge_outline(task, panel, q_last, ledge_depth)
-        .iter()
-        .map(|p| view.map(*p))
-        .collect();
-    svg.polygon(
-        &ledge,
-        &[
-            ("class", "ledge"),
-            ("fill", "#9a9a9a"),
-            ("fill-opacity", "0.7"),
-        ],
-    );
+    let others = draw_features(svg, task, panel, view, k, q_last, ledge_depth);
     // The goal's outline.
     let goal: Vec<[f64; 2]> = polygon
         .iter()
@@ -376,5 +342,6 @@ fn draw_panel(
         ),
         &[("font-size", "10"), ("fill", "#666")],
     );
+    feature_labels(svg, view, &others);
     svg.close_group();
 }

@@ -1,43 +1,13 @@
-//! Parts drawn, not modelled: an SVG's closed paths (by `usvg`, which
-//! resolves transforms, units and arcs into Bézier paths), flattened to
-//! within a tolerance and turned to millimetres with `z` up. The loops go
-//! the same way as a mesh's section: nesting decides outline and holes.
+//! Parts drawn in SVG: the closed paths (by `usvg`, which resolves
+//! transforms, units and arcs into Bézier paths), flattened to within a
+//! tolerance ([`super::curve`]) and turned to millimetres with `z` up. The
+//! loops go the same way as a mesh's section: nesting decides outline and
+//! holes.
 
-use super::ImportSettings;
 use crate::error::Error;
 
 /// px per mm: SVG's 96 px to the inch, which `usvg` resolves every unit to.
 const PX_PER_MM: f64 = 96.0 / 25.4;
-
-/// Points along the Bézier with control points `c` (mm), within `tol` of
-/// it (Wang's bound on the segments a flattening needs), the first left out.
-fn flatten(c: &[[f64; 2]], tol: f64, out: &mut Vec<[f64; 2]>) {
-    let d = c.len() - 1;
-    let m = (0..c.len().saturating_sub(2))
-        .map(|i| {
-            let (a, b, e) = (c[i], c[i + 1], c[i + 2]);
-            (a[0] - 2.0 * b[0] + e[0]).hypot(a[1] - 2.0 * b[1] + e[1])
-        })
-        .fold(0.0, f64::max);
-    let n = ((d * (d - 1)) as f64 / 8.0 * m / tol.max(1e-12))
-        .sqrt()
-        .ceil()
-        .clamp(1.0, 10_000.0) as usize;
-    for k in 1..=n {
-        let t = k as f64 / n as f64;
-        // de Casteljau.
-        let mut p = c.to_vec();
-        for r in 1..=d {
-            for i in 0..=d - r {
-                p[i] = [
-                    (1.0 - t) * p[i][0] + t * p[i + 1][0],
-                    (1.0 - t) * p[i][1] + t * p[i + 1][1],
-                ];
-            }
-        }
-        out.push(p[0]);
-    }
-}
 
 fn paths(g: &usvg::Group, out: &mut Vec<(usvg::Transform, usvg::tiny_skia_path::Path)>) {
     for node in g.children() {
@@ -90,11 +60,11 @@ pub fn svg_loops(file: &str, bytes: &[u8], tol: f64) -> Result<Vec<Vec<[f64; 2]>
                 S::LineTo(p) => ring.push(mm(p)),
                 S::QuadTo(a, b) => {
                     let c = [*ring.last().unwrap_or(&mm(a)), mm(a), mm(b)];
-                    flatten(&c, tol, &mut ring);
+                    super::curve::bezier(&c, tol, &mut ring);
                 }
                 S::CubicTo(a, b, e) => {
                     let c = [*ring.last().unwrap_or(&mm(a)), mm(a), mm(b), mm(e)];
-                    flatten(&c, tol, &mut ring);
+                    super::curve::bezier(&c, tol, &mut ring);
                 }
                 S::Close => close(&mut ring, &mut loops),
             }
@@ -115,22 +85,4 @@ pub fn svg_loops(file: &str, bytes: &[u8], tol: f64) -> Result<Vec<Vec<[f64; 2]>
         ));
     }
     Ok(loops)
-}
-
-/// The comment lines of a drawing's task file.
-pub fn header(file: &str, kind: &str, s: &ImportSettings) -> Vec<String> {
-    vec![
-        format!(
-            "Imported by `fixtureless import` from {} ({kind}, its units turned to mm at 96 px to the inch;",
-            file.replace('\n', " ")
-        ),
-        format!("curves flattened to within {} mm, --tolerance).", s.tolerance),
-        match s.thickness {
-            Some(t) => format!("Thickness {t} mm (--thickness)."),
-            None => format!(
-                "Thickness {} mm: assumed, a drawing cannot say (--thickness).",
-                super::DEFAULT_THICKNESS
-            ),
-        },
-    ]
 }

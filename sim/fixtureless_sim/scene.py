@@ -93,6 +93,11 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
     boxes = []
     blocked_any = False
     for k, f in enumerate(features):
+        # The kind decides the geom; a ledge is a box (files before kinds
+        # had only ledges).
+        kind = f.get("kind", "ledge")
+        if kind != "ledge":
+            raise ValueError(f"feature {k}: the scene has no geom for a {kind!r} (this version knows: ledge)")
         fx, fz = f["position"]
         w = f["width"] * MM
         # As tall as the task says (`[feature] height`), else a 20 mm slab.

@@ -23,6 +23,15 @@ def test_scene_compiles_with_one_geom_per_convex_piece(bindings):
     assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
 
 
+def test_a_ledge_is_a_box_and_an_unknown_kind_is_refused(bindings):
+    t = load("t-shape")
+    ledge = {"kind": "ledge", "position": [0, 0], "width": 70}
+    m = mujoco.MjModel.from_xml_string(scene.build(t, ledge, (0, 50, 0), (0, 50, 0)))
+    assert m.geom_type[m.geom("ledge").id] == mujoco.mjtGeom.mjGEOM_BOX
+    with pytest.raises(ValueError, match="'rod'"):
+        scene.build(t, {"kind": "rod", "position": [0, 0], "width": 6}, (0, 50, 0), (0, 50, 0))
+
+
 def test_theta_y_convention_maps_to_mujoco():
     # +θ about +y turns x towards −z: clockwise as drawn, the project's θ_y.
     m = mujoco.MjModel.from_xml_string(

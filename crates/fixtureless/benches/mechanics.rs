@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the mechanics kernels: robust motion cone
 //! generation, membership and projection for a line pusher; eq. (7) at a
-//! parameter box's corners.
+//! parameter box's corners; a plate of 100 holes validated (issue 23).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fixtureless::cone::MotionCone;
@@ -68,5 +68,57 @@ fn mechanics(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, mechanics);
+/// A 300 mm square plate with a 10 × 10 grid of 10 mm holes (32-gons),
+/// the pad between four of them: its polygon, and its task file.
+type Ring = Vec<[f64; 2]>;
+
+fn hundred_holes() -> (Ring, Vec<Ring>, String) {
+    let outline = vec![[0.0, 0.0], [300.0, 0.0], [300.0, 300.0], [0.0, 300.0]];
+    let holes: Vec<Ring> = (0..100)
+        .map(|k| {
+            let c = [15.0 + 30.0 * (k % 10) as f64, 15.0 + 30.0 * (k / 10) as f64];
+            (0..32)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * i as f64 / 32.0;
+                    [c[0] + 5.0 * a.cos(), c[1] + 5.0 * a.sin()]
+                })
+                .collect()
+        })
+        .collect();
+    let ring = |r: &[[f64; 2]]| {
+        let p: Vec<String> = r.iter().map(|p| format!("[{}, {}]", p[0], p[1])).collect();
+        format!("[{}]", p.join(", "))
+    };
+    let text = format!(
+        "name = \"plate-100-holes\"\n[object]\npolygon = {}\nholes = [{}]\nmass = 1.0\nthickness = 5\n\
+         [fingers]\nradius = 5\nfriction = 0.8\ngrasp_force = 20\n[auto_pushers]\nedges = true\nfriction = 0.5\n\
+         [task]\nstart = [-150, -150, 0]\ngoal = [-150, -150, 0]\n",
+        ring(&outline),
+        holes.iter().map(|h| ring(h)).collect::<Vec<_>>().join(", ")
+    );
+    (outline, holes, text)
+}
+
+fn validation(c: &mut Criterion) {
+    let (outline, holes, text) = hundred_holes();
+    fixtureless::io::LoadedTask::from_toml_str(&text, "plate.toml").expect("the plate is valid");
+    let mut g = c.benchmark_group("plate_100_holes");
+    g.bench_function("polygon_with_holes", |b| {
+        b.iter(|| {
+            fixtureless::geometry::Polygon::with_holes(
+                black_box(outline.clone()),
+                black_box(holes.clone()),
+            )
+            .unwrap()
+        })
+    });
+    g.bench_function("task_file_parsed_and_validated", |b| {
+        b.iter(|| {
+            fixtureless::io::LoadedTask::from_toml_str(black_box(&text), "plate.toml").unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, mechanics, validation);
 criterion_main!(benches);

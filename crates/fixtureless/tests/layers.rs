@@ -184,3 +184,73 @@ fn no_source_file_is_over_400_lines() {
         .collect();
     assert!(long.is_empty(), "{}", long.join("\n"));
 }
+
+/// The variants of `FeatureKind`, read from its definition.
+fn feature_kinds(root: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(root.join("src/model/feature/mod.rs")).unwrap();
+    let start = text
+        .find("pub enum FeatureKind {")
+        .expect("FeatureKind is defined");
+    let body = &text[start..start + text[start..].find("\n}").unwrap()];
+    body.lines()
+        .skip(1)
+        .map(str::trim)
+        .filter(|l| !l.starts_with("//") && !l.starts_with('#') && !l.is_empty())
+        .map(|l| l.trim_end_matches(',').to_string())
+        .collect()
+}
+
+/// Issue 22: a new kind of feature is a change in `model/`, `execute/`,
+/// `render/` and the sim scene only. No other module names a kind (a
+/// match arm, a constructor, a glob import of them), and no other sim
+/// module reads one.
+#[test]
+fn only_model_execute_render_and_the_scene_match_on_feature_kinds() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let kinds = feature_kinds(root);
+    assert_eq!(kinds, vec!["Ledge".to_string()], "{kinds:?}");
+    let mut files = Vec::new();
+    for dir in ["src", "../fixtureless-cli/src", "../fixtureless-py/src"] {
+        rust_files(&root.join(dir), &mut files);
+    }
+    let allowed = ["src/model/", "src/execute/", "src/render/"];
+    let mut found = Vec::new();
+    for f in &files {
+        let rel = f
+            .strip_prefix(root)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        if allowed.iter().any(|a| rel.starts_with(a)) {
+            continue;
+        }
+        let code = code(f);
+        for k in &kinds {
+            if code.contains(&format!("FeatureKind::{k}")) {
+                found.push(format!("{rel}: FeatureKind::{k}"));
+            }
+        }
+        if code.contains("FeatureKind::*") || code.contains("FeatureKind::{") {
+            found.push(format!("{rel}: imports the kinds"));
+        }
+    }
+    let sim = root.join("../../sim/fixtureless_sim");
+    for e in std::fs::read_dir(&sim).unwrap() {
+        let p = e.unwrap().path();
+        let name = p.file_name().unwrap().to_string_lossy().to_string();
+        if name.ends_with(".py") && name != "scene.py" {
+            let text = std::fs::read_to_string(&p).unwrap();
+            if text.contains("\"kind\"") || text.contains("'kind'") {
+                found.push(format!(
+                    "sim/fixtureless_sim/{name}: reads a feature's kind"
+                ));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "kinds of feature named outside model/, execute/, render/ and the scene: {found:#?}"
+    );
+    // The scanner sees a kind where one is named.
+    assert!(code(&root.join("src/model/feature/mod.rs")).contains("FeatureKind::Ledge"));
+}

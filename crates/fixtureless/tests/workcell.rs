@@ -136,6 +136,17 @@ fn bad_features_are_refused_naming_the_field() {
     );
     let e = err("[[feature]]\nname = \"a\"\nfriction = 0.5\nwidht = 3");
     assert!(e.contains("widht"), "{e}");
+    // A kind this version does not know; the one it knows reads.
+    let e = err("[[feature]]\nname = \"a\"\nkind = \"rod\"\nfriction = 0.5");
+    assert!(
+        e.contains("feature[0].kind") && e.contains("\"rod\"") && e.contains("ledge"),
+        "{e}"
+    );
+    let one = square("[feature]\nkind = \"ledge\"\nfriction = 0.5").unwrap();
+    assert_eq!(
+        one.task.features[0].kind,
+        fixtureless::model::FeatureKind::Ledge
+    );
     // A pusher naming a feature the task does not have, or naming one in a
     // task of one [feature] table.
     let text = SQUARE

@@ -1,6 +1,6 @@
 //! Parts drawn in DXF (read by the `dxf` crate): closed LWPOLYLINEs and
 //! POLYLINEs with their bulges, CIRCLEs and ELLIPSEs, and chains of LINEs,
-//! ARCs and open polylines joined end to end ([`super::chain`]); block
+//! ARCs and open polylines joined end to end (`cad/chain.rs`); block
 //! references (INSERT) expanded. Curves are flattened to within the
 //! tolerance ([`super::curve`]); the drawing's units (`$INSUNITS`, or
 //! `--units`) become millimetres. The drawing's `y` is the task's `z`.

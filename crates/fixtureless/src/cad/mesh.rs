@@ -88,16 +88,19 @@ impl Mesh {
         Mesh::checked(file, vertices, triangles)
     }
 
-    /// Reads an OBJ file (every object's faces, triangulated), merging
-    /// equal positions into one vertex.
-    pub fn read_obj(file: &str, path: &std::path::Path) -> Result<Mesh, Error> {
+    /// Reads an OBJ file's bytes (every object's faces, triangulated),
+    /// merging equal positions into one vertex; materials are not read.
+    pub fn read_obj(file: &str, bytes: &[u8]) -> Result<Mesh, Error> {
         let options = tobj::LoadOptions {
             triangulate: true,
             single_index: false,
             ..Default::default()
         };
-        let (models, _) = tobj::load_obj(path, &options)
-            .map_err(|e| fail(file, format!("is not a readable OBJ file: {e}")))?;
+        let mut reader = std::io::BufReader::new(bytes);
+        let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| {
+            Err(tobj::LoadError::OpenFileFailed)
+        })
+        .map_err(|e| fail(file, format!("is not a readable OBJ file: {e}")))?;
         let mut vertices: Vec<[f64; 3]> = Vec::new();
         let mut index: HashMap<[u64; 3], usize> = HashMap::new();
         let mut triangles = Vec::new();

@@ -10,7 +10,7 @@
 //! a polygon with holes (nesting decides which is which), chooses the pad
 //! and its start, and writes the TOML. A drawing gives its loops directly:
 //! [`svg`] and [`self::dxf`], their curves flattened by [`curve`], a DXF's
-//! loose lines and arcs joined by [`chain`].
+//! loose lines and arcs joined by `chain`.
 
 mod chain;
 pub mod curve;
@@ -136,8 +136,8 @@ pub fn import(path: &Path, settings: &ImportSettings) -> Result<ImportedPart, Er
             return Ok(part);
         }
         "obj" => {
-            crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
-            mesh::Mesh::read_obj(&file, path)?
+            let bytes = crate::io::read_bytes(path).map_err(|p| Error::task(&file, "", p))?;
+            mesh::Mesh::read_obj(&file, &bytes)?
         }
         _ => {
             return Err(Error::task(

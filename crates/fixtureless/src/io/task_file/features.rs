@@ -11,7 +11,7 @@ use super::values::{coordinates, finite, friction_spec, length};
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::limits::{self, printable};
-use crate::model::{Feature, ObjectModel};
+use crate::model::{Feature, FeatureKind, ObjectModel};
 
 /// Most features in a task.
 pub const MAX_FEATURES: usize = 64;
@@ -22,6 +22,7 @@ pub const MAX_FEATURES: usize = 64;
 pub(super) struct Draft {
     /// `feature` or `feature[k]`, for messages.
     pub field: String,
+    pub kind: FeatureKind,
     pub name: Option<String>,
     pub position: [f64; 2],
     pub width: Option<f64>,
@@ -45,6 +46,7 @@ pub(super) fn drafts(
             return Ok((
                 vec![Draft {
                     field: "feature".to_string(),
+                    kind: FeatureKind::default(),
                     name: None,
                     position: [0.0, 0.0],
                     width: None,
@@ -94,6 +96,20 @@ pub(super) fn drafts(
                 (Some(n), _) => Some(feature_name(file, &field, n, &out)?),
                 (None, false) => None,
             };
+        let kind = match &f.kind {
+            None => FeatureKind::default(),
+            Some(k) => FeatureKind::from_name(k.trim()).ok_or_else(|| {
+                let known: Vec<&str> = FeatureKind::ALL.iter().map(|k| k.name()).collect();
+                Error::task(
+                    file,
+                    format!("{field}.kind"),
+                    format!(
+                        "{k:?} is not a kind of feature this version knows: {}",
+                        known.join(", ")
+                    ),
+                )
+            })?,
+        };
         let position = f.position.map_or([0.0, 0.0], |p| p.0);
         finite(file, &format!("{field}.position"), &position)?;
         coordinates(file, &format!("{field}.position"), &position)?;
@@ -109,6 +125,7 @@ pub(super) fn drafts(
             None => (None, None),
         };
         out.push(Draft {
+            kind,
             name,
             position,
             width: len("width", f.width)?,
@@ -194,6 +211,7 @@ impl Draft {
     /// The feature, `width` mm wide when the file gives none.
     pub fn feature(&self, default_width: f64) -> Feature {
         Feature {
+            kind: self.kind,
             name: self.name.clone(),
             position: self.position,
             width: self.width.unwrap_or(default_width),

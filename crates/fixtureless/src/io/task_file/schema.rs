@@ -168,6 +168,8 @@ impl<'de> Deserialize<'de> for FeatureSections {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FeatureSection {
+    /// Its kind: `ledge` (the one this version knows, and the default).
+    pub kind: Option<String>,
     /// Its name: required in `[[feature]]` (pushers on it are named
     /// `face@name`), optional in `[feature]`.
     pub name: Option<String>,

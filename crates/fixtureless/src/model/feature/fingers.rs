@@ -28,6 +28,13 @@ pub struct FingerOutline {
 /// `L`'s two top corners to the segment (the distance along the segment is
 /// convex, and between those points it is linear in each of `L`'s faces).
 pub fn finger_clearance(finger: &FingerOutline, feature: &Feature) -> f64 {
+    match feature.kind {
+        super::FeatureKind::Ledge => box_clearance(finger, feature),
+    }
+}
+
+/// [`finger_clearance`] from a ledge: its box, down to the floor.
+fn box_clearance(finger: &FingerOutline, feature: &Feature) -> f64 {
     let [xl, xr] = feature.span();
     let top = feature.top();
     let FingerOutline {
@@ -78,6 +85,7 @@ mod tests {
 
     fn ledge() -> Feature {
         Feature {
+            kind: crate::model::FeatureKind::Ledge,
             name: None,
             position: [0.0, 0.0],
             width: 20.0,
@@ -130,6 +138,7 @@ mod tests {
     #[test]
     fn only_a_feature_at_least_as_deep_as_the_object_blocks_the_fingers() {
         let mut f = Feature {
+            kind: crate::model::FeatureKind::Ledge,
             depth: None,
             ..ledge()
         };

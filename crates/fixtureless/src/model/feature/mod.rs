@@ -29,6 +29,10 @@ use serde::Serialize;
 /// lists.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Feature {
+    /// What it is ([`FeatureKind`]): what it provides and how it is drawn
+    /// follow from it, here, in `execute/` and in `render/`, and nowhere
+    /// else (`tests/layers.rs` checks).
+    pub kind: FeatureKind,
     /// Its name (`[[feature]] name`); `None` for the one ledge of a task
     /// with a single `[feature]` table (or none), whose pushers keep their
     /// own names.
@@ -58,6 +62,39 @@ pub struct Feature {
     /// that sets no friction of its own has it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub friction: Option<[f64; 2]>,
+}
+
+/// The kinds of feature (`[feature] kind`). A kind decides which faces a
+/// feature provides and where the object sits on it ([`not_provided`],
+/// [`object_pose_on`]), a finger's clearance from it
+/// ([`finger_clearance`]) and its outline ([`Feature::outline`]); a second
+/// kind (a round rod, a corner) is a variant here and an arm in those, in
+/// `io/task_file/features.rs` (its own fields), `render/plan_features.rs`,
+/// `render/page.html` and the sim scene (docs/design.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FeatureKind {
+    /// A flat ledge: a box, its top centre at `position`, `width` wide,
+    /// solid down to the floor; a line pusher rests on its top, normal up.
+    #[default]
+    Ledge,
+}
+
+impl FeatureKind {
+    /// Every kind.
+    pub const ALL: [FeatureKind; 1] = [FeatureKind::Ledge];
+
+    /// Its name in the task file and in JSON: `ledge`.
+    pub fn name(self) -> &'static str {
+        match self {
+            FeatureKind::Ledge => "ledge",
+        }
+    }
+
+    /// The kind named `name`, if any.
+    pub fn from_name(name: &str) -> Option<FeatureKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
 }
 
 impl Feature {
@@ -100,9 +137,13 @@ impl Feature {
     /// down to the floor, or `reach` mm below its top without one (for
     /// pictures).
     pub fn outline(&self, reach: f64) -> [[f64; 2]; 4] {
-        let [l, r] = self.span();
-        let bottom = self.floor().unwrap_or(self.top() - reach);
-        [[l, bottom], [r, bottom], [r, self.top()], [l, self.top()]]
+        match self.kind {
+            FeatureKind::Ledge => {
+                let [l, r] = self.span();
+                let bottom = self.floor().unwrap_or(self.top() - reach);
+                [[l, bottom], [r, bottom], [r, self.top()], [l, self.top()]]
+            }
+        }
     }
 }
 
@@ -120,6 +161,13 @@ pub fn object_pose_on(p: &Pusher, feature: &Feature) -> Pose {
 }
 
 fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
+    match feature.kind {
+        FeatureKind::Ledge => ledge_pose_on(p, feature),
+    }
+}
+
+/// A ledge's: the face's midpoint on its top centre, its normal up.
+fn ledge_pose_on(p: &Pusher, feature: &Feature) -> Pose {
     let n = p.normal();
     let phi = (-n[0]).atan2(n[1]);
     let m = p.midpoint();
@@ -134,6 +182,13 @@ fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
 pub fn not_provided(task: &Task, j: usize) -> Option<String> {
     let p = &task.pushers[j];
     let feature = task.feature_of(p);
+    match feature.kind {
+        FeatureKind::Ledge => ledge_not_provided(task, p, feature),
+    }
+}
+
+/// [`not_provided`] for a ledge.
+fn ledge_not_provided(task: &Task, p: &Pusher, feature: &Feature) -> Option<String> {
     if p.is_point() {
         return Some(
             "it is a point pusher, which needs a narrow feature (a rod, a knife edge), not a flat ledge"

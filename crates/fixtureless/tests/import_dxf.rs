@@ -446,3 +446,52 @@ fn cut_and_mutated_drawings_never_panic() {
         check(&m);
     }
 }
+
+/// A SPLINE (the nine-point rational quadratic NURBS circle) as a plate's
+/// bore: a curve CAD exporters write for holes and fillets.
+#[test]
+fn a_nurbs_spline_is_read_as_its_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut d = drawing(Units::Millimeters);
+    let mut plate = LwPolyline::default();
+    plate.set_is_closed(true);
+    for (x, y) in [(0.0, 0.0), (40.0, 0.0), (40.0, 30.0), (0.0, 30.0)] {
+        plate.vertices.push(LwPolylineVertex {
+            x,
+            y,
+            ..Default::default()
+        });
+    }
+    d.add_entity(Entity::new(EntityType::LwPolyline(plate)));
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let (c, r) = ([20.0, 15.0], 5.0);
+    let mut sp = ::dxf::entities::Spline {
+        degree_of_curve: 2,
+        knot_values: vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
+        weight_values: vec![1.0, h, 1.0, h, 1.0, h, 1.0, h, 1.0],
+        ..Default::default()
+    };
+    sp.set_is_rational(true);
+    for (x, y) in [
+        (1.0, 0.0),
+        (1.0, 1.0),
+        (0.0, 1.0),
+        (-1.0, 1.0),
+        (-1.0, 0.0),
+        (-1.0, -1.0),
+        (0.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+    ] {
+        sp.control_points
+            .push(Point::new(c[0] + r * x, c[1] + r * y, 0.0));
+    }
+    d.add_entity(Entity::new(EntityType::Spline(sp)));
+    let path = save(&d, dir.path(), "spline.dxf");
+    let part = import(&path, &ImportSettings::default()).unwrap();
+    assert!(part.notes.is_empty(), "{:?}", part.notes);
+    let outline = vec![[0.0, 0.0], [40.0, 0.0], [40.0, 30.0], [0.0, 30.0]];
+    let exact = vec![outline, fine_arc(c, r, 0.0, 2.0 * PI)];
+    assert_eq!(part.holes.len(), 1);
+    assert_matches("spline.dxf", &part, &exact, 0.05);
+}

@@ -143,6 +143,110 @@ pub fn bulge(a: [f64; 2], b: [f64; 2], bulge: f64, tol: f64) -> Vec<[f64; 2]> {
     pts
 }
 
+/// A point of the NURBS curve of `degree` with control points `ctrl`,
+/// `weights` (all 1 when empty) and `knots` at parameter `u` (de Boor's
+/// algorithm in homogeneous coordinates).
+fn nurbs_at(ctrl: &[[f64; 2]], weights: &[f64], knots: &[f64], degree: usize, u: f64) -> [f64; 2] {
+    let n = ctrl.len();
+    let w = |i: usize| if weights.is_empty() { 1.0 } else { weights[i] };
+    // The span: knots[k] <= u < knots[k + 1], within the curve's domain.
+    let mut k = degree;
+    while k + 1 < n && knots[k + 1] <= u {
+        k += 1;
+    }
+    let mut d: Vec<[f64; 3]> = (0..=degree)
+        .map(|j| {
+            let i = j + k - degree;
+            [ctrl[i][0] * w(i), ctrl[i][1] * w(i), w(i)]
+        })
+        .collect();
+    for r in 1..=degree {
+        for j in (r..=degree).rev() {
+            let i = j + k - degree;
+            let den = knots[i + 1 + degree - r] - knots[i];
+            let a = if den.abs() < 1e-300 {
+                0.0
+            } else {
+                (u - knots[i]) / den
+            };
+            let prev = d[j - 1];
+            for (c, q) in d[j].iter_mut().zip(prev) {
+                *c = (1.0 - a) * q + a * *c;
+            }
+        }
+    }
+    let p = d[degree];
+    [p[0] / p[2], p[1] / p[2]]
+}
+
+/// Why a spline's data cannot be a NURBS curve, or `None`.
+fn spline_fault(
+    ctrl: &[[f64; 2]],
+    weights: &[f64],
+    knots: &[f64],
+    degree: usize,
+) -> Option<&'static str> {
+    let n = ctrl.len();
+    if degree == 0 || n < degree + 1 {
+        return Some("too few control points for its degree");
+    }
+    if knots.len() != n + degree + 1 {
+        return Some("knots that do not match its control points");
+    }
+    if knots.iter().any(|k| !k.is_finite()) || knots.windows(2).any(|w| w[1] < w[0]) {
+        return Some("knots out of order");
+    }
+    if knots[n] <= knots[degree] {
+        return Some("an empty parameter range");
+    }
+    if !(weights.is_empty()
+        || (weights.len() == n && weights.iter().all(|w| *w > 0.0 && w.is_finite())))
+    {
+        return Some("weights that are not one positive number per control point");
+    }
+    if ctrl.iter().flatten().any(|c| !c.is_finite()) {
+        return Some("a control point that is not finite");
+    }
+    None
+}
+
+/// Points along a NURBS curve (a DXF SPLINE), both ends included, within
+/// `tol` of it: the parameter range cut evenly, twice as finely until every
+/// chord's midpoint is within `tol` of the curve's, the area then kept by
+/// the module's rule. `Err`: why the data is not a curve.
+pub fn spline(
+    ctrl: &[[f64; 2]],
+    weights: &[f64],
+    knots: &[f64],
+    degree: usize,
+    tol: f64,
+) -> Result<Vec<[f64; 2]>, &'static str> {
+    if let Some(why) = spline_fault(ctrl, weights, knots, degree) {
+        return Err(why);
+    }
+    let (u0, u1) = (knots[degree], knots[ctrl.len()]);
+    let at = |u: f64| nurbs_at(ctrl, weights, knots, degree, u.min(u1));
+    let mut n = 8 * (ctrl.len() - degree);
+    let pts = loop {
+        let pts: Vec<[f64; 2]> = (0..=n)
+            .map(|k| at(u0 + (u1 - u0) * k as f64 / n as f64))
+            .collect();
+        let fine = (0..n).all(|k| {
+            let m = at(u0 + (u1 - u0) * (k as f64 + 0.5) / n as f64);
+            let (a, b) = (pts[k], pts[k + 1]);
+            let c = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+            (m[0] - c[0]).hypot(m[1] - c[1]) <= tol
+        });
+        if fine || n >= 200_000 {
+            break pts;
+        }
+        n *= 2;
+    };
+    let mut pts = pts;
+    keep_area(&mut pts);
+    Ok(pts)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -225,5 +329,38 @@ mod tests {
             assert!(worst(&out, [0.0, 0.0], 20.0, false) <= tol + 6e-3, "{tol}");
             assert_eq!(*out.last().unwrap(), c[3]);
         }
+    }
+
+    #[test]
+    fn a_rational_quadratic_spline_circle_keeps_its_area() {
+        // The nine-point NURBS circle of radius 10.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let ctrl = [
+            [10.0, 0.0],
+            [10.0, 10.0],
+            [0.0, 10.0],
+            [-10.0, 10.0],
+            [-10.0, 0.0],
+            [-10.0, -10.0],
+            [0.0, -10.0],
+            [10.0, -10.0],
+            [10.0, 0.0],
+        ];
+        let weights = [1.0, h, 1.0, h, 1.0, h, 1.0, h, 1.0];
+        let knots = [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0];
+        let mut pts = spline(&ctrl, &weights, &knots, 2, 0.01).unwrap();
+        assert_eq!(pts[0], [10.0, 0.0]);
+        let last = pts.pop().unwrap();
+        assert!((last[0] - 10.0).abs() < 1e-12 && last[1].abs() < 1e-12);
+        assert!(worst(&pts, [0.0, 0.0], 10.0, true) <= 0.01);
+        let exact = PI * 100.0;
+        assert!(
+            (ring_area(&pts) - exact).abs() < 2e-4 * exact,
+            "{}",
+            ring_area(&pts)
+        );
+        // Knots that do not fit are said, not evaluated.
+        assert!(spline(&ctrl, &weights, &knots[1..], 2, 0.01).is_err());
+        assert!(spline(&ctrl, &[1.0], &knots, 2, 0.01).is_err());
     }
 }

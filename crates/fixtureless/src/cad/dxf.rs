@@ -1,6 +1,7 @@
 //! Parts drawn in DXF (read by the `dxf` crate): closed LWPOLYLINEs and
-//! POLYLINEs with their bulges, CIRCLEs and ELLIPSEs, and chains of LINEs,
-//! ARCs and open polylines joined end to end (`cad/chain.rs`); block
+//! POLYLINEs with their bulges, CIRCLEs, ELLIPSEs and SPLINEs (NURBS, by
+//! their control points), and chains of LINEs, ARCs, open polylines and
+//! open splines joined end to end (`cad/chain.rs`); block
 //! references (INSERT) expanded. Curves are flattened to within the
 //! tolerance ([`super::curve`]); the drawing's units (`$INSUNITS`, or
 //! `--units`) become millimetres. The drawing's `y` is the task's `z`.
@@ -69,7 +70,7 @@ struct Walk<'a> {
     tol: f64,
     closed: Vec<Vec<[f64; 2]>>,
     pieces: Vec<Vec<[f64; 2]>>,
-    skipped: std::collections::BTreeMap<&'static str, usize>,
+    skipped: std::collections::BTreeMap<String, usize>,
     points: usize,
 }
 
@@ -183,15 +184,35 @@ impl<'a> Walk<'a> {
                 self.ellipse(el, tol, &at);
             }
             EntityType::Insert(ins) => self.insert(file, ins, at, depth)?,
-            EntityType::Spline(_) => return self.skip("SPLINE"),
+            EntityType::Spline(sp) => {
+                let Some(m) = ocs(&sp.normal) else {
+                    return self.skip("SPLINE out of the drawing's plane");
+                };
+                let ctrl: Vec<[f64; 2]> = sp.control_points.iter().map(|p| [p.x, p.y]).collect();
+                if ctrl.is_empty() {
+                    return self.skip("SPLINE given by fit points only");
+                }
+                let degree = usize::try_from(sp.degree_of_curve).unwrap_or(0);
+                match curve::spline(&ctrl, &sp.weight_values, &sp.knot_values, degree, tol) {
+                    Ok(mut pts) => {
+                        let (a, b) = (pts[0], pts[pts.len() - 1]);
+                        let closed = (a[0] - b[0]).hypot(a[1] - b[1]) <= tol && pts.len() > 3;
+                        if closed {
+                            pts.pop();
+                        }
+                        self.put(pts, &m, closed);
+                    }
+                    Err(why) => return self.skip(format!("SPLINE with {why}")),
+                }
+            }
             // Annotations (text, dimensions, hatches, points) are not the part.
             _ => {}
         }
         Ok(())
     }
 
-    fn skip(&mut self, what: &'static str) -> Result<(), Error> {
-        *self.skipped.entry(what).or_default() += 1;
+    fn skip(&mut self, what: impl Into<String>) -> Result<(), Error> {
+        *self.skipped.entry(what.into()).or_default() += 1;
         Ok(())
     }
 

@@ -268,17 +268,36 @@ fn the_default_plane_is_the_thinnest_axis_through_the_centroid() {
 #[test]
 fn imported_parts_plan_verify_and_execute() {
     let dir = tempfile::tempdir().unwrap();
+    let mut files: Vec<(String, PathBuf)> = Vec::new();
     for (name, rings, t) in [
         ("l-bracket", l_bracket(), 16.0),
         ("hex-nut", hex_nut(), 10.0),
     ] {
         let tris = extrude(&rings, -0.5 * t, 0.5 * t);
-        let path = write(dir.path(), &format!("{name}.stl"), &binary_stl(&tris));
+        for (ext, bytes) in [
+            ("stl", binary_stl(&tris)),
+            ("ascii.stl", ascii_stl(&tris).into_bytes()),
+            ("obj", obj(&tris).into_bytes()),
+        ] {
+            let file = format!("{name}.{ext}");
+            files.push((file.clone(), write(dir.path(), &file, &bytes)));
+        }
+    }
+    // A drawing too: the SVG plate with its hole.
+    let svg = write(dir.path(), "plate.svg", plate_svg("mm", 1.0).as_bytes());
+    files.push(("plate.svg".to_string(), svg));
+    for (name, path) in &files {
+        let name = name.as_str();
         let settings = ImportSettings {
             pad_radius: Some(3.0),
-            ..y0_plane()
+            plane: if name.ends_with(".svg") {
+                None
+            } else {
+                y0_plane().plane
+            },
+            ..ImportSettings::default()
         };
-        let part = import(&path, &settings).unwrap();
+        let part = import(path, &settings).unwrap();
         let loaded = LoadedTask::from_toml_str(&part.toml, name).unwrap();
         // Goals 4 mm from the start along ±x and ±z: each one the pad fits
         // at is planned; at least one is solved, and every solved plan

@@ -4,15 +4,12 @@
 //! generated parts, which plan, verify and execute; hostile files refused.
 
 use fixtureless::cad::{import, ImportSettings};
-use fixtureless::execute::{execute, ExecuteSettings};
 use fixtureless::geometry::Polygon;
 use fixtureless::io::LoadedTask;
-use fixtureless::planner::TrrtStar;
-use fixtureless::verify::verified;
 use std::path::{Path, PathBuf};
 
 mod common;
-use common::hausdorff;
+use common::{hausdorff, solved_near_start};
 
 type Ring = Vec<[f64; 2]>;
 
@@ -298,27 +295,7 @@ fn imported_parts_plan_verify_and_execute() {
             ..ImportSettings::default()
         };
         let part = import(path, &settings).unwrap();
-        let loaded = LoadedTask::from_toml_str(&part.toml, name).unwrap();
-        // Goals 4 mm from the start along ±x and ±z: each one the pad fits
-        // at is planned; at least one is solved, and every solved plan
-        // verifies and executes.
-        let s = loaded.task.start;
-        let mut solved = 0;
-        for (dx, dz) in [(-4.0, 0.0), (4.0, 0.0), (0.0, -4.0), (0.0, 4.0)] {
-            let goal = fixtureless::se2::Pose::new(s.x + dx, s.z + dz, 0.0);
-            if loaded.task.pad_fit_fault(goal).is_some() {
-                continue;
-            }
-            let task = loaded.task.with_goal(goal);
-            let out = TrrtStar::new(task.clone(), loaded.settings.clone())
-                .unwrap()
-                .solve();
-            if out.plan.solved {
-                solved += 1;
-                let v = verified(&task, out.plan).unwrap();
-                execute(&v, &ExecuteSettings::default()).unwrap();
-            }
-        }
+        let solved = solved_near_start(&part.toml, name);
         assert!(solved > 0, "{name}: no goal solved");
     }
 }

@@ -8,16 +8,13 @@ use ::dxf::entities::{Arc, Circle, Entity, EntityType, Insert, Line, LwPolyline}
 use ::dxf::enums::{AcadVersion, Units};
 use ::dxf::{Block, Drawing, LwPolylineVertex, Point};
 use fixtureless::cad::{import, ImportSettings};
-use fixtureless::execute::{execute, ExecuteSettings};
 use fixtureless::geometry::Polygon;
 use fixtureless::io::LoadedTask;
-use fixtureless::planner::TrrtStar;
-use fixtureless::verify::verified;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::{Path, PathBuf};
 
 mod common;
-use common::hausdorff;
+use common::{hausdorff, solved_near_start};
 
 type Ring = Vec<[f64; 2]>;
 
@@ -255,24 +252,7 @@ fn an_imported_drawing_plans_verifies_and_executes() {
         ..ImportSettings::default()
     };
     let part = import(&path, &settings).unwrap();
-    let loaded = LoadedTask::from_toml_str(&part.toml, "bracket.dxf").unwrap();
-    let s = loaded.task.start;
-    let mut solved = 0;
-    for (dx, dz) in [(-4.0, 0.0), (4.0, 0.0), (0.0, -4.0), (0.0, 4.0)] {
-        let goal = fixtureless::se2::Pose::new(s.x + dx, s.z + dz, 0.0);
-        if loaded.task.pad_fit_fault(goal).is_some() {
-            continue;
-        }
-        let task = loaded.task.with_goal(goal);
-        let out = TrrtStar::new(task.clone(), loaded.settings.clone())
-            .unwrap()
-            .solve();
-        if out.plan.solved {
-            solved += 1;
-            let v = verified(&task, out.plan).unwrap();
-            execute(&v, &ExecuteSettings::default()).unwrap();
-        }
-    }
+    let solved = solved_near_start(&part.toml, "bracket.dxf");
     assert!(solved > 0, "no goal solved");
 }
 

@@ -1,7 +1,37 @@
 //! Helpers shared by the import tests: how far an imported outline is from
-//! the true one.
+//! the true one, and whether an imported task plans, verifies and executes.
+
+use fixtureless::execute::{execute, ExecuteSettings};
+use fixtureless::io::LoadedTask;
+use fixtureless::planner::TrrtStar;
+use fixtureless::verify::verified;
 
 type Ring = Vec<[f64; 2]>;
+
+/// Goals 4 mm from the imported task's start along ±x and ±z: each one the
+/// pad fits at is planned, every solved plan verifies and executes; the
+/// number solved.
+pub fn solved_near_start(toml: &str, name: &str) -> usize {
+    let loaded = LoadedTask::from_toml_str(toml, name).unwrap();
+    let s = loaded.task.start;
+    let mut solved = 0;
+    for (dx, dz) in [(-4.0, 0.0), (4.0, 0.0), (0.0, -4.0), (0.0, 4.0)] {
+        let goal = fixtureless::se2::Pose::new(s.x + dx, s.z + dz, 0.0);
+        if loaded.task.pad_fit_fault(goal).is_some() {
+            continue;
+        }
+        let task = loaded.task.with_goal(goal);
+        let out = TrrtStar::new(task.clone(), loaded.settings.clone())
+            .unwrap()
+            .solve();
+        if out.plan.solved {
+            solved += 1;
+            let v = verified(&task, out.plan).unwrap();
+            execute(&v, &ExecuteSettings::default()).unwrap();
+        }
+    }
+    solved
+}
 
 fn seg_dist(x: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);

@@ -140,15 +140,6 @@ impl Space {
             .all(|w| w[0].pusher == w[1].pusher || self.carry_ok(w[1].from))
     }
 
-    /// Whether pusher `j` holds the motion `from · exp(s w)`, `s ∈ [0, 1]`,
-    /// under the push model (the pad is checked separately).
-    #[inline]
-    pub fn holds(&self, from: Pose, w: Twist, j: usize) -> bool {
-        self.validator
-            .check_push(from, w, self.pusher(j), self.model)
-            .is_ok()
-    }
-
     /// The straight push `from → to` with the best pusher for a parent whose
     /// own pusher is `parent_pusher` (it first, then the others in order):
     /// its pusher, twist and edge cost.
@@ -168,8 +159,13 @@ impl Space {
         );
         // The pad's path does not depend on the pusher: check it once, for
         // the first pusher whose cone holds the motion.
-        let j = order.find(|&j| self.holds(from, w, j))?;
-        self.validator.check_pad(from, w).ok()?;
+        let probe = self.validator.probe(from, w);
+        let j = order.find(|&j| {
+            self.validator
+                .check_push_probed(&probe, self.pusher(j), self.model)
+                .is_ok()
+        })?;
+        self.validator.check_pad_probed(&probe).ok()?;
         Some((j, w, edge_cost(parent_pusher, j)))
     }
 }

@@ -72,6 +72,17 @@ pub struct MotionValidator {
     finger_length: f64,
 }
 
+/// A motion `from · exp(s v)` as [`MotionValidator::probe`] prepares it
+/// for cone checks: its pads' path and the required wrench `H(p) v` at
+/// both ends, which do not depend on the pusher.
+#[derive(Debug, Clone, Copy)]
+pub struct MotionProbe {
+    from: Pose,
+    v: Twist,
+    path: PadPath,
+    ends: [crate::polycone::Vec3; 2],
+}
+
 /// Relative tolerance of cone checks along motions.
 const CONE_TOLERANCE: f64 = crate::cone::MEMBERSHIP_TOLERANCE;
 
@@ -123,17 +134,41 @@ impl MotionValidator {
 
     /// Cone membership all along the motion (exact, see the module docs).
     pub fn check_cone(&self, from: Pose, v: Twist, pusher: &Pusher) -> Result<(), MotionFault> {
+        self.check_cone_probed(&self.probe(from, v), pusher)
+    }
+
+    /// What [`MotionValidator::check_cone`] computes of a motion before it
+    /// looks at a pusher, to try several pushers on one motion.
+    pub fn probe(&self, from: Pose, v: Twist) -> MotionProbe {
         let path = PadPath::new(from, v);
-        let at = |s: f64| -> Result<(), MotionFault> {
-            let margin = pusher.wrench_margin(self.fingers.h(path.at(s), v));
+        MotionProbe {
+            from,
+            v,
+            path,
+            ends: [
+                self.fingers.h(path.at(0.0), v),
+                self.fingers.h(path.at(1.0), v),
+            ],
+        }
+    }
+
+    /// [`MotionValidator::check_cone`] of a probed motion.
+    pub fn check_cone_probed(
+        &self,
+        probe: &MotionProbe,
+        pusher: &Pusher,
+    ) -> Result<(), MotionFault> {
+        let (path, v) = (&probe.path, probe.v);
+        let margin_ok = |s: f64, margin: f64| -> Result<(), MotionFault> {
             if margin >= -CONE_TOLERANCE {
                 Ok(())
             } else {
                 Err(MotionFault::OutsideCone { s, margin })
             }
         };
-        at(0.0)?;
-        at(1.0)?;
+        let at = |s: f64| margin_ok(s, pusher.wrench_margin(self.fingers.h(path.at(s), v)));
+        margin_ok(0.0, pusher.wrench_margin(probe.ends[0]))?;
+        margin_ok(1.0, pusher.wrench_margin(probe.ends[1]))?;
         let Some((c0, w)) = path.turn else {
             return Ok(()); // H(p) v is constant along a translation.
         };
@@ -345,6 +380,37 @@ impl MotionValidator {
         model: PushModel,
     ) -> Result<(), MotionFault> {
         match model {
+            PushModel::RobustCone => self.check_push_probed(&self.probe(from, v), pusher, model),
+            _ => self.check_push_unprobed(from, v, pusher, model),
+        }
+    }
+
+    /// [`MotionValidator::check_push`] of a probed motion.
+    pub fn check_push_probed(
+        &self,
+        probe: &MotionProbe,
+        pusher: &Pusher,
+        model: PushModel,
+    ) -> Result<(), MotionFault> {
+        match model {
+            PushModel::RobustCone => {
+                self.check_cone_probed(probe, pusher)?;
+                self.check_fingers(probe.from, probe.v, pusher)
+            }
+            _ => self.check_push_unprobed(probe.from, probe.v, pusher, model),
+        }
+    }
+
+    /// [`MotionValidator::check_push`] under eq. (7), which has no use for
+    /// a probe.
+    fn check_push_unprobed(
+        &self,
+        from: Pose,
+        v: Twist,
+        pusher: &Pusher,
+        model: PushModel,
+    ) -> Result<(), MotionFault> {
+        match model {
             PushModel::RobustCone => self.check_cone(from, v, pusher),
             PushModel::StablePush(params) => {
                 self.check_stable_push(from, v, pusher, &[params], GravityOrientation::Upright)
@@ -364,13 +430,30 @@ impl MotionValidator {
         pusher: &Pusher,
         model: PushModel,
     ) -> Result<(), MotionFault> {
-        self.check_push(from, v, pusher, model)?;
-        self.check_pad(from, v)
+        match model {
+            PushModel::RobustCone => {
+                let probe = self.probe(from, v);
+                self.check_push_probed(&probe, pusher, model)?;
+                self.check_pad_probed(&probe)
+            }
+            _ => {
+                self.check_push_unprobed(from, v, pusher, model)?;
+                self.check_pad(from, v)
+            }
+        }
     }
 
     /// Pad fit all along the motion (Lipschitz bisection).
     pub fn check_pad(&self, from: Pose, v: Twist) -> Result<(), MotionFault> {
-        let path = PadPath::new(from, v);
+        self.check_pad_on(&PadPath::new(from, v), v)
+    }
+
+    /// [`MotionValidator::check_pad`] of a probed motion.
+    pub fn check_pad_probed(&self, probe: &MotionProbe) -> Result<(), MotionFault> {
+        self.check_pad_on(&probe.path, probe.v)
+    }
+
+    fn check_pad_on(&self, path: &PadPath, v: Twist) -> Result<(), MotionFault> {
         let (polygon, r) = (&self.polygon, self.pad_radius);
         let clearance = |s: f64| polygon.disk_clearance(path.at(s), r);
         prove_clearance(path.speed(v), clearance).map_err(|e| match e {

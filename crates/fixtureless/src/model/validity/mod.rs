@@ -75,12 +75,32 @@ pub struct MotionValidator {
 /// A motion `from · exp(s v)` as [`MotionValidator::probe`] prepares it
 /// for cone checks: its pads' path and the required wrench `H(p) v` at
 /// both ends, which do not depend on the pusher.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct MotionProbe {
     from: Pose,
     v: Twist,
     path: PadPath,
-    ends: [crate::polycone::Vec3; 2],
+    start: crate::polycone::Vec3,
+    end: std::cell::OnceCell<crate::polycone::Vec3>,
+}
+
+/// Which check of [`MotionValidator::check_part_push_and_pad`] failed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PushAndPad {
+    /// The push (cone or eq. (7), or the fingers): nothing is known of the
+    /// pad.
+    Push(MotionFault),
+    /// The pad, after the push held.
+    Pad(MotionFault),
+}
+
+impl PushAndPad {
+    /// The fault.
+    pub fn fault(self) -> MotionFault {
+        match self {
+            PushAndPad::Push(f) | PushAndPad::Pad(f) => f,
+        }
+    }
 }
 
 /// Relative tolerance of cone checks along motions.
@@ -145,10 +165,8 @@ impl MotionValidator {
             from,
             v,
             path,
-            ends: [
-                self.fingers.h(path.at(0.0), v),
-                self.fingers.h(path.at(1.0), v),
-            ],
+            start: self.fingers.h(path.at(0.0), v),
+            end: std::cell::OnceCell::new(),
         }
     }
 
@@ -167,8 +185,11 @@ impl MotionValidator {
             }
         };
         let at = |s: f64| margin_ok(s, pusher.wrench_margin(self.fingers.h(path.at(s), v)));
-        margin_ok(0.0, pusher.wrench_margin(probe.ends[0]))?;
-        margin_ok(1.0, pusher.wrench_margin(probe.ends[1]))?;
+        margin_ok(0.0, pusher.wrench_margin(probe.start))?;
+        // Most motions tried are outside every cone at their start: the
+        // end is computed for the first pusher that holds there.
+        let end = *probe.end.get_or_init(|| self.fingers.h(path.at(1.0), v));
+        margin_ok(1.0, pusher.wrench_margin(end))?;
         let Some((c0, w)) = path.turn else {
             return Ok(()); // H(p) v is constant along a translation.
         };
@@ -420,6 +441,38 @@ impl MotionValidator {
             }
         }?;
         self.check_fingers(from, v, pusher)
+    }
+
+    /// [`MotionValidator::check_push_and_pad`] of a motion that is part of
+    /// one whose push already held (`push_held`): under robust cones only
+    /// the pad is checked then, since the cone and the fingers' clearance
+    /// are checked exactly along the whole motion, so they hold on every
+    /// part of a motion on which they held. Eq. (7) is checked at points
+    /// spaced along the motion itself, so under it the push is checked
+    /// again. The fault, if any, says whether the push held
+    /// ([`PushAndPad`]).
+    pub fn check_part_push_and_pad(
+        &self,
+        from: Pose,
+        v: Twist,
+        pusher: &Pusher,
+        model: PushModel,
+        push_held: bool,
+    ) -> Result<(), PushAndPad> {
+        let probe = match model {
+            PushModel::RobustCone => self.probe(from, v),
+            _ => {
+                return match self.check_push_unprobed(from, v, pusher, model) {
+                    Err(fault) => Err(PushAndPad::Push(fault)),
+                    Ok(()) => self.check_pad(from, v).map_err(PushAndPad::Pad),
+                }
+            }
+        };
+        if !push_held {
+            self.check_push_probed(&probe, pusher, model)
+                .map_err(PushAndPad::Push)?;
+        }
+        self.check_pad_probed(&probe).map_err(PushAndPad::Pad)
     }
 
     /// The push under `model` and the pad on the object, all along it.

@@ -131,3 +131,44 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(crate::testing::proptest_config())]
+
+    /// A part of a push that held holds too (the long pushes' bisection
+    /// checks only the pad of such parts): the full check of every part,
+    /// from either end, finds no fault of the push, and the pad-only check
+    /// agrees with it. The square of `hard/` on a ledge deeper than it is
+    /// thick (so the fingers are checked too), every face, twists inside the cone at the start.
+    #[test]
+    fn every_part_of_a_push_that_held_holds(
+        which in 0usize..4, x in -30.0..30.0f64, z in -30.0..30.0f64, th in -3.2..3.2f64,
+        lambda in prop::array::uniform4(0.0..1.0f64), size in 0.1..12.0f64,
+        part in 0.0..1.0f64, backward in any::<bool>())
+    {
+        let text = include_str!("../../../tasks/hard/square-turn-180.toml")
+            .replace("[task]", "[feature]\ndepth = 30\n\n[task]");
+        let task = crate::io::task_from_toml(&text, "square").unwrap();
+        let val = MotionValidator::new(&task);
+        let p = &task.pushers[which];
+        let from = Pose::new(x, z, th);
+        // A twist inside the cone at the start, of varied length.
+        let mut a = [0.0; 3];
+        for (g, l) in val.cone(p, from).unit_generators().iter().zip(lambda) {
+            for k in 0..3 { a[k] += l * g[k]; }
+        }
+        let v = Twist::from_array(a).scale(size);
+        prop_assume!(val.check_push(from, v, p, PushModel::RobustCone).is_ok());
+        // The part: its first `part` forwards, or its last `part`.
+        let (q0, w) = if backward {
+            (from.step(v.scale(1.0 - part)), v.scale(part))
+        } else {
+            (from, v.scale(part))
+        };
+        let full = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, false);
+        let known = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, true);
+        prop_assert!(!matches!(full, Err(PushAndPad::Push(_))), "{full:?}");
+        prop_assert_eq!(full, known);
+        prop_assert_eq!(full.is_ok(), val.check_push_and_pad(q0, w, p, PushModel::RobustCone).is_ok());
+    }
+}

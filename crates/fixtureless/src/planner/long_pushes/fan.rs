@@ -4,7 +4,7 @@
 
 use super::super::space::Space;
 use super::{Backward, LongPushSettings};
-use crate::model::PushModel;
+use crate::model::{PushAndPad, PushModel};
 use crate::planner::termination::Watch;
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
@@ -31,8 +31,11 @@ pub(super) fn longest(
     reach: f64,
     backward: bool,
 ) -> f64 {
+    // The longest length at which the push (not the pad) held: a shorter
+    // push is a part of it (forwards its start, backwards its end).
+    let mut push_held = 0.0f64;
     // Ok, or the length beyond which the push is known to be invalid.
-    let check = |len: f64| -> Result<(), f64> {
+    let mut check = |len: f64| -> Result<(), f64> {
         let w = d.scale(len);
         let q0 = if backward {
             from.step(w.scale(-1.0))
@@ -43,12 +46,20 @@ pub(super) fn longest(
         if !space.validator.state_valid(q0) {
             return Err(at(0.0));
         }
-        match space
-            .validator
-            .check_push_and_pad(q0, w, space.pusher(j), space.model)
-        {
+        let result = space.validator.check_part_push_and_pad(
+            q0,
+            w,
+            space.pusher(j),
+            space.model,
+            len <= push_held,
+        );
+        match result {
             Ok(()) => Ok(()),
-            Err(fault) => Err(at(fault.at())),
+            Err(PushAndPad::Pad(fault)) => {
+                push_held = push_held.max(len);
+                Err(at(fault.at()))
+            }
+            Err(PushAndPad::Push(fault)) => Err(at(fault.at())),
         }
     };
     let (mut lo, mut hi) = (0.0, reach);

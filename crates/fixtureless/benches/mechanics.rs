@@ -120,5 +120,39 @@ fn validation(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, mechanics, validation);
+/// The signed distance (the pad's clearance) of a non-convex gear outline
+/// of `n` vertices, at 64 points over its bounds: the edge grid's
+/// crossover (`geometry/edge_index.rs`, `MIN_EDGES`).
+fn signed_distance(c: &mut Criterion) {
+    let mut g = c.benchmark_group("signed_distance");
+    for n in [8usize, 12, 16, 24, 32, 64, 256] {
+        let teeth = (n / 4).max(2);
+        let v: Vec<[f64; 2]> = (0..4 * teeth)
+            .map(|k| {
+                let a = k as f64 * std::f64::consts::TAU / (4 * teeth) as f64;
+                let r = if (k / 2) % 2 == 0 { 30.0 } else { 26.0 };
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let poly = fixtureless::geometry::Polygon::new(v).unwrap();
+        let points: Vec<[f64; 2]> = (0..64)
+            .map(|k| {
+                let a = k as f64 * 0.7;
+                let r = 28.0 * (k as f64 / 64.0);
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        g.bench_function(format!("gear_{}_vertices_64_points", 4 * teeth), |b| {
+            b.iter(|| {
+                points
+                    .iter()
+                    .map(|&p| poly.signed_distance(black_box(p)))
+                    .sum::<f64>()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, mechanics, validation, signed_distance);
 criterion_main!(benches);

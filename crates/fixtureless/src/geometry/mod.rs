@@ -1,5 +1,7 @@
 //! Plane geometry of the object's cross-section in the grasp plane.
 
+mod distance;
+mod edge_index;
 mod faces;
 mod holes;
 mod hull;

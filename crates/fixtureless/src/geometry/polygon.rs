@@ -48,7 +48,7 @@ pub enum PolygonError {
 /// A validated simple polygon with counter-clockwise vertices.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polygon {
-    vertices: Vec<[f64; 2]>,
+    pub(super) vertices: Vec<[f64; 2]>,
     pub(super) area: f64,
     pub(super) centroid: [f64; 2],
     /// Polar second moment of area about the frame origin, mm⁴.
@@ -59,13 +59,16 @@ pub struct Polygon {
     half_planes: Option<Vec<([f64; 2], f64)>>,
     /// Per vertex `i`: `1 / |v_i − v_{i−1}|²`, for the distance to the
     /// edge that ends there without a division.
-    inverse_edge_length2: Vec<f64>,
+    pub(super) inverse_edge_length2: Vec<f64>,
     /// The convex hull, for support queries (`hull.rs`).
     pub(super) hull: super::hull::SupportHull,
-    bounds: ([f64; 2], [f64; 2]),
+    pub(super) bounds: ([f64; 2], [f64; 2]),
     /// The holes, each counter-clockwise, inside the outline and apart
     /// (`holes.rs`); area, centroid and moment above already exclude them.
     pub(super) holes: Vec<Polygon>,
+    /// The grid over the outline's edges, built at the first distance
+    /// query of a polygon of many edges (`edge_index.rs`).
+    pub(super) edge_index: super::distance::LazyEdgeIndex,
 }
 
 pub(crate) use super::segment::{cross, dot, point_segment_distance, segments_touch, sub};
@@ -169,6 +172,7 @@ impl Polygon {
             half_planes,
             inverse_edge_length2,
             holes: Vec::new(),
+            edge_index: Default::default(),
         })
     }
 
@@ -312,37 +316,6 @@ impl Polygon {
         self.holes
             .iter()
             .fold(d, |m, h| m.min(-h.outline_signed_distance(p)))
-    }
-
-    /// Signed distance to the outline alone.
-    pub(super) fn outline_signed_distance(&self, p: [f64; 2]) -> f64 {
-        let n = self.vertices.len();
-        let mut inside = false;
-        let mut d2 = f64::INFINITY;
-        let mut b = self.vertices[n - 1];
-        for (&a, &inv_len2) in self.vertices.iter().zip(&self.inverse_edge_length2) {
-            // Crossing number (edge b → a).
-            if (a[1] > p[1]) != (b[1] > p[1]) {
-                let x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
-                if p[0] < x {
-                    inside = !inside;
-                }
-            }
-            // Squared distance to the edge.
-            let e = [a[0] - b[0], a[1] - b[1]];
-            let w = [p[0] - b[0], p[1] - b[1]];
-            let t = ((w[0] * e[0] + w[1] * e[1]) * inv_len2).clamp(0.0, 1.0);
-            let dx = w[0] - t * e[0];
-            let dz = w[1] - t * e[1];
-            d2 = d2.min(dx * dx + dz * dz);
-            b = a;
-        }
-        let d = d2.sqrt();
-        if inside {
-            d
-        } else {
-            -d
-        }
     }
 
     /// Whether the whole disk of radius `r` at `center` lies inside (non-convex

@@ -145,3 +145,83 @@ fn a_tiny_chamfer_is_called_too_small_not_a_crossing() {
         Err(PolygonError::SelfIntersecting(..))
     ));
 }
+
+/// Outlines of many edges: a 16-tooth gear, a 400-point star, and a comb
+/// whose teeth share their heights (many vertices on one horizontal line,
+/// the crossing number's hard case), each with the point sets that matter:
+/// seeded points over the bounds and beyond, the vertices, points on the
+/// edges and at the vertices' heights.
+fn many_edged_outlines() -> Vec<Polygon> {
+    let gear: Vec<[f64; 2]> = (0..64)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 64.0;
+            let r = if (k / 2) % 2 == 0 { 30.0 } else { 26.0 };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let star: Vec<[f64; 2]> = (0..400)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 400.0;
+            let r = if k % 2 == 0 {
+                50.0
+            } else {
+                31.0 + (k % 7) as f64
+            };
+            [r * a.cos(), 0.5 * r * a.sin()]
+        })
+        .collect();
+    let mut comb = vec![[0.0, 0.0], [100.0, 0.0], [100.0, 20.0]];
+    for t in (0..25).rev() {
+        let x = 4.0 * t as f64;
+        comb.extend([
+            [x + 3.0, 20.0],
+            [x + 3.0, 30.0],
+            [x + 1.0, 30.0],
+            [x + 1.0, 20.0],
+        ]);
+    }
+    comb.push([0.0, 20.0]);
+    [gear, star, comb]
+        .into_iter()
+        .map(|v| Polygon::new(v).unwrap())
+        .collect()
+}
+
+#[test]
+fn the_edge_grid_gives_the_full_loops_signed_distance_to_the_last_bit() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+    for poly in many_edged_outlines() {
+        assert!(poly.len() >= crate::geometry::edge_index::MIN_EDGES);
+        let (lo, hi) = poly.bounding_box();
+        let v = poly.vertices().to_vec();
+        let mut points: Vec<[f64; 2]> = (0..20_000)
+            .map(|_| {
+                [
+                    rng.gen_range(lo[0] - 5.0..hi[0] + 5.0),
+                    rng.gen_range(lo[1] - 5.0..hi[1] + 5.0),
+                ]
+            })
+            .collect();
+        for (i, &a) in v.iter().enumerate() {
+            let b = v[(i + 1) % v.len()];
+            points.push(a);
+            for t in [0.25, 0.5, 0.999] {
+                points.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+            }
+            for x in [lo[0], 0.5 * (lo[0] + hi[0]), a[0] - 0.3, hi[0] - 1e-9] {
+                points.push([x, a[1]]);
+            }
+        }
+        for p in points {
+            let (inside, d2) = poly.outline_by_loop(p);
+            let d = if inside { d2.sqrt() } else { -d2.sqrt() };
+            assert_eq!(
+                poly.outline_signed_distance(p).to_bits(),
+                d.to_bits(),
+                "{} vertices, at {p:?}",
+                poly.len()
+            );
+        }
+    }
+}

@@ -14,6 +14,24 @@ fn sampled_cone_ok(val: &MotionValidator, from: Pose, v: Twist, p: &Pusher, n: u
     })
 }
 
+/// `size` times the mixture `Σ λ_k g_k` of the unit generators of
+/// `pusher`'s cone at `from`: a twist inside the cone at the start.
+fn twist_in_cone(
+    val: &MotionValidator,
+    pusher: &Pusher,
+    from: Pose,
+    lambda: [f64; 4],
+    size: f64,
+) -> Twist {
+    let mut a = [0.0; 3];
+    for (g, l) in val.cone(pusher, from).unit_generators().iter().zip(lambda) {
+        for k in 0..3 {
+            a[k] += l * g[k];
+        }
+    }
+    Twist::from_array(a).scale(size)
+}
+
 #[test]
 fn straight_offset_push_is_valid_with_the_left_face() {
     let task = EXAMPLES[0].task().unwrap();
@@ -57,11 +75,7 @@ proptest! {
         let val = MotionValidator::new(&task);
         let p = &task.pushers[which];
         let from = Pose::new(x, z, th);
-        let mut a = [0.0; 3];
-        for (g, l) in val.cone(p, from).unit_generators().iter().zip(lambda) {
-            for k in 0..3 { a[k] += l * g[k]; }
-        }
-        let v = Twist::from_array(a).scale(size);
+        let v = twist_in_cone(&val, p, from, lambda, size);
         prop_assume!(val.cone(p, from).contains(v));
         match val.check_cone(from, v, p) {
             Ok(()) => prop_assert!(sampled_cone_ok(&val, from, v, p, 2000)),
@@ -152,12 +166,7 @@ proptest! {
         let val = MotionValidator::new(&task);
         let p = &task.pushers[which];
         let from = Pose::new(x, z, th);
-        // A twist inside the cone at the start, of varied length.
-        let mut a = [0.0; 3];
-        for (g, l) in val.cone(p, from).unit_generators().iter().zip(lambda) {
-            for k in 0..3 { a[k] += l * g[k]; }
-        }
-        let v = Twist::from_array(a).scale(size);
+        let v = twist_in_cone(&val, p, from, lambda, size);
         prop_assume!(val.check_push(from, v, p, PushModel::RobustCone).is_ok());
         // The part: its first `part` forwards, or its last `part`.
         let (q0, w) = if backward {

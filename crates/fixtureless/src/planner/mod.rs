@@ -11,6 +11,7 @@ mod dominance;
 mod fewest_switches;
 mod long_pushes;
 pub mod nearest;
+mod pad_cone;
 mod pad_distance;
 mod preferred_margin;
 mod propagation;

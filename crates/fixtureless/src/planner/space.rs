@@ -149,17 +149,32 @@ impl Space {
         parent_pusher: Option<usize>,
         to: Pose,
     ) -> Option<(usize, Twist, f64)> {
-        let w = from.twist_to(to);
         let switch_ok = parent_pusher.is_none() || self.carry_ok(from);
-        let mut order = parent_pusher.into_iter().chain(
-            self.usable
-                .iter()
-                .copied()
-                .filter(|&j| Some(j) != parent_pusher && switch_ok),
-        );
+        // Under robust cones a pusher whose Coulomb cone does not hold the
+        // pads' displacement cannot hold the push (`pad_cone_admits`):
+        // most pushes tried are refused so, before any twist is computed.
+        let pads = (self.model == PushModel::RobustCone)
+            .then(|| (from.finger_center(), to.finger_center()));
+        let turn = crate::se2::wrap_angle(to.theta - from.theta);
+        let admits = |j: usize| pads.is_none_or(|(a, b)| self.pad_cone_admits(j, a, b, turn));
+        let mut order = parent_pusher
+            .into_iter()
+            .chain(
+                self.usable
+                    .iter()
+                    .copied()
+                    .filter(|&j| Some(j) != parent_pusher && switch_ok),
+            )
+            .filter(|&j| admits(j))
+            .peekable();
+        order.peek()?;
+        let w = from.twist_to(to);
         // The pad's path does not depend on the pusher: check it once, for
         // the first pusher whose cone holds the motion.
-        let probe = self.validator.probe(from, w);
+        let probe = match pads {
+            Some((pad, _)) => self.validator.probe_from_pad(from, pad, w),
+            None => self.validator.probe(from, w),
+        };
         let j = order.find(|&j| {
             self.validator
                 .check_push_probed(&probe, self.pusher(j), self.model)

@@ -18,10 +18,15 @@ pub const TURN_EPS: f64 = 1e-9;
 
 impl PadPath {
     pub fn new(from: Pose, v: Twist) -> Self {
+        Self::from_pad(from.finger_center(), v)
+    }
+
+    /// The path from the pads at `start` (`from.finger_center()`).
+    pub fn from_pad(start: [f64; 2], v: Twist) -> Self {
         let turn =
             (v.omega.abs() >= TURN_EPS).then(|| ([v.vz / v.omega, -v.vx / v.omega], v.omega));
         PadPath {
-            start: from.finger_center(),
+            start,
             turn,
             v: [v.vx, v.vz],
         }

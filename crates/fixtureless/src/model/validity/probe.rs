@@ -43,7 +43,14 @@ impl MotionValidator {
     /// What [`MotionValidator::check_cone`] computes of a motion before it
     /// looks at a pusher, to try several pushers on one motion.
     pub fn probe(&self, from: Pose, v: Twist) -> MotionProbe {
-        let path = PadPath::new(from, v);
+        self.probe_from_pad(from, from.finger_center(), v)
+    }
+
+    /// [`MotionValidator::probe`] with the pads' place at `from` known:
+    /// `pad` must be `from.finger_center()`.
+    pub fn probe_from_pad(&self, from: Pose, pad: [f64; 2], v: Twist) -> MotionProbe {
+        debug_assert_eq!(pad, from.finger_center());
+        let path = PadPath::from_pad(pad, v);
         MotionProbe {
             from,
             v,

@@ -40,19 +40,27 @@ impl SegmentSearch<'_, '_> {
                 }
             }
         }
-        let mut order: Vec<(f64, usize)> = backward
-            .iter()
-            .enumerate()
-            .map(|(i, b)| (space.metric.distance(q, b.q), i))
-            .collect();
-        if order.len() > BACKWARD_TRIES {
-            order.select_nth_unstable_by(BACKWARD_TRIES, |a, b| {
-                a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
-            });
-            order.truncate(BACKWARD_TRIES);
+        // The nearest BACKWARD_TRIES by (distance, index), nearest first:
+        // kept sorted by insertion (no allocation; the keys are distinct).
+        let mut order = [(f64::INFINITY, usize::MAX); BACKWARD_TRIES];
+        let mut kept = 0;
+        for (i, b) in backward.iter().enumerate() {
+            let key = (space.metric.distance(q, b.q), i);
+            let before = |a: &(f64, usize), b: &(f64, usize)| {
+                a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).is_lt()
+            };
+            if kept == BACKWARD_TRIES && !before(&key, &order[kept - 1]) {
+                continue;
+            }
+            let mut k = kept.min(BACKWARD_TRIES - 1);
+            while k > 0 && before(&key, &order[k - 1]) {
+                order[k] = order[k - 1];
+                k -= 1;
+            }
+            order[k] = key;
+            kept = (kept + 1).min(BACKWARD_TRIES);
         }
-        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        for &(_, i) in &order {
+        for &(_, i) in &order[..kept] {
             let b = backward[i];
             // The best this backward pose can do: a push of its own pusher.
             let least = k.pushes + usize::from(p != Some(b.pusher));

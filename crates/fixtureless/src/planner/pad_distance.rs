@@ -132,23 +132,35 @@ impl PadDistance {
         let k = self.cell_of(p);
         let (ix, iy) = ((k % self.nx) as i64, (k / self.nx) as i64);
         let mut best = f64::INFINITY;
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (jx, jy) = (ix + dx, iy + dy);
-                if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
-                    continue;
-                }
-                let j = jy as usize * self.nx + jx as usize;
-                let d = self.distance[j];
-                if !d.is_finite() {
-                    continue;
-                }
-                let c = [
-                    self.origin[0] + (jx as f64 + 0.5) * self.cell,
-                    self.origin[1] + (jy as f64 + 0.5) * self.cell,
-                ];
-                best = best.min(d + norm(p[0] - c[0], p[1] - c[1]));
+        // The point's own cell first: a neighbour whose field is already
+        // no less than the best cannot lower it (`d + |p − c| ≥ d`), so
+        // its distance is not taken; the minimum is the same.
+        const OWN_CELL_FIRST: [(i64, i64); 9] = [
+            (0, 0),
+            (-1, -1),
+            (0, -1),
+            (1, -1),
+            (-1, 0),
+            (1, 0),
+            (-1, 1),
+            (0, 1),
+            (1, 1),
+        ];
+        for (dx, dy) in OWN_CELL_FIRST {
+            let (jx, jy) = (ix + dx, iy + dy);
+            if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
+                continue;
             }
+            let j = jy as usize * self.nx + jx as usize;
+            let d = self.distance[j];
+            if !d.is_finite() || d >= best {
+                continue;
+            }
+            let c = [
+                self.origin[0] + (jx as f64 + 0.5) * self.cell,
+                self.origin[1] + (jy as f64 + 0.5) * self.cell,
+            ];
+            best = best.min(d + norm(p[0] - c[0], p[1] - c[1]));
         }
         best.max(straight)
     }

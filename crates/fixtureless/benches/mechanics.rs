@@ -121,11 +121,13 @@ fn validation(c: &mut Criterion) {
 }
 
 /// The signed distance (the pad's clearance) of a non-convex gear outline
-/// of `n` vertices, at 64 points over its bounds: the edge grid's
-/// crossover (`geometry/edge_index.rs`, `MIN_EDGES`).
+/// of `n` vertices, at 64 points spread from its centre to its root
+/// circle: the edge grid's crossover (`geometry/edge_index.rs`,
+/// `MIN_EDGES`), and its limit (near the centre of a round part of many
+/// edges, half of them are about as near, and the cell takes the loop).
 fn signed_distance(c: &mut Criterion) {
     let mut g = c.benchmark_group("signed_distance");
-    for n in [8usize, 12, 16, 24, 32, 64, 256] {
+    for n in [8usize, 12, 16, 24, 32, 64, 256, 1024] {
         let teeth = (n / 4).max(2);
         let v: Vec<[f64; 2]> = (0..4 * teeth)
             .map(|k| {

@@ -44,10 +44,10 @@ pub(super) struct EdgeIndex {
     nx: usize,
     ny: usize,
     /// Per cell (row-major), the candidates for the nearest edge of its
-    /// points: `candidates[candidate_start[k]..candidate_start[k + 1]]`,
-    /// or `None` for the full loop.
+    /// points: `candidates[candidate_start[k]..candidate_start[k + 1]]`.
     candidate_start: Vec<u32>,
     candidates: Vec<u32>,
+    /// Per cell, whether it takes the full loop instead (no candidates kept).
     full_loop: Vec<bool>,
     /// Per row of cells, the edges whose height range meets it, once each.
     row_start: Vec<u32>,

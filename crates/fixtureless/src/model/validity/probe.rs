@@ -48,7 +48,7 @@ impl MotionValidator {
 
     /// [`MotionValidator::probe`] with the pads' place at `from` known:
     /// `pad` must be `from.finger_center()`.
-    pub fn probe_from_pad(&self, from: Pose, pad: [f64; 2], v: Twist) -> MotionProbe {
+    pub(crate) fn probe_from_pad(&self, from: Pose, pad: [f64; 2], v: Twist) -> MotionProbe {
         debug_assert_eq!(pad, from.finger_center());
         let path = PadPath::from_pad(pad, v);
         MotionProbe {

@@ -344,17 +344,8 @@ impl MotionValidator {
         pusher: &Pusher,
         model: PushModel,
     ) -> Result<(), MotionFault> {
-        match model {
-            PushModel::RobustCone => {
-                let probe = self.probe(from, v);
-                self.check_push_probed(&probe, pusher, model)?;
-                self.check_pad_probed(&probe)
-            }
-            _ => {
-                self.check_push_unprobed(from, v, pusher, model)?;
-                self.check_pad(from, v)
-            }
-        }
+        self.check_part_push_and_pad(from, v, pusher, model, false)
+            .map_err(PushAndPad::fault)
     }
 
     /// Pad fit all along the motion (Lipschitz bisection).

@@ -140,19 +140,19 @@ impl MotionValidator {
         model: PushModel,
         push_held: bool,
     ) -> Result<(), PushAndPad> {
-        let probe = match model {
-            PushModel::RobustCone => self.probe(from, v),
-            _ => {
-                return match self.check_push_unprobed(from, v, pusher, model) {
-                    Err(fault) => Err(PushAndPad::Push(fault)),
-                    Ok(()) => self.check_pad(from, v).map_err(PushAndPad::Pad),
-                }
-            }
-        };
-        if !push_held {
-            self.check_push_probed(&probe, pusher, model)
-                .map_err(PushAndPad::Push)?;
+        if model != PushModel::RobustCone {
+            return match self.check_push_unprobed(from, v, pusher, model) {
+                Err(fault) => Err(PushAndPad::Push(fault)),
+                Ok(()) => self.check_pad(from, v).map_err(PushAndPad::Pad),
+            };
         }
+        if push_held {
+            // Only the pad: the wrenches of a probe are not needed.
+            return self.check_pad(from, v).map_err(PushAndPad::Pad);
+        }
+        let probe = self.probe(from, v);
+        self.check_push_probed(&probe, pusher, model)
+            .map_err(PushAndPad::Push)?;
         self.check_pad_probed(&probe).map_err(PushAndPad::Pad)
     }
 

@@ -180,7 +180,13 @@ fn box_cones_plan_through_the_fewest_switch_search() {
 
 #[test]
 fn the_robot_time_objective_picks_a_faster_plan() {
-    let path = format!("{}/tasks/hard/polygon-24.toml", env!("CARGO_MANIFEST_DIR"));
+    // The 24-gon, once the case here (37.9 s by switches), now gets its
+    // fastest plan under either objective: a single push into the goal's
+    // tolerances.
+    let path = format!(
+        "{}/tasks/hard/rectangle-low-friction.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let loaded = LoadedTask::load(std::path::Path::new(&path)).unwrap();
     let seconds = |objective| {
         let mut s = settings(&loaded, 1, Stop::Converged, 20_000);
@@ -197,7 +203,7 @@ fn the_robot_time_objective_picks_a_faster_plan() {
     };
     let by_switches = seconds(fixtureless::planner::Objective::Switches);
     let by_time = seconds(fixtureless::planner::Objective::RobotTime);
-    // Seed 1: 37.9 s by switches, 30.0 s by robot time.
+    // Seed 1: 39.3 s by switches, 37.7 s by robot time.
     assert!(
         by_time < by_switches - 1.0,
         "{by_time} s, {by_switches} s by switches"
@@ -214,4 +220,24 @@ fn a_z_section_flange_to_flange_is_solved_at_defaults() {
     assert!(loaded.task.name.starts_with("z-section"));
     let out = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
     assert_eq!(out.status, PlannerStatus::Solved);
+}
+
+#[test]
+fn a_goal_one_push_reaches_within_its_tolerances_needs_no_switch() {
+    // A key (family seed 2, part 3) turned 40°: no push of one pusher ends
+    // on the goal pose, so the search returned 1 switch on seeds 1–3; one
+    // push of face 10 ends 0.1 mm and 0.1° from it, within the tolerances.
+    let text = family_task(2, 3, None).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "key.toml").unwrap();
+    for seed in [1, 3] {
+        let out = solve(&loaded, settings(&loaded, seed, Stop::Converged, 20_000));
+        assert_eq!(out.status, PlannerStatus::Solved);
+        assert_eq!(out.plan.pusher_switches(), 0, "seed {seed}");
+        assert_eq!(out.plan.steps.len(), 1, "seed {seed}");
+        let end = out.plan.steps[0].to;
+        assert_ne!(
+            end, loaded.task.goal,
+            "seed {seed}: ends within the tolerances, not on the goal"
+        );
+    }
 }

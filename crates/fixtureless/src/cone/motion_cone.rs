@@ -111,6 +111,42 @@ impl<'a> MotionCone<'a> {
     }
 }
 
+impl MotionCone<'_> {
+    /// The cone's axis: the sum of its generators, each of unit length in
+    /// `metric`.
+    pub fn axis(&self, metric: &Metric) -> Twist {
+        let mut axis = [0.0; 3];
+        for g in self.generators() {
+            let n = metric.twist_norm(Twist::from_array(*g));
+            for k in 0..3 {
+                axis[k] += g[k] / n;
+            }
+        }
+        Twist::from_array(axis)
+    }
+
+    /// `v` pulled towards the cone's interior: [`blend_towards`] its
+    /// [`MotionCone::axis`]. For `v` in the cone and `blend ∈ [0, 1]` the
+    /// result is in it too.
+    pub fn toward_interior(&self, v: Twist, blend: f64, metric: &Metric) -> Twist {
+        if blend == 0.0 {
+            return v;
+        }
+        blend_towards(v, self.axis(metric), blend, metric)
+    }
+}
+
+/// `(1 − blend) v + blend a`, `a` the direction `axis` scaled to `v`'s
+/// length in `metric`.
+pub fn blend_towards(v: Twist, axis: Twist, blend: f64, metric: &Metric) -> Twist {
+    let a = axis.scale(metric.twist_norm(v) / metric.twist_norm(axis));
+    Twist::new(
+        (1.0 - blend) * v.vx + blend * a.vx,
+        (1.0 - blend) * v.vz + blend * a.vz,
+        (1.0 - blend) * v.omega + blend * a.omega,
+    )
+}
+
 /// The result of [`MotionCone::project`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConeProjection {

@@ -13,6 +13,19 @@ use super::TrrtStar;
 use crate::model::{plan_cost, pusher_switches, Plan, PlanStep};
 use std::time::Instant;
 
+/// Where a straight push to the goal may end ([`Roadmap::connect_goal`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum GoalReach {
+    /// On the goal pose ([`Space::connect_goal_pose`](super::space::Space::connect_goal_pose)):
+    /// T-RRT*'s try from each new node, whose unit steps reach into the
+    /// tolerances themselves.
+    Pose,
+    /// Anywhere within the tolerances
+    /// ([`Space::connect_goal`](super::space::Space::connect_goal)): from
+    /// the start.
+    Tolerances,
+}
+
 /// The tree, its goal nodes and the best plan (module docs).
 pub(crate) struct Roadmap {
     /// Every kept pose, rooted at the start.
@@ -44,13 +57,22 @@ impl Roadmap {
         self.best = Some((Vec::new(), 0.0));
     }
 
-    /// A straight push from node `i` to the goal, if one pusher allows it.
-    pub fn connect_goal(&mut self, pl: &TrrtStar, i: usize, watch: &mut Watch<'_>) {
+    /// A straight push from node `i` to the goal, if one pusher allows it:
+    /// onto the goal pose, or anywhere within the tolerances
+    /// ([`GoalReach`]).
+    pub fn connect_goal(
+        &mut self,
+        pl: &TrrtStar,
+        i: usize,
+        reach: GoalReach,
+        watch: &mut Watch<'_>,
+    ) {
         let space = &pl.space;
         let node = self.tree.node(i);
-        let found = space
-            .goal_targets(node.q)
-            .find_map(|goal| Some((goal, space.connect(node.q, node.pusher, goal)?)));
+        let found = match reach {
+            GoalReach::Pose => space.connect_goal_pose(node.q, node.pusher),
+            GoalReach::Tolerances => space.connect_goal(node.q, node.pusher),
+        };
         if let Some((goal, (j, w, c))) = found {
             let cost = node.cost + c;
             let gd = space.goal.distance(&space.metric, goal);

@@ -4,7 +4,7 @@
 //! docs/design.md §6).
 
 use super::propagation::UnitStep;
-use super::roadmap::Roadmap;
+use super::roadmap::{GoalReach, Roadmap};
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::Watch;
 use super::transition::TransitionTest;
@@ -45,7 +45,8 @@ impl<'p, 'w> Search<'p, 'w> {
 
     /// A straight push from node `i` to the goal ([`Roadmap::connect_goal`]).
     fn connect_goal(&mut self, i: usize) {
-        self.map.connect_goal(self.planner, i, &mut self.watch);
+        self.map
+            .connect_goal(self.planner, i, GoalReach::Pose, &mut self.watch);
     }
 
     /// The outcome of the run ([`Roadmap::outcome`]).

@@ -270,7 +270,7 @@ pub fn pad_can_reach(task: &Task, goal: &GoalRegion, pushers: &[usize]) -> bool 
 /// for a goal region, the spread of its pad positions
 /// ([`crate::model::GoalBox::pad_spread`], measured from the region's
 /// centre, to which `q`'s pad position adds its distance).
-fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
+pub(super) fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
     let tolerances = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
     match &goal.bounds {
         None => tolerances,
@@ -289,7 +289,7 @@ fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
 
 /// Distance from `x` to the planar cone spanned by `rays` (at most a
 /// half-plane: the rays are less than π apart).
-fn distance_to_cone(x: [f64; 2], rays: [[f64; 2]; 2]) -> f64 {
+pub(super) fn distance_to_cone(x: [f64; 2], rays: [[f64; 2]; 2]) -> f64 {
     let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
     let (a, b) = (rays[0], rays[1]);
     let ab = cross(a, b);

@@ -106,6 +106,14 @@ impl MotionValidator {
         self.clearance(q) >= -GEOMETRY_TOLERANCE
     }
 
+    /// The signed margin of twist `v` in `pusher`'s robust motion cone
+    /// with the pads at `pad` (object frame; [`MotionCone::margin`], without
+    /// building the cone's generators).
+    #[inline]
+    pub fn cone_margin(&self, pusher: &Pusher, pad: [f64; 2], v: Twist) -> f64 {
+        pusher.wrench_margin(self.fingers.h(pad, v))
+    }
+
     /// The robust motion cone of `pusher` at `q`.
     #[inline]
     pub fn cone<'a>(&self, pusher: &'a Pusher, q: Pose) -> MotionCone<'a> {

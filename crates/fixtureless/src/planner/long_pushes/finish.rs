@@ -26,13 +26,15 @@ impl SegmentSearch<'_, '_> {
             }
             return;
         }
-        let direct = space
-            .goal_targets(q)
-            .find_map(|goal| Some((goal, space.connect(q, p, goal)?)));
+        // The push to the goal can do no better than `k.pushes` (a push of
+        // `k`'s own pusher).
+        let direct = better(k.pushes, found)
+            .then(|| space.connect_goal(q, p))
+            .flatten();
         if let Some((goal, (j, w, c))) = direct {
             let pushes = k.pushes + usize::from(Some(j) != p);
             if better(pushes, found) {
-                let gd = 0.0;
+                let gd = space.goal.distance(&space.metric, goal);
                 let g = self.map.tree.add(k.node, j, goal, w, node.cost + c, gd);
                 *found = Some((pushes, g));
                 if Some(j) == p {

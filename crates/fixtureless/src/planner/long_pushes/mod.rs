@@ -39,7 +39,7 @@ mod layer;
 mod to_go;
 mod two_pushes;
 
-use super::roadmap::Roadmap;
+use super::roadmap::{GoalReach, Roadmap};
 use super::termination::Watch;
 use super::TrrtStar;
 use crate::se2::{Pose, Twist};
@@ -121,9 +121,11 @@ impl<'p, 'w> SegmentSearch<'p, 'w> {
         self.map.record_goal(self.planner, g, &mut self.watch);
     }
 
-    /// A straight push from node `i` to the goal ([`Roadmap::connect_goal`]).
+    /// A straight push from node `i` into the goal's tolerances
+    /// ([`Roadmap::connect_goal`]).
     pub fn connect_goal(&mut self, i: usize) {
-        self.map.connect_goal(self.planner, i, &mut self.watch);
+        self.map
+            .connect_goal(self.planner, i, GoalReach::Tolerances, &mut self.watch);
     }
 }
 

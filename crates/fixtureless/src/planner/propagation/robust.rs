@@ -57,28 +57,8 @@ impl Propagator for RobustPush {
         let (j, twist, _) = best?;
         let pusher = space.pusher(j);
         let cone = space.validator.cone(pusher, q);
-        // Interior direction: the sum of the metric-unit generators.
-        let mut axis = [0.0; 3];
-        for g in cone.generators() {
-            let n = metric.twist_norm(Twist::from_array(*g));
-            for k in 0..3 {
-                axis[k] += g[k] / n;
-            }
-        }
-        let axis = Twist::from_array(axis);
-        let axis_len = metric.twist_norm(axis);
-        let len = metric.twist_norm(twist);
         for blend in [0.0, 0.05, 0.2, 0.5] {
-            let cand = if blend == 0.0 {
-                twist
-            } else {
-                let a = axis.scale(len / axis_len);
-                Twist::new(
-                    (1.0 - blend) * twist.vx + blend * a.vx,
-                    (1.0 - blend) * twist.vz + blend * a.vz,
-                    (1.0 - blend) * twist.omega + blend * a.omega,
-                )
-            };
+            let cand = cone.toward_interior(twist, blend, metric);
             if space.validator.check_motion(q, cand, pusher).is_ok() {
                 return Some((j, cand));
             }

@@ -11,7 +11,8 @@
 //! fixed set of end poses spread over the tolerances: the one whose twist
 //! lies deepest inside the cones at both ends is checked all along.
 
-use super::space::{distance_to_cone, goal_slack, Space};
+use super::space::{goal_slack, Space};
+use crate::contact::Pusher;
 use crate::model::{edge_cost, PushModel};
 use crate::se2::{Pose, Twist};
 
@@ -74,6 +75,13 @@ impl Linear {
         Linear { w0, dw, p0, dp }
     }
 
+    /// The first-order bound on `|w(o) − w₀|` over the offsets searched,
+    /// in `metric`.
+    fn reach(&self, metric: &crate::se2::Metric) -> f64 {
+        let norm = |k: usize| metric.twist_norm(Twist::from_array(self.dw[k]));
+        INSIDE * (norm(0).hypot(norm(1)) + norm(2))
+    }
+
     #[inline]
     fn at(&self, o: [f64; 3]) -> (Twist, [f64; 2]) {
         let w = std::array::from_fn(|i| {
@@ -84,6 +92,29 @@ impl Linear {
         });
         (Twist::from_array(w), p)
     }
+}
+
+/// Whether the pads' displacement `d` comes within `slack` of `pusher`'s
+/// Coulomb cone `−cone(n ± μ t)` (docs/design.md §4): in the cone's own
+/// axes (`−n`, `t`), without a square root.
+#[inline]
+fn coulomb_cone_near(pusher: &Pusher, d: [f64; 2], slack: f64) -> bool {
+    let (n, t, mu) = (pusher.normal(), pusher.tangent(), pusher.friction());
+    let along = -(d[0] * n[0] + d[1] * n[1]);
+    let across = (d[0] * t[0] + d[1] * t[1]).abs();
+    if across <= mu * along {
+        return true;
+    }
+    // Outside: the nearest point is on the edge on `d`'s side, `(1, μ)`
+    // in those axes, or the apex.
+    let onto = along + mu * across;
+    let d2 = along * along + across * across;
+    let d2 = if onto > 0.0 {
+        d2 - onto * onto / (1.0 + mu * mu)
+    } else {
+        d2
+    };
+    d2 <= slack * slack
 }
 
 impl Space {
@@ -142,15 +173,23 @@ impl Space {
         let mut lin: Option<Linear> = None;
         for j in order {
             let pusher = self.pusher(j);
-            let (n, t, mu) = (pusher.normal(), pusher.tangent(), pusher.friction());
-            let rays = [
-                [-(n[0] + mu * t[0]), -(n[1] + mu * t[1])],
-                [-(n[0] - mu * t[0]), -(n[1] - mu * t[1])],
-            ];
-            if distance_to_cone(d, rays) > slack {
+            if !coulomb_cone_near(pusher, d, slack) {
                 continue;
             }
             let lin = *lin.get_or_insert_with(|| Linear::new(from, end));
+            // The twists ending within the tolerances lie within `reach` of
+            // the twist `w₀` onto the aim (to first order): a pusher whose
+            // cone at either end lies farther from `w₀` holds none of them.
+            let (w0, reach) = (Twist::from_array(lin.w0), lin.reach(&self.metric));
+            if [from, aim].iter().any(|&q| {
+                self.validator
+                    .cone(pusher, q)
+                    .project(w0, &self.metric)
+                    .distance
+                    > reach
+            }) {
+                continue;
+            }
             // The end pose whose twist lies deepest inside the cones at
             // both ends: the best of a fixed spread over the tolerances,
             // then a compass search from it, both on the twist and the end
@@ -269,6 +308,28 @@ mod tests {
         }
         // Not vacuous: both kinds are found.
         assert!(exact > 10 && within > 10, "exact {exact}, within {within}");
+    }
+
+    proptest::proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// The square-root-free test agrees with the distance to the cone
+        /// (away from a hair's breadth of the slack).
+        #[test]
+        fn the_coulomb_cone_test_is_the_distance_to_the_cone(
+            j in 0usize..14, dx in -20.0..20.0f64, dz in -20.0..20.0f64, slack in 0.0..3.0f64)
+        {
+            let s = key();
+            let p = s.pusher(j % s.task.pushers.len());
+            let (n, t, mu) = (p.normal(), p.tangent(), p.friction());
+            let rays = [
+                [-(n[0] + mu * t[0]), -(n[1] + mu * t[1])],
+                [-(n[0] - mu * t[0]), -(n[1] - mu * t[1])],
+            ];
+            let dist = super::super::space::distance_to_cone([dx, dz], rays);
+            proptest::prop_assume!((dist - slack).abs() > 1e-9);
+            proptest::prop_assert_eq!(coulomb_cone_near(p, [dx, dz], slack), dist <= slack);
+        }
     }
 
     #[test]

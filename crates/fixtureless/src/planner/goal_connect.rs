@@ -35,6 +35,11 @@ fn offsets() -> impl Iterator<Item = [f64; 3]> {
 /// pose stays inside them, rounding included).
 const INSIDE: f64 = 0.98;
 
+/// How far (as a fraction of the tolerances) a pose of the tolerances
+/// lies at most from the nearest of [`offsets`]: the ring at 90 % and the
+/// angles at 0 and ±90 % leave gaps of about half.
+const COVER: f64 = 0.5;
+
 /// The compass search's first and last steps, as fractions of the
 /// tolerances.
 const FIRST_STEP: f64 = 0.2;
@@ -204,13 +209,24 @@ impl Space {
                     .cone_margin(pusher, a, w)
                     .min(self.validator.cone_margin(pusher, pad, w))
             };
-            let (mut o, mut m) =
-                offsets()
-                    .map(|o| (o, depth(o)))
-                    .fold(
-                        ([0.0; 3], f64::NEG_INFINITY),
-                        |b, c| if c.1 > b.1 { c } else { b },
-                    );
+            // The spread's best, and its steepest slope from the centre:
+            // with the best more than a cover's width of that slope below
+            // zero, no pose of the tolerances is likely to hold.
+            let m0 = depth([0.0; 3]);
+            let (mut o, mut m, mut slope) = ([0.0; 3], m0, 0.0f64);
+            for c in offsets().skip(1) {
+                let mc = depth(c);
+                if mc > m {
+                    (o, m) = (c, mc);
+                }
+                if mc.is_finite() {
+                    let span = c[0].hypot(c[1]).max(c[2].abs());
+                    slope = slope.max((mc - m0).abs() / span);
+                }
+            }
+            if m + slope * COVER < 0.0 {
+                continue;
+            }
             let mut step = FIRST_STEP;
             while m < 0.0 && step >= LAST_STEP {
                 let moved = (0..6)

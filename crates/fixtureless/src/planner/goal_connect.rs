@@ -1,5 +1,6 @@
 //! The last push of a plan: a straight push into the goal's tolerances,
-//! not only onto the goal pose (docs/design.md §6, "the last push").
+//! not only onto the goal pose (docs/design.md §6, "The last push ends
+//! anywhere within the tolerances").
 //!
 //! A push of one pusher from `q` reaches the poses `q · exp(v)` for the
 //! twists `v` that hold all along; the goal is reached by any of them that
@@ -7,9 +8,12 @@
 //! pose itself is one of them, and often leaves the pusher's cone on the
 //! way where a neighbour ending a fraction of a millimetre away holds: the
 //! cone moves with the pads. So when no pusher holds the push onto the goal
-//! pose, each pusher whose Coulomb cone can carry the pads there tries a
-//! fixed set of end poses spread over the tolerances: the one whose twist
-//! lies deepest inside the cones at both ends is checked all along.
+//! pose, each pusher whose Coulomb cone can carry the pads there, and whose
+//! motion cones at both ends come within reach of the twist, scores end
+//! poses inside the tolerances by the smaller of the twist's margins in the
+//! cones at the two ends (a fixed spread, then a compass search from its
+//! best, on the twist to first order in the offset); the deepest goes to
+//! the exact validator, which decides.
 
 use super::space::{goal_slack, Space};
 use crate::contact::Pusher;
@@ -87,6 +91,7 @@ impl Linear {
         INSIDE * (norm(0).hypot(norm(1)) + norm(2))
     }
 
+    /// The twist and the end pad position at offset `o`, to first order.
     #[inline]
     fn at(&self, o: [f64; 3]) -> (Twist, [f64; 2]) {
         let w = std::array::from_fn(|i| {

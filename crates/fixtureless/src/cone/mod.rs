@@ -6,4 +6,4 @@ mod motion_cone;
 pub use crate::polycone::{
     Constraint, PolyCone, Projection, Vec3, MAX_CONSTRAINTS, MAX_GENERATORS,
 };
-pub use motion_cone::{blend_towards, ConeProjection, MotionCone, MEMBERSHIP_TOLERANCE};
+pub use motion_cone::{ConeProjection, MotionCone, MEMBERSHIP_TOLERANCE};

@@ -125,26 +125,22 @@ impl MotionCone<'_> {
         Twist::from_array(axis)
     }
 
-    /// `v` pulled towards the cone's interior: [`blend_towards`] its
-    /// [`MotionCone::axis`]. For `v` in the cone and `blend ∈ [0, 1]` the
-    /// result is in it too.
+    /// `v` pulled towards the cone's interior: `(1 − blend) v + blend a`,
+    /// `a` the cone's [`MotionCone::axis`] scaled to `v`'s length in
+    /// `metric`. `blend = 0` is `v` itself; for `v` in the cone and
+    /// `blend ∈ [0, 1]` the result is in it too.
     pub fn toward_interior(&self, v: Twist, blend: f64, metric: &Metric) -> Twist {
         if blend == 0.0 {
             return v;
         }
-        blend_towards(v, self.axis(metric), blend, metric)
+        let axis = self.axis(metric);
+        let a = axis.scale(metric.twist_norm(v) / metric.twist_norm(axis));
+        Twist::new(
+            (1.0 - blend) * v.vx + blend * a.vx,
+            (1.0 - blend) * v.vz + blend * a.vz,
+            (1.0 - blend) * v.omega + blend * a.omega,
+        )
     }
-}
-
-/// `(1 − blend) v + blend a`, `a` the direction `axis` scaled to `v`'s
-/// length in `metric`.
-pub fn blend_towards(v: Twist, axis: Twist, blend: f64, metric: &Metric) -> Twist {
-    let a = axis.scale(metric.twist_norm(v) / metric.twist_norm(axis));
-    Twist::new(
-        (1.0 - blend) * v.vx + blend * a.vx,
-        (1.0 - blend) * v.vz + blend * a.vz,
-        (1.0 - blend) * v.omega + blend * a.omega,
-    )
 }
 
 /// The result of [`MotionCone::project`].

@@ -15,8 +15,8 @@
 //! best, on the twist to first order in the offset); the deepest goes to
 //! the exact validator, which decides.
 
+use super::pad_cone::coulomb_cone_near;
 use super::space::{goal_slack, Space};
-use crate::contact::Pusher;
 use crate::model::{edge_cost, PushModel};
 use crate::se2::{Pose, Twist};
 
@@ -102,29 +102,6 @@ impl Linear {
         });
         (Twist::from_array(w), p)
     }
-}
-
-/// Whether the pads' displacement `d` comes within `slack` of `pusher`'s
-/// Coulomb cone `−cone(n ± μ t)` (docs/design.md §4): in the cone's own
-/// axes (`−n`, `t`), without a square root.
-#[inline]
-fn coulomb_cone_near(pusher: &Pusher, d: [f64; 2], slack: f64) -> bool {
-    let (n, t, mu) = (pusher.normal(), pusher.tangent(), pusher.friction());
-    let along = -(d[0] * n[0] + d[1] * n[1]);
-    let across = (d[0] * t[0] + d[1] * t[1]).abs();
-    if across <= mu * along {
-        return true;
-    }
-    // Outside: the nearest point is on the edge on `d`'s side, `(1, μ)`
-    // in those axes, or the apex.
-    let onto = along + mu * across;
-    let d2 = along * along + across * across;
-    let d2 = if onto > 0.0 {
-        d2 - onto * onto / (1.0 + mu * mu)
-    } else {
-        d2
-    };
-    d2 <= slack * slack
 }
 
 impl Space {

@@ -3,6 +3,7 @@
 //! is asked for, and most are refused).
 
 use super::space::Space;
+use crate::contact::Pusher;
 
 impl Space {
     /// Whether pusher `j`'s Coulomb cone can hold a push that moves the
@@ -23,6 +24,29 @@ impl Space {
         let size = d[0].abs() + d[1].abs() + self.metric.length * turn.abs();
         across <= mu * along + PAD_CONE_SLACK * size + 1e-12
     }
+}
+
+/// Whether the pads' displacement `d` comes within `slack` of `pusher`'s
+/// Coulomb cone `−cone(n ± μ t)` (docs/design.md §4): in the cone's own
+/// axes (`−n`, `t`), without a square root.
+#[inline]
+pub(super) fn coulomb_cone_near(pusher: &Pusher, d: [f64; 2], slack: f64) -> bool {
+    let (n, t, mu) = (pusher.normal(), pusher.tangent(), pusher.friction());
+    let along = -(d[0] * n[0] + d[1] * n[1]);
+    let across = (d[0] * t[0] + d[1] * t[1]).abs();
+    if across <= mu * along {
+        return true;
+    }
+    // Outside: the nearest point is on the edge on `d`'s side, `(1, μ)`
+    // in those axes, or the apex.
+    let onto = along + mu * across;
+    let d2 = along * along + across * across;
+    let d2 = if onto > 0.0 {
+        d2 - onto * onto / (1.0 + mu * mu)
+    } else {
+        d2
+    };
+    d2 <= slack * slack
 }
 
 /// Relative slack of [`Space::pad_cone_admits`].

@@ -202,15 +202,9 @@ pub fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize]) -> u
     let d = [p1[0] - p0[0], p1[1] - p0[1]];
     let q = goal.pose;
     let slack = goal_slack(goal, q);
-    let one_pusher = usable.iter().any(|&j| {
-        let p = &task.pushers[j];
-        let (n, t, mu) = (p.normal(), p.tangent(), p.friction());
-        let rays = [
-            [-(n[0] + mu * t[0]), -(n[1] + mu * t[1])],
-            [-(n[0] - mu * t[0]), -(n[1] - mu * t[1])],
-        ];
-        distance_to_cone(d, rays) <= slack
-    });
+    let one_pusher = usable
+        .iter()
+        .any(|&j| super::pad_cone::coulomb_cone_near(&task.pushers[j], d, slack));
     usize::from(!one_pusher)
 }
 

@@ -258,6 +258,32 @@ fn every_transfer_of_a_box_plan_is_carried_at_the_boxs_worst() {
     );
 }
 
+/// Regression: two ways a box plan switched pushers where the grasp cannot
+/// carry the box's worst corner, both seen on this family U-section (seed
+/// 3, refused by `verify` at step 13): the push into a backward pose
+/// switched onto its pusher there unchecked, and a goal node's path refused
+/// when it was recorded was offered again, unchecked, after rewiring
+/// (`Roadmap::refresh_best`). Every plan offered is now checked, however
+/// it was found.
+#[test]
+fn every_box_plan_of_a_family_u_section_has_its_transfers_carried() {
+    let text = fixtureless::examples::families::family_task(2, 30, None).unwrap() + BOX;
+    let t = LoadedTask::from_toml_str(&text, "u-section-2-30.toml").unwrap();
+    assert!(t.task.name.starts_with("u-section"), "{}", t.task.name);
+    let mut solved = 0;
+    for seed in 1..=5 {
+        let out = solve(&t, seed, Propagation::BoxCones);
+        if !out.status.is_solved() {
+            continue;
+        }
+        solved += 1;
+        let file = PlanFile::from_outcome(&t.task, seed, &out);
+        let faults = file.verify(&t.task).faults;
+        assert!(faults.is_empty(), "seed {seed}: {faults:?}");
+    }
+    assert!(solved >= 4, "{solved} of 5 seeds solved");
+}
+
 #[test]
 fn a_recorded_box_widened_past_the_domain_is_no_certificate() {
     // The hidden suite's false certificate: a grasp force widened to

@@ -23,6 +23,6 @@ pub use task::{
     DEFAULT_POSITION_TOLERANCE, DEFAULT_PRESSURE_CONSTANT, GEOMETRY_TOLERANCE,
 };
 pub use validity::{
-    GravityOrientation, MotionFault, MotionProbe, MotionValidator, PushAndPad, PushModel,
-    DYNAMICS_RESOLUTION,
+    GravityOrientation, KnownPush, MotionFault, MotionProbe, MotionValidator, PushAndPad,
+    PushModel, DYNAMICS_RESOLUTION,
 };

@@ -91,11 +91,6 @@ impl Roadmap {
         } else {
             steps
         };
-        // A box plan's transfers must be carried at the box's worst
-        // (rewiring can move a switch to where they cannot).
-        if !pl.space.transfers_carried(&steps) {
-            return;
-        }
         self.offer(pl, steps);
     }
 
@@ -105,7 +100,15 @@ impl Roadmap {
     /// a run: docs/design.md §6, "anytime"). Under the robot-time
     /// objective: fewer seconds of robot motion
     /// ([`Space::robot_time`](super::space::Space::robot_time)).
+    ///
+    /// A box plan's transfers must be carried at the box's worst, whatever
+    /// offers it: rewiring can move a switch to where they cannot, both
+    /// before a goal node is recorded and after
+    /// ([`Roadmap::refresh_best`]).
     fn offer(&mut self, pl: &TrrtStar, steps: Vec<PlanStep>) {
+        if !pl.space.transfers_carried(&steps) {
+            return;
+        }
         let cost = plan_cost(steps.iter().map(|s| s.pusher));
         let better = match pl.parts.run.objective {
             Objective::Switches => {

@@ -156,6 +156,13 @@ impl<'p, 'w> Search<'p, 'w> {
             }
             let (new_pusher, qn) = (self.map.tree.node(new).pusher, self.map.tree.node(n).q);
             if let Some((jn, w, c)) = space.connect(q_new, new_pusher, qn) {
+                // A new pusher for `n` is a switch at `qn` for its children
+                // that kept its old one: a transfer the grasp must carry
+                // there (box cones).
+                let old_pusher = self.map.tree.node(n).pusher;
+                if Some(jn) != old_pusher && !space.carry_ok(qn) {
+                    continue;
+                }
                 if cost_new + c < self.map.tree.node(n).cost {
                     self.map.tree.reparent(n, new, jn, w, cost_new + c);
                 }

@@ -52,29 +52,39 @@ impl MotionValidator {
         // φ = sgn · ψ for ψ ≥ 0 travelled.
         let sgn = d.omega.signum() * if backward { -1.0 } else { 1.0 };
         for con in constraints {
-            let (f0, f_half, f_pi) = (
-                dot3(con.normal, w0),
-                dot3(con.normal, w_half),
-                dot3(con.normal, w_pi),
-            );
-            if f0 < 0.0 {
-                return Some(0.0);
+            let f = |w: [f64; 3]| dot3(con.normal, w);
+            match facet_exit(f(w0), f(w_half), f(w_pi), sgn) {
+                Some(0.0) => return Some(0.0),
+                Some(exit) => reach = reach.min(exit / d.omega.abs()),
+                None => {}
             }
-            let a = 0.5 * (f0 + f_pi);
-            let b = 0.5 * (f0 - f_pi);
-            let c = f_half - a;
-            let r = b.hypot(c);
-            if a >= r {
-                continue; // never negative
-            }
-            // f(ψ) = a + r cos(ψ − β) in the direction of travel.
-            let beta = (sgn * c).atan2(b);
-            let gamma = (-a / r).clamp(-1.0, 1.0).acos();
-            let exit = (beta + gamma).rem_euclid(2.0 * PI);
-            reach = reach.min(exit / d.omega.abs());
         }
         Some(reach)
     }
+}
+
+/// Where a facet's value `f(φ) = a + R cos(φ − φ₀)`, given at `φ = 0, π/2,
+/// π`, first turns negative travelling `ψ ≥ 0` in the direction `sgn` of
+/// `φ`: `Some(0)` when it is negative at the start, `None` when it never
+/// is, NaN when a value is.
+pub(super) fn facet_exit(f0: f64, f_half: f64, f_pi: f64, sgn: f64) -> Option<f64> {
+    if f0.is_nan() || f_half.is_nan() || f_pi.is_nan() {
+        return Some(f64::NAN);
+    }
+    if f0 < 0.0 {
+        return Some(0.0);
+    }
+    let a = 0.5 * (f0 + f_pi);
+    let b = 0.5 * (f0 - f_pi);
+    let c = f_half - a;
+    let r = b.hypot(c);
+    if a >= r {
+        return None; // never negative
+    }
+    // f(ψ) = a + r cos(ψ − β) in the direction of travel.
+    let beta = (sgn * c).atan2(b);
+    let gamma = (-a / r).clamp(-1.0, 1.0).acos();
+    Some((beta + gamma).rem_euclid(2.0 * PI))
 }
 
 #[cfg(test)]

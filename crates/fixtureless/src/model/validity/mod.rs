@@ -19,22 +19,20 @@
 //!   proves the clearance non-negative or a sample shows it negative.
 
 mod cone_reach;
+mod dynamics_reach;
 mod fault;
 mod fingers;
 mod pad_path;
 mod probe;
 
 pub use fault::MotionFault;
-pub use probe::{MotionProbe, PushAndPad};
+pub use probe::{KnownPush, MotionProbe, PushAndPad};
 
 use super::feature::Feature;
 use super::task::{Task, GEOMETRY_TOLERANCE};
 use crate::cone::MotionCone;
 use crate::contact::{FingerLimitSurface, Pusher};
-use crate::dynamics::{
-    gravity_balancing_direction, least_stable_push_margin, upright_gravity_direction,
-    PhysicalParameters,
-};
+use crate::dynamics::{least_stable_push_margin, PhysicalParameters};
 use crate::geometry::Polygon;
 use crate::se2::{Metric, Pose, Twist};
 use pad_path::{prove_clearance, PadPath, Unproved};
@@ -201,17 +199,6 @@ impl MotionValidator {
         tilt: f64,
         stop_below: f64,
     ) -> f64 {
-        let g = match gravity {
-            GravityOrientation::Balancing => gravity_balancing_direction(pusher),
-            GravityOrientation::Upright => upright_gravity_direction(from.theta + s * v.omega),
-        };
-        // R(tilt) = [[cos, sin], [−sin, cos]]; exactly `g` at zero tilt.
-        let g = if tilt == 0.0 {
-            g
-        } else {
-            let (sn, cs) = tilt.sin_cos();
-            [cs * g[0] + sn * g[1], -sn * g[0] + cs * g[1]]
-        };
         let pad = path.at(s);
         let margin = |g: [f64; 2]| {
             least_stable_push_margin(
@@ -225,21 +212,11 @@ impl MotionValidator {
                 stop_below,
             )
         };
-        let d = self.orientation_error;
-        if d == 0.0 {
-            return margin(g);
-        }
-        // Gravity anywhere on the arc of directions within `d` of `g`: the
-        // arc lies in the triangle of its ends and the meeting point of its
-        // end tangents, `g / cos d`; eq. (7)'s pusher wrench is affine in
-        // the gravity vector and `W` is convex, so the push holds over the
-        // arc if it holds at the three corners (sound; docs/design.md §4).
-        let turn = |a: f64| {
-            let (sn, cs) = a.sin_cos();
-            [cs * g[0] - sn * g[1], sn * g[0] + cs * g[1]]
-        };
-        let apex = [g[0] / d.cos(), g[1] / d.cos()];
-        nan_min(nan_min(margin(turn(d)), margin(turn(-d))), margin(apex))
+        // Every direction is checked (the margin reported is the least).
+        self.gravity_directions(from, v, s, pusher, gravity, tilt)
+            .as_slice()
+            .iter()
+            .fold(f64::INFINITY, |least, &g| nan_min(least, margin(g)))
     }
 
     /// The eq. (7) margin of `model` at fraction `s` of the motion: the
@@ -352,7 +329,7 @@ impl MotionValidator {
         pusher: &Pusher,
         model: PushModel,
     ) -> Result<(), MotionFault> {
-        self.check_part_push_and_pad(from, v, pusher, model, false)
+        self.check_part_push_and_pad(from, v, pusher, model, KnownPush::Nothing)
             .map_err(PushAndPad::fault)
     }
 

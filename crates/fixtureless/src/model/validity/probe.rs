@@ -30,6 +30,19 @@ pub enum PushAndPad {
     Pad(MotionFault),
 }
 
+/// What a caller of [`MotionValidator::check_part_push_and_pad`] already
+/// knows of a motion's push.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KnownPush {
+    /// Nothing: the push (cone or eq. (7), and the fingers) is checked.
+    Nothing,
+    /// The push model holds (its closed-form reach covers the motion):
+    /// only the fingers are checked of the push.
+    Model,
+    /// The whole push holds (it is a part of a push that held).
+    Push,
+}
+
 impl PushAndPad {
     /// The fault.
     pub fn fault(self) -> MotionFault {
@@ -124,13 +137,15 @@ impl MotionValidator {
         }
     }
 
-    /// [`MotionValidator::check_push_and_pad`] of a motion that is part of
-    /// one whose push already held (`push_held`): under robust cones only
-    /// the pad is checked then, since the cone and the fingers' clearance
-    /// are checked exactly along the whole motion, so they hold on every
-    /// part of a motion on which they held. Eq. (7) is checked at points
-    /// spaced along the motion itself, so under it the push is checked
-    /// again. The fault, if any, says whether the push held
+    /// [`MotionValidator::check_push_and_pad`] of a motion of which the
+    /// caller knows what `known` says: when the whole push holds, only the
+    /// pad is checked; when the model holds, the fingers and the pad.
+    /// Under robust cones a part of a motion whose push held holds, since
+    /// the cone and the fingers' clearance are checked exactly along the
+    /// whole motion. Eq. (7) is checked at points spaced along the motion
+    /// itself, so a part of a push that held is known to hold only within
+    /// eq. (7)'s closed-form reach ([`MotionValidator::dynamics_reach`]);
+    /// the caller says so. The fault, if any, says whether the push held
     /// ([`PushAndPad`]).
     pub fn check_part_push_and_pad(
         &self,
@@ -138,17 +153,24 @@ impl MotionValidator {
         v: Twist,
         pusher: &Pusher,
         model: PushModel,
-        push_held: bool,
+        known: KnownPush,
     ) -> Result<(), PushAndPad> {
+        let pad = || self.check_pad(from, v).map_err(PushAndPad::Pad);
+        match known {
+            // Only the pad: the wrenches of a probe are not needed.
+            KnownPush::Push => return pad(),
+            KnownPush::Model => {
+                self.check_fingers(from, v, pusher)
+                    .map_err(PushAndPad::Push)?;
+                return pad();
+            }
+            KnownPush::Nothing => {}
+        }
         if model != PushModel::RobustCone {
             return match self.check_push_unprobed(from, v, pusher, model) {
                 Err(fault) => Err(PushAndPad::Push(fault)),
-                Ok(()) => self.check_pad(from, v).map_err(PushAndPad::Pad),
+                Ok(()) => pad(),
             };
-        }
-        if push_held {
-            // Only the pad: the wrenches of a probe are not needed.
-            return self.check_pad(from, v).map_err(PushAndPad::Pad);
         }
         let probe = self.probe(from, v);
         self.check_push_probed(&probe, pusher, model)

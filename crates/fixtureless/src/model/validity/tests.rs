@@ -174,8 +174,8 @@ proptest! {
         } else {
             (from, v.scale(part))
         };
-        let full = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, false);
-        let known = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, true);
+        let full = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, KnownPush::Nothing);
+        let known = val.check_part_push_and_pad(q0, w, p, PushModel::RobustCone, KnownPush::Push);
         prop_assert!(!matches!(full, Err(PushAndPad::Push(_))), "{full:?}");
         prop_assert_eq!(full, known);
         prop_assert_eq!(full.is_ok(), val.check_push_and_pad(q0, w, p, PushModel::RobustCone).is_ok());

@@ -4,7 +4,7 @@
 
 use super::super::space::Space;
 use super::{Backward, LongPushSettings};
-use crate::model::{PushAndPad, PushModel};
+use crate::model::{KnownPush, PushAndPad, PushModel};
 use crate::planner::termination::Watch;
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
@@ -22,7 +22,8 @@ const INWARD: f64 = 0.12;
 /// `reach`), or, when `backward`, the longest push ending at `from` along
 /// `d`: the push's length. Bisection, with each fault's place along the
 /// push as a tighter upper bound (a push through an invalid pose is
-/// invalid).
+/// invalid), below the push model's closed-form limit
+/// ([`crate::model::MotionValidator::model_reach`]).
 pub(super) fn longest(
     space: &Space,
     from: Pose,
@@ -31,8 +32,57 @@ pub(super) fn longest(
     reach: f64,
     backward: bool,
 ) -> f64 {
-    // The longest length at which the push (not the pad) held: a shorter
-    // push is a part of it (forwards its start, backwards its end).
+    // The push model's own limit is known in closed form (the robust
+    // cone's, or eq. (7)'s); only the pad and the fingers, if they fail
+    // first, are left to bisection.
+    let model_limit = space
+        .validator
+        .model_reach(from, d, space.pusher(j), space.model, backward)
+        .map(|t| t * (1.0 - CONE_REACH_SHORTFALL));
+    if model_limit.is_some_and(|t| t <= 0.0) {
+        return 0.0;
+    }
+    let hi = model_limit.map_or(reach, |t| reach.min(t));
+    // A part of a push whose push held holds too (forwards its start,
+    // backwards its end): under robust cones exactly. Eq. (7) is checked
+    // at points along each push, but every length searched lies within its
+    // closed-form limit, where it holds all along: the bisection checks
+    // only the fingers and the pad, and eq. (7) is checked at its points
+    // once, for the length found. If that disagrees (rounding at the
+    // limit), the search is run again checking eq. (7) every time.
+    let robust = space.model == PushModel::RobustCone;
+    let model_known = !robust && model_limit.is_some();
+    let found = bisect(space, from, d, j, hi, backward, model_known);
+    if !model_known || found == 0.0 {
+        return found;
+    }
+    let w = d.scale(found);
+    let q0 = if backward {
+        from.step(w.scale(-1.0))
+    } else {
+        from
+    };
+    let pusher = space.pusher(j);
+    match space.validator.check_push(q0, w, pusher, space.model) {
+        Ok(()) => found,
+        Err(_) => bisect(space, from, d, j, hi, backward, false),
+    }
+}
+
+/// [`longest`]'s bisection below `hi`: under robust cones a part of a push
+/// that held is taken to hold, and only its pad is checked; with
+/// `model_known`, the push model (eq. (7)) is taken to hold everywhere
+/// below `hi`, and only the fingers and the pad are checked.
+fn bisect(
+    space: &Space,
+    from: Pose,
+    d: Twist,
+    j: usize,
+    hi: f64,
+    backward: bool,
+    model_known: bool,
+) -> f64 {
+    // The longest length at which the push (not the pad) held.
     let mut push_held = 0.0f64;
     // Ok, or the length beyond which the push is known to be invalid.
     let mut check = |len: f64| -> Result<(), f64> {
@@ -46,13 +96,17 @@ pub(super) fn longest(
         if !space.validator.state_valid(q0) {
             return Err(at(0.0));
         }
-        let result = space.validator.check_part_push_and_pad(
-            q0,
-            w,
-            space.pusher(j),
-            space.model,
-            len <= push_held,
-        );
+        let known = if len <= push_held && (model_known || space.model == PushModel::RobustCone) {
+            KnownPush::Push
+        } else if model_known {
+            KnownPush::Model
+        } else {
+            KnownPush::Nothing
+        };
+        let result =
+            space
+                .validator
+                .check_part_push_and_pad(q0, w, space.pusher(j), space.model, known);
         match result {
             Ok(()) => Ok(()),
             Err(PushAndPad::Pad(fault)) => {
@@ -62,23 +116,7 @@ pub(super) fn longest(
             Err(PushAndPad::Push(fault)) => Err(at(fault.at())),
         }
     };
-    let (mut lo, mut hi) = (0.0, reach);
-    // Under robust cones the cone's own limit is known in closed form
-    // (`MotionValidator::cone_reach`); only the pad, if it leaves first,
-    // is left to bisection.
-    let cone_limit = match space.model {
-        PushModel::RobustCone => space
-            .validator
-            .cone_reach(from, d, space.pusher(j), backward)
-            .map(|t| t * (1.0 - CONE_REACH_SHORTFALL)),
-        _ => None,
-    };
-    if let Some(t) = cone_limit {
-        if t <= 0.0 {
-            return 0.0;
-        }
-        hi = hi.min(t);
-    }
+    let (mut lo, mut hi) = (0.0, hi);
     match check(hi) {
         Ok(()) => return hi,
         Err(bad) => hi = hi.min(bad),

@@ -70,6 +70,11 @@ impl SegmentSearch<'_, '_> {
                 continue;
             }
             if let Some((j, w, c)) = space.connect(q, p, b.q) {
+                // A switch onto the backward pose's pusher is a transfer
+                // the grasp must carry there (box cones).
+                if j != b.pusher && !space.carry_ok(b.q) {
+                    continue;
+                }
                 let pushes = k.pushes + usize::from(Some(j) != p) + usize::from(j != b.pusher);
                 if better(pushes, found) {
                     let cost = self.map.tree.node(k.node).cost + c;

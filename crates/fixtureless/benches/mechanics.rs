@@ -5,7 +5,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fixtureless::cone::MotionCone;
 use fixtureless::contact::{FingerLimitSurface, Pusher};
-use fixtureless::dynamics::{least_stable_push_margin, stable_push_check};
+use fixtureless::dynamics::{least_stable_push_margin, stable_push_check, surely_stable};
 use fixtureless::se2::{Metric, Twist};
 
 fn mechanics(c: &mut Criterion) {
@@ -56,6 +56,13 @@ fn mechanics(c: &mut Criterion) {
                 f64::NEG_INFINITY,
             )
         })
+    });
+    // The sign test a check along a push tries first (no normalisation).
+    assert!(surely_stable(
+        &pusher, fingers, p, com, g_dir, &corners, inside
+    ));
+    g.bench_function("surely_stable", |b| {
+        b.iter(|| surely_stable(&pusher, fingers, p, com, g_dir, black_box(&corners), inside))
     });
     g.bench_function("per_corner", |b| {
         b.iter(|| {

@@ -236,5 +236,37 @@ pub fn least_stable_push_margin(
     least
 }
 
+/// Whether eq. (7) surely holds for every set of `params` (the arguments of
+/// [`least_stable_push_margin`]): every facet value of every set's scaled
+/// pusher wrench is non-negative, so every margin is (up to rounding far
+/// below the membership tolerance). `false` decides nothing: the margin
+/// must then be computed (a facet below zero, a flat cone, a wrench that is
+/// not finite). Skips the margin's normalisation, a square root and a
+/// division per set, where most checks along a push end.
+pub fn surely_stable(
+    pusher: &Pusher,
+    fingers: FingerLimitSurface,
+    finger_center: [f64; 2],
+    com: [f64; 2],
+    gravity_dir: [f64; 2],
+    params: &[PhysicalParameters],
+    v: Twist,
+) -> bool {
+    let constraints = pusher.scaled_constraints();
+    if constraints.iter().any(|c| c.equality) {
+        return false;
+    }
+    let h = fingers.h(finger_center, v);
+    let norm = fingers.friction_normaliser(finger_center, v);
+    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    params.iter().all(|&p| {
+        let w = pusher.scale_wrench(pusher_wrench(h, norm, gravity_dir, gm, p));
+        w.iter().all(|x| x.is_finite())
+            && constraints
+                .iter()
+                .all(|c| crate::polycone::dot3(c.normal, w) >= 0.0)
+    })
+}
+
 #[cfg(test)]
 mod tests;

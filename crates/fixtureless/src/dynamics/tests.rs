@@ -39,6 +39,39 @@ proptest! {
     }
 }
 
+proptest! {
+    /// The sign test decides only what the margin would: where it says
+    /// stable, the least margin is non-negative (to rounding), and where
+    /// the least margin is clearly positive it says so; a NaN parameter is
+    /// never sure.
+    #[test]
+    fn surely_stable_agrees_with_the_least_margin(
+        a in params(), b in params(),
+        (vx, vz, w) in (-5.0..5.0f64, -5.0..5.0f64, -0.2..0.2f64),
+        (px, pz) in (-20.0..20.0f64, -10.0..10.0f64),
+        theta in -3.0..3.0f64,
+        j in 0usize..4,
+        broken: bool,
+    ) {
+        let p = &pushers()[j];
+        let v = Twist::new(vx, vz, w);
+        let g = upright_gravity_direction(theta);
+        let (c, com) = ([px, pz], [1.0, -2.0]);
+        let b = if broken { PhysicalParameters { mass: f64::NAN, ..b } } else { b };
+        let least = least_stable_push_margin(p, fingers(), c, com, g, &[a, b], v, f64::NEG_INFINITY);
+        let sure = surely_stable(p, fingers(), c, com, g, &[a, b], v);
+        if sure {
+            prop_assert!(least >= -1e-12, "sure, yet margin {least}");
+        }
+        if least > 1e-12 {
+            prop_assert!(sure, "margin {least}, yet not sure");
+        }
+        if broken {
+            prop_assert!(!sure);
+        }
+    }
+}
+
 #[test]
 fn a_nan_margin_is_kept_not_dropped() {
     // `f64::min` keeps the number of a (number, NaN) pair: a corner whose

@@ -25,7 +25,8 @@ use super::push_model::{GravityOrientation, PushModel};
 use super::MotionValidator;
 use crate::contact::Pusher;
 use crate::dynamics::{
-    gravity_balancing_direction, stable_push_check, upright_gravity_direction, PhysicalParameters,
+    gravity_balancing_direction, stable_push_check, surely_stable, upright_gravity_direction,
+    PhysicalParameters,
 };
 use crate::polycone::dot3;
 use crate::se2::{Pose, Twist};
@@ -90,6 +91,27 @@ impl MotionValidator {
             dirs: [turn(d), turn(-d), [g[0] / d.cos(), g[1] / d.cos()]],
             len: 3,
         }
+    }
+
+    /// Whether eq. (7) surely holds at fraction `s` of the motion for every
+    /// set of `params` and gravity direction ([`surely_stable`]); `false`
+    /// decides nothing.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn surely_stable_on(
+        &self,
+        path: &PadPath,
+        from: Pose,
+        v: Twist,
+        s: f64,
+        pusher: &Pusher,
+        params: &[PhysicalParameters],
+        gravity: GravityOrientation,
+    ) -> bool {
+        let pad = path.at(s);
+        self.gravity_directions(from, v, s, pusher, gravity, 0.0)
+            .as_slice()
+            .iter()
+            .all(|&g| surely_stable(pusher, self.fingers, pad, self.center_of_mass, g, params, v))
     }
 
     /// The supremum of the lengths `t ≥ 0` for which eq. (7) holds all

@@ -266,6 +266,9 @@ impl MotionValidator {
         let path = PadPath::new(from, v);
         // Ends first: most candidates fail there.
         for s in [0.0, 1.0].into_iter().chain(self.dynamics_points(v)) {
+            if self.surely_stable_on(&path, from, v, s, pusher, params, gravity) {
+                continue;
+            }
             let margin = self.push_margin_on(
                 &path,
                 from,

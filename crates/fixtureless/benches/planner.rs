@@ -3,13 +3,15 @@
 //! fixed cycle, so the figure is a mean over seeds 1–20; `batch` plans
 //! seeds 1–20 of the T-shape at once with `plan_many` on 1 and 2 threads;
 //! `hard` plans four tasks of `tasks/hard/` (seeds 1–10 in turn; a run may
-//! end unsolved on its budget, which is part of the figure); `pushers`
-//! plans one regrasp of a rounded square with 8 to 132 faces, all pushers.
+//! end unsolved on its budget, which is part of the figure); `box_cones`
+//! plans the hard L-bracket and U-channel under box cones (seeds 1–10 in
+//! turn); `pushers` plans one regrasp of a rounded square with 8 to 132
+//! faces, all pushers.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fixtureless::examples::EXAMPLES;
 use fixtureless::io::LoadedTask;
-use fixtureless::planner::{plan_many, BatchOptions, Query, TrrtStar};
+use fixtureless::planner::{plan_many, BatchOptions, Propagation, Query, TrrtStar};
 use std::sync::Arc;
 
 fn planner(c: &mut Criterion) {
@@ -76,6 +78,34 @@ fn hard(c: &mut Criterion) {
     g.finish();
 }
 
+/// The hard L-bracket and U-channel under box cones, with the box of
+/// docs/task-format.md (mass [0.05, 0.15] kg, grasp force [15, 25] N,
+/// μ_c [0.7, 0.9]): eq. (7) at the box's corners along every push.
+fn box_cones(c: &mut Criterion) {
+    let mut g = c.benchmark_group("box_cones");
+    g.sample_size(10);
+    for name in ["l-bracket", "u-channel"] {
+        let path = format!("{}/tasks/hard/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).unwrap()
+            + "\n[uncertainty]\nmass = [0.05, 0.15]\ngrasp_force = [15, 25]\nfinger_friction = [0.7, 0.9]\n";
+        let loaded = LoadedTask::from_toml_str(&text, name).unwrap();
+        let task = Arc::new(loaded.task);
+        let mut seed = 0u64;
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                seed = seed % 10 + 1;
+                let mut s = loaded.settings.clone();
+                s.seed = seed;
+                s.propagation = Propagation::BoxCones;
+                let out = TrrtStar::new(Arc::clone(&task), s).unwrap().solve();
+                assert!(out.status.is_solved());
+                out
+            })
+        });
+    }
+    g.finish();
+}
+
 /// An 80 mm square whose corners are rounded (radius 10 mm) by `k` facets
 /// each, every face a pusher (`4 + 4k` pushers), turned 180° in the grasp:
 /// the long faces stay as they are, so the plan (3 switches) does not
@@ -129,5 +159,5 @@ fn pushers(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planner, batch, hard, pushers);
+criterion_group!(benches, planner, batch, hard, box_cones, pushers);
 criterion_main!(benches);

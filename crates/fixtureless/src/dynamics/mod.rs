@@ -142,6 +142,22 @@ pub fn upright_gravity_direction(theta: f64) -> [f64; 2] {
     [s, -c]
 }
 
+/// Eq. (7)'s parameter-free parts at pad position `finger_center`: `H(p) v`,
+/// its normaliser `sqrt(|u|² + (r c ω)²)` and the moment `c × ĝ` of the
+/// gravity direction, which [`pusher_wrench`] scales per parameter set.
+fn parameter_free(
+    fingers: FingerLimitSurface,
+    finger_center: [f64; 2],
+    com: [f64; 2],
+    gravity_dir: [f64; 2],
+    v: Twist,
+) -> ([f64; 3], f64, f64) {
+    let h = fingers.h(finger_center, v);
+    let norm = fingers.friction_normaliser(finger_center, v);
+    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    (h, norm, gm)
+}
+
 /// Eq. (7)'s pusher wrench from its parameter-free parts: `h = H(p) v`,
 /// its normaliser `sqrt(|u|² + (r c ω)²)`, the gravity direction `ĝ` and
 /// its moment `c × ĝ`, scaled by `2 μ_c N` and `m g`.
@@ -184,9 +200,7 @@ pub fn stable_push_check(
     params: PhysicalParameters,
     v: Twist,
 ) -> PushCheck {
-    let h = fingers.h(finger_center, v);
-    let norm = fingers.friction_normaliser(finger_center, v);
-    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    let (h, norm, gm) = parameter_free(fingers, finger_center, com, gravity_dir, v);
     let w = pusher_wrench(h, norm, gravity_dir, gm, params);
     let margin = pusher.wrench_margin(w);
     PushCheck {
@@ -216,9 +230,7 @@ pub fn least_stable_push_margin(
     v: Twist,
     stop_below: f64,
 ) -> f64 {
-    let h = fingers.h(finger_center, v);
-    let norm = fingers.friction_normaliser(finger_center, v);
-    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    let (h, norm, gm) = parameter_free(fingers, finger_center, com, gravity_dir, v);
     let mut least = f64::INFINITY;
     for &p in params {
         let m = pusher.wrench_margin(pusher_wrench(h, norm, gravity_dir, gm, p));
@@ -256,9 +268,7 @@ pub fn surely_stable(
     if constraints.iter().any(|c| c.equality) {
         return false;
     }
-    let h = fingers.h(finger_center, v);
-    let norm = fingers.friction_normaliser(finger_center, v);
-    let gm = com[1] * gravity_dir[0] - com[0] * gravity_dir[1];
+    let (h, norm, gm) = parameter_free(fingers, finger_center, com, gravity_dir, v);
     params.iter().all(|&p| {
         let w = pusher.scale_wrench(pusher_wrench(h, norm, gravity_dir, gm, p));
         w.iter().all(|x| x.is_finite())

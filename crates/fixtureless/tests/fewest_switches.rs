@@ -220,6 +220,12 @@ fn a_z_section_flange_to_flange_is_solved_at_defaults() {
     assert!(loaded.task.name.starts_with("z-section"));
     let out = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
     assert_eq!(out.status, PlannerStatus::Solved);
+    // The pad slides along a 1.9 mm corridor of the lower flange: with
+    // pushes that also turn the object, each leg was followed by one that
+    // turned it back (69 switches on seed 1); the wider rounds' pure
+    // translations slide it from wall to wall at a fixed angle.
+    let switches = out.plan.pusher_switches();
+    assert!(switches <= 40, "{switches} switches");
 }
 
 #[test]

@@ -27,8 +27,10 @@ const MAX_BEAM: usize = 10_000;
 impl TrrtStar {
     /// The fewest-switch search over segments (docs/design.md §6), run
     /// before T-RRT*, in rounds: the first has the settings' beam, each
-    /// further round twice the last one's and searches only layers that
-    /// could beat the best plan. Under `stop = "budget"` the rounds go on
+    /// further round twice the last one's, fans the cones' pure
+    /// translations too, and searches only layers that could beat the best
+    /// plan (a first round that found nothing is run once more at its beam
+    /// with them). Under `stop = "budget"` the rounds go on
     /// until the budget is spent; under `"converged"` while the best plan
     /// is more than one switch above the proven bound and one of the last
     /// [`STALE_ROUNDS`] rounds found fewer switches (under the robot-time
@@ -53,6 +55,8 @@ impl TrrtStar {
         let layers = search_settings.layers.min(max_segments);
         // Rounds in a row that found no fewer switches.
         let mut stale = 0usize;
+        // Rounds run so far.
+        let mut round = 0usize;
         loop {
             // A wider round can only gain with fewer segments than the
             // best plan's.
@@ -65,8 +69,10 @@ impl TrrtStar {
                 beam,
                 max_pushes,
                 random_directions: RANDOM_DIRECTIONS,
+                translations: round > 0,
                 max_fans,
             };
+            round += 1;
             let before = search.map.best_time();
             let before_switches = search.map.best_switches();
             search.long_pushes(settings, rng);
@@ -83,6 +89,11 @@ impl TrrtStar {
             }
             let spent = search.map.fans >= max_fans || search.watch.stop_now();
             let widen = match (s.stop, now) {
+                // A first round that found nothing is tried once more, at
+                // its beam, with the cones' pure translations fanned too
+                // (not when only a plan of few segments is wanted: the
+                // preferred-margin passes).
+                (_, None) if round == 1 && max_segments == usize::MAX => !spent,
                 (_, None) | (Stop::First, _) => false,
                 (Stop::Budget, Some(_)) => !spent,
                 // The first round's plan is kept: on the part families and
@@ -101,7 +112,9 @@ impl TrrtStar {
             if !widen || beam >= MAX_BEAM {
                 break;
             }
-            beam = beam.saturating_mul(2).min(MAX_BEAM);
+            if now.is_some() {
+                beam = beam.saturating_mul(2).min(MAX_BEAM);
+            }
         }
         let now = search.map.best_switches()?;
         (s.stop != Stop::Budget && now <= bound + 1).then_some(PlannerStatus::Solved)

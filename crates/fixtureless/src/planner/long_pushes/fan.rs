@@ -139,6 +139,7 @@ pub(super) fn fan(
     j: usize,
     aim: Twist,
     random: usize,
+    translations: bool,
     rng: &mut dyn RngCore,
 ) -> Vec<Twist> {
     let metric = &space.metric;
@@ -173,6 +174,28 @@ pub(super) fn fan(
             push([0, 1, 2].map(|k| (1.0 - INWARD) * pr[k] + INWARD * axis[k]));
         }
     }
+    // Pure translations (the pad slides straight, the grasp angle stays):
+    // the cone's slice at `ω = 0`, its two edges pulled in, and the aim's
+    // translation where the slice holds it.
+    let wedge = if translations {
+        translation_wedge(&gens)
+    } else {
+        None
+    };
+    if let Some([a, b]) = wedge {
+        let mid = [a[0] + b[0], a[1] + b[1]];
+        for e in [a, b] {
+            push([
+                (1.0 - INWARD) * e[0] + INWARD * mid[0],
+                (1.0 - INWARD) * e[1] + INWARD * mid[1],
+                0.0,
+            ]);
+        }
+        let t = [aim.vx, aim.vz];
+        if inside_wedge(a, b, t) {
+            push([t[0], t[1], 0.0]);
+        }
+    }
     for _ in 0..random {
         let mut v = [0.0; 3];
         for g in &gens {
@@ -184,6 +207,67 @@ pub(super) fn fan(
         push(v);
     }
     out
+}
+
+/// The edges `[a, b]` (counter-clockwise from `a`) of a motion cone's
+/// slice of pure translations, `{v ∈ cone : ω = 0}`, from its generators
+/// `gens` (twists `(v_x, v_z, ω)`): the slice is spanned by the generators
+/// with `ω = 0` and by one combination `|ω_k| g_i + |ω_i| g_k` of each pair
+/// on opposite sides of the plane. `None` when the slice is empty or not
+/// pointed (it spans half the plane or more).
+pub(super) fn translation_wedge(gens: &[[f64; 3]]) -> Option<[[f64; 2]; 2]> {
+    const FLAT: f64 = 1e-12;
+    let mut rays: Vec<[f64; 2]> = Vec::new();
+    for (i, g) in gens.iter().enumerate() {
+        if g[2].abs() <= FLAT {
+            rays.push([g[0], g[1]]);
+            continue;
+        }
+        for h in &gens[i + 1..] {
+            if g[2] * h[2] < 0.0 {
+                let (wg, wh) = (h[2].abs(), g[2].abs());
+                rays.push([wg * g[0] + wh * h[0], wg * g[1] + wh * h[1]]);
+            }
+        }
+    }
+    let rays: Vec<[f64; 2]> = rays
+        .into_iter()
+        .filter_map(|r| {
+            let n = r[0].hypot(r[1]);
+            (n > FLAT).then(|| [r[0] / n, r[1] / n])
+        })
+        .collect();
+    let mean = rays
+        .iter()
+        .fold([0.0, 0.0], |m, r| [m[0] + r[0], m[1] + r[1]]);
+    let n = mean[0].hypot(mean[1]);
+    if n <= 1e-9 {
+        return None;
+    }
+    let mean = [mean[0] / n, mean[1] / n];
+    // Signed angles from the mean: the slice is pointed when its extreme
+    // rays are less than half a turn apart.
+    let angle =
+        |r: &[f64; 2]| (mean[0] * r[1] - mean[1] * r[0]).atan2(mean[0] * r[0] + mean[1] * r[1]);
+    let mut lo = (f64::INFINITY, [0.0; 2]);
+    let mut hi = (f64::NEG_INFINITY, [0.0; 2]);
+    for r in &rays {
+        let a = angle(r);
+        if a < lo.0 {
+            lo = (a, *r);
+        }
+        if a > hi.0 {
+            hi = (a, *r);
+        }
+    }
+    (hi.0 - lo.0 < std::f64::consts::PI - 1e-6).then_some([lo.1, hi.1])
+}
+
+/// Whether `t` lies strictly inside the wedge from `a` counter-clockwise
+/// to `b` (less than half a turn).
+fn inside_wedge(a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> bool {
+    let cross = |u: [f64; 2], v: [f64; 2]| u[0] * v[1] - u[1] * v[0];
+    t[0].hypot(t[1]) > 1e-12 && cross(a, t) > 0.0 && cross(t, b) > 0.0
 }
 
 /// How far a push may reach: across the object and half a turn.
@@ -213,7 +297,7 @@ pub(super) fn backward_fan(
         // One random mixture fewer: the backward fan is paid for before
         // the first layer, by every task.
         let random = settings.random_directions.saturating_sub(1);
-        for d in fan(space, goal, j, aim, random, rng) {
+        for d in fan(space, goal, j, aim, random, settings.translations, rng) {
             let s = longest(space, goal, d, j, reach, true);
             if s < 1e-6 * reach {
                 continue;
@@ -229,4 +313,82 @@ pub(super) fn backward_fan(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn cross(u: [f64; 2], v: [f64; 2]) -> f64 {
+        u[0] * v[1] - u[1] * v[0]
+    }
+
+    #[test]
+    fn the_translation_wedge_of_a_cone_about_the_x_z_quadrant_is_that_quadrant() {
+        // Two generators either side of ω = 0 along x, two along z.
+        let gens = [
+            [1.0, 0.0, 1.0],
+            [1.0, 0.0, -1.0],
+            [0.0, 1.0, 2.0],
+            [0.0, 1.0, -0.5],
+        ];
+        let [a, b] = translation_wedge(&gens).expect("a pointed slice");
+        assert!((a[0] - 1.0).abs() < 1e-12 && a[1].abs() < 1e-12, "{a:?}");
+        assert!(b[0].abs() < 1e-12 && (b[1] - 1.0).abs() < 1e-12, "{b:?}");
+        assert!(inside_wedge(a, b, [1.0, 1.0]));
+        assert!(!inside_wedge(a, b, [-1.0, 1.0]));
+    }
+
+    #[test]
+    fn a_cone_that_always_turns_has_no_translation_wedge() {
+        let gens = [[1.0, 0.0, 0.5], [0.0, 1.0, 0.1], [-1.0, 0.5, 2.0]];
+        assert!(translation_wedge(&gens).is_none());
+    }
+
+    #[test]
+    fn a_slice_of_half_the_plane_or_more_is_not_a_wedge() {
+        let gens = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        assert!(translation_wedge(&gens).is_none());
+    }
+
+    proptest! {
+        /// Every pure translation in the cone (a non-negative mixture of its
+        /// generators with `ω = 0`) lies within the wedge, and the wedge's
+        /// edges are such translations.
+        #[test]
+        fn every_translation_in_the_cone_lies_in_its_wedge(
+            gens in prop::collection::vec(
+                (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_map(|(a, b, c)| [a, b, c]),
+                3..7,
+            ),
+            weights in prop::collection::vec(0.0f64..1.0, 7),
+        ) {
+            let Some([a, b]) = translation_wedge(&gens) else {
+                return Ok(());
+            };
+            // A mixture, then one generator on the other side of ω = 0
+            // added until ω vanishes.
+            let mut v = [0.0; 3];
+            for (g, w) in gens.iter().zip(&weights) {
+                for k in 0..3 {
+                    v[k] += w * g[k];
+                }
+            }
+            let other = gens.iter().find(|g| g[2] * v[2] < 0.0);
+            if v[2].abs() > 1e-12 {
+                let Some(g) = other else { return Ok(()) };
+                let t = v[2].abs() / g[2].abs();
+                for k in 0..3 {
+                    v[k] += t * g[k];
+                }
+            }
+            let t = [v[0], v[1]];
+            let n = t[0].hypot(t[1]);
+            prop_assume!(n > 1e-6);
+            let t = [t[0] / n, t[1] / n];
+            prop_assert!(cross(a, t) >= -1e-9 && cross(t, b) >= -1e-9, "{t:?} outside {a:?}..{b:?}");
+            prop_assert!(cross(a, b) >= -1e-12, "the wedge turns counter-clockwise from a to b");
+        }
+    }
 }

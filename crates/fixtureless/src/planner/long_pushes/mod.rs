@@ -7,7 +7,8 @@
 //! each with a different pusher than the one before. From a pose, a
 //! pusher's *fan* is a handful of twist directions in its robust motion
 //! cone (its generators pulled slightly inwards, their sum, the projection
-//! of the twist to the goal, and seeded random mixtures); each direction is
+//! of the twist to the goal, seeded random mixtures and, in wider rounds,
+//! the cone's pure translations); each direction is
 //! pushed as far as it stays valid (a prefix of a valid straight push is
 //! valid, so the longest one is found by bisection with the exact
 //! [`crate::model::MotionValidator`]). The search is bidirectional in its
@@ -87,6 +88,9 @@ pub(crate) struct LongPushSettings {
     pub max_pushes: usize,
     /// Random cone mixtures per pusher fan.
     pub random_directions: usize,
+    /// Whether each fan also pushes along its cone's pure translations
+    /// ([`fan::translation_wedge`]).
+    pub translations: bool,
     /// Fans (one pusher from one pose) before the search gives up: each
     /// counts as one iteration of the planner's budget.
     pub max_fans: u64,
@@ -344,7 +348,15 @@ impl SegmentSearch<'_, '_> {
                     break;
                 }
                 self.map.fans += 1;
-                for d in fan(space, q, j, aim, settings.random_directions, rng) {
+                for d in fan(
+                    space,
+                    q,
+                    j,
+                    aim,
+                    settings.random_directions,
+                    settings.translations,
+                    rng,
+                ) {
                     let s = longest(space, q, d, j, reach, false);
                     if s >= 1e-6 * reach {
                         raw.push((*k, j, d, s));

@@ -338,7 +338,12 @@ impl TrrtStar {
                 }
                 let switches = crate::model::pusher_switches(steps.iter().map(|s| s.pusher));
                 // A plan of the long-push search is already short: T-RRT*
-                // gets at most `SEEDED_ROUNDS` rounds of patience to beat it.
+                // gets at most `SEEDED_ROUNDS` rounds of patience to beat it,
+                // counted from iteration 0 (its plan is "found" there), so
+                // once the rounds spent more fans than that, T-RRT* stops
+                // at once. Counting from the rounds' end instead gave 2 of
+                // 112 family parts fewer switches (448 -> 445) and many
+                // others twice the time (docs/measured.md).
                 let rounds = 1 + switches as u64;
                 let rounds = if seeded {
                     rounds.min(SEEDED_ROUNDS)

@@ -37,12 +37,13 @@ fn solve(loaded: &LoadedTask, s: PlannerSettings) -> fixtureless::planner::Plann
 #[test]
 fn a_curved_segment_needs_no_switch_where_straight_pushes_needed_one() {
     // Before segments, the long-push search returned 1 switch on these
-    // (a key turned −64°, a Z section turned 35°, a slotted block turned
-    // −61°; seed 1): no straight push of one pusher reaches their goals,
-    // but a path of several pushes with one pusher does. They were found
-    // on the full cones (cone margin 0); the key's curved path needs all
-    // of its friction.
-    for index in [15, 5, 46] {
+    // (a Z section turned 35°, a slotted block turned −61°; seed 1): no
+    // straight push of one pusher reaches their goals, but a path of
+    // several pushes with one pusher does. They were found on the full
+    // cones (cone margin 0). (A key turned −64° was a third; since the last
+    // push may end anywhere within the goal's tolerances, one straight
+    // push reaches its goal.)
+    for index in [5, 46] {
         let loaded = family(index);
         let mut s = settings(&loaded, 1, Stop::Converged, 20_000);
         s.cone_margin = 0.0;
@@ -50,6 +51,27 @@ fn a_curved_segment_needs_no_switch_where_straight_pushes_needed_one() {
         assert_eq!(out.status, PlannerStatus::Solved, "{}", loaded.task.name);
         assert_eq!(out.plan.pusher_switches(), 0, "{}", loaded.task.name);
         assert!(out.plan.steps.len() >= 2, "{}", loaded.task.name);
+    }
+}
+
+#[test]
+fn a_segment_grows_for_more_than_three_rounds() {
+    // A notched block of the families (`bench --random 8 --random-seed 9
+    // --family notched`, part 7) whose regrasp is one segment of five
+    // pushes of one face: with three rounds per layer continuing each
+    // kept pose with its own pusher, the search returned 1 switch on every
+    // seed 1-6; with six, 0 on every one of them.
+    let text = family_task(9, 7, Some(fixtureless::examples::Family::Notched)).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "notched.toml").unwrap();
+    for seed in 1..=3 {
+        let out = solve(&loaded, settings(&loaded, seed, Stop::Converged, 20_000));
+        assert_eq!(out.status, PlannerStatus::Solved, "seed {seed}");
+        assert_eq!(out.plan.pusher_switches(), 0, "seed {seed}");
+        assert!(
+            out.plan.steps.len() >= 4,
+            "seed {seed}: {} pushes",
+            out.plan.steps.len()
+        );
     }
 }
 

@@ -7,14 +7,16 @@
 //! further inside, at the price of smaller cones, and sometimes of more
 //! switches. So the planner first runs the fewest-switch search's first
 //! round held to `preferred_cone_margin` (0.4 by default), and when that
-//! finds nothing, to its halvings above `cone_margin` (0.1, 0.2),
-//! smallest first, climbing while they find one; each attempt searches
-//! the segments of a plan with the proven fewest switches only (no
-//! T-RRT*: it stops at its first plan or gives up). The
-//! plan of the largest margin that found one cannot be beaten on switches
-//! and is returned at once (under the robot-time objective, when the plan held to
-//! `cone_margin` is not faster); otherwise the planner plans held to
-//! `cone_margin`. The attempt costs a layer or two of the search.
+//! finds nothing, plans held to `cone_margin`, then tries the halvings of
+//! the preferred margin above `cone_margin` (0.1, 0.2), smallest first,
+//! climbing while they find one, each with no more iterations than the
+//! plan held to `cone_margin` took. Each attempt searches the
+//! segments of a plan with the proven fewest switches only (no T-RRT*: it
+//! stops at its first plan or gives up). The plan of the largest margin
+//! that found one cannot be beaten on switches and is returned (under the
+//! robot-time objective, when the plan held to `cone_margin` is not
+//! faster); otherwise the plan held to `cone_margin`.
+//! An attempt costs a layer or two of the search.
 
 use super::long_pushes::SegmentSearch;
 use super::roadmap::Roadmap;
@@ -100,9 +102,7 @@ impl TrrtStar {
         let mut own = ChaCha8Rng::seed_from_u64(self.parts.run.seed ^ PREFERRED_STREAM);
         let bound = self.space.min_switches;
         // The largest margin first: where it finds a plan (the paper's T,
-        // the rectangle) one attempt is all. Otherwise the others climb
-        // smallest first and stop at the first that fails, as a failed
-        // attempt costs the most (its layers searched in vain).
+        // the rectangle) one attempt is all.
         let (largest, rest) = self
             .preferred
             .split_last()
@@ -110,29 +110,47 @@ impl TrrtStar {
         // One clock for the whole solve: each stage gets what the stages
         // before it left of the time budget.
         let left = |t: &Termination| t.remaining(started);
-        let mut first = largest.first_segments_plan(&mut own, &left(termination), bound + 1);
-        if first.is_none() {
-            for p in rest {
-                match p.first_segments_plan(&mut own, &left(termination), bound + 1) {
-                    Some(f) => first = Some(f),
-                    None => break,
-                }
-            }
-        }
         let done = |mut o: PlannerOutcome| {
             o.plan_time_s = started.elapsed().as_secs_f64();
             o
         };
-        let first = match first {
-            Some(f) if self.parts.run.objective == Objective::Switches => return done(f),
-            Some(f) => f,
-            None => return done(self.solve_at_margin(rng, &left(termination))),
-        };
-        // Robot time: the plan at the minimum margin may be faster.
-        let plan = self.solve_at_margin(rng, &left(termination));
+        let robot_time = self.parts.run.objective == Objective::RobotTime;
         let time = |o: &PlannerOutcome| self.space.robot_time(&o.plan.steps, self.plan_record());
-        let keep_first = !plan.status.is_solved() || time(&first) <= time(&plan);
-        done(if keep_first { first } else { plan })
+        if let Some(first) = largest.first_segments_plan(&mut own, &left(termination), bound + 1) {
+            if !robot_time {
+                return done(first);
+            }
+            // Robot time: the plan at the minimum margin may be faster.
+            let plan = self.solve_at_margin(rng, &left(termination));
+            let keep_first = !plan.status.is_solved() || time(&first) <= time(&plan);
+            return done(if keep_first { first } else { plan });
+        }
+        // Otherwise the plan at the minimum margin, then the smaller
+        // margins, smallest first, climbing while they find one (a failed
+        // attempt costs the most: its layers searched in vain). Their
+        // plans have the proven fewest switches, so they replace that plan
+        // where it has more (their own generator gives the search another
+        // chance: 5 of 240 family parts had a switch fewer for it), or
+        // where it has as many, at a larger margin. Each gets no more
+        // iterations than that plan took, so the attempts cost at most
+        // twice the plan (on the 240 parts no median switch count changed
+        // for the cap).
+        let plan = self.solve_at_margin(rng, &left(termination));
+        let capped = |t: &Termination| Termination {
+            max_iterations: t.max_iterations.min(plan.iterations.max(1)),
+            ..t.remaining(started)
+        };
+        let mut first = None;
+        for p in rest {
+            match p.first_segments_plan(&mut own, &capped(termination), bound + 1) {
+                Some(f) => first = Some(f),
+                None => break,
+            }
+        }
+        done(match first {
+            Some(f) if !robot_time || !plan.status.is_solved() || time(&f) <= time(&plan) => f,
+            _ => plan,
+        })
     }
 
     /// The first plan of the fewest-switch search's first round (or of the

@@ -55,8 +55,9 @@ use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
 pub(super) const STOPS: usize = 6;
 /// Backward poses each kept forward pose tries to reach.
 const BACKWARD_TRIES: usize = 6;
-/// Rounds per layer that continue each kept pose with its own pusher.
-const SEGMENT_ROUNDS: usize = 3;
+/// Rounds per layer that continue each kept pose with its own pusher (six,
+/// not three: 658 -> 632 median switches, 240 family parts; docs/measured.md).
+const SEGMENT_ROUNDS: usize = 6;
 
 /// A pose kept by the search.
 #[derive(Debug, Clone, Copy)]

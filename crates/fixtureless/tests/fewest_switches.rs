@@ -76,6 +76,28 @@ fn a_segment_grows_for_more_than_three_rounds() {
 }
 
 #[test]
+fn the_translation_layers_find_a_plan_the_beam_missed() {
+    // A notched block of the families (`bench --random 8 --random-seed 9
+    // --family notched`, part 5): the rounds' beam returned 3 switches on
+    // seeds 1-3; the exhaustive layers of pure translations (at the
+    // start's grasp angle) find 1: two pushes that keep the angle, and a
+    // last one into the goal.
+    let text = family_task(9, 5, Some(fixtureless::examples::Family::Notched)).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "notched.toml").unwrap();
+    for seed in 1..=3 {
+        let out = solve(&loaded, settings(&loaded, seed, Stop::Converged, 20_000));
+        assert_eq!(out.status, PlannerStatus::Solved, "seed {seed}");
+        assert!(out.plan.pusher_switches() <= 1, "seed {seed}");
+        let steps = &out.plan.steps;
+        let translations = steps.iter().filter(|s| s.twist.omega == 0.0).count();
+        assert!(
+            translations >= 2,
+            "seed {seed}: {translations} translations"
+        );
+    }
+}
+
+#[test]
 fn more_budget_never_gives_more_switches_under_stop_budget() {
     // A gear, a U section and an I section, whose default plans are above
     // the proven bound.

@@ -75,7 +75,14 @@ impl TrrtStar {
             round += 1;
             let before = search.map.best_time();
             let before_switches = search.map.best_switches();
-            search.long_pushes(settings, rng);
+            let found_round = search.long_pushes(settings, rng);
+            // After the first round, the exhaustive layers of pure
+            // translations, once (the rounds' schedule stays the one their
+            // own plans set).
+            // (`"first"` keeps the first round's plan.)
+            if round == 1 && !(found_round && s.stop == Stop::First) {
+                self.translation_stage(search, rng, termination, max_segments, layers);
+            }
             let now = search.map.best_switches();
             if before_switches.is_some() && now >= before_switches {
                 stale += 1;
@@ -93,7 +100,7 @@ impl TrrtStar {
                 // its beam, with the cones' pure translations fanned too
                 // (not when only a plan of few segments is wanted: the
                 // preferred-margin passes).
-                (_, None) if round == 1 && max_segments == usize::MAX => !spent,
+                (_, _) if round == 1 && !found_round && max_segments == usize::MAX => !spent,
                 (_, None) | (Stop::First, _) => false,
                 (Stop::Budget, Some(_)) => !spent,
                 // The first round's plan is kept: on the part families and
@@ -112,11 +119,40 @@ impl TrrtStar {
             if !widen || beam >= MAX_BEAM {
                 break;
             }
-            if now.is_some() {
+            if found_round || round > 1 {
                 beam = beam.saturating_mul(2).min(MAX_BEAM);
             }
         }
         let now = search.map.best_switches()?;
         (s.stop != Stop::Budget && now <= bound + 1).then_some(PlannerStatus::Solved)
+    }
+
+    /// Where the best plan is more than one switch above the bound (or
+    /// there is none): the exhaustive layers of pure translations
+    /// ([`SegmentSearch::translations_first`]), for a plan of fewer
+    /// segments (docs/design.md §6).
+    fn translation_stage(
+        &self,
+        search: &mut SegmentSearch<'_, '_>,
+        rng: &mut dyn RngCore,
+        termination: &Termination,
+        max_segments: usize,
+        layers: usize,
+    ) {
+        let bound = self.space.min_switches;
+        let best = search.map.best_switches();
+        if max_segments == usize::MAX && best.is_none_or(|k| k > bound + 1) {
+            let settings = LongPushSettings {
+                beam: self.parts.fewest_switches.beam,
+                max_pushes: best.map_or(layers, |k| k.min(layers)),
+                // No random mixtures: the stage draws nothing from the
+                // generator, so the rounds after it fan as they would
+                // without it.
+                random_directions: 0,
+                translations: true,
+                max_fans: termination.max_iterations,
+            };
+            search.translations_first(settings, rng);
+        }
     }
 }

@@ -16,7 +16,7 @@ const BISECTIONS: u32 = 9;
 /// push differently) sees the push inside.
 const CONE_REACH_SHORTFALL: f64 = 1e-9;
 /// Generators are pulled this far towards the cone's axis.
-const INWARD: f64 = 0.12;
+pub(super) const INWARD: f64 = 0.12;
 
 /// The longest valid push from `from` along unit direction `d` (up to
 /// `reach`), or, when `backward`, the longest push ending at `from` along

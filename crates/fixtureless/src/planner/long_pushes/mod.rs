@@ -29,15 +29,15 @@
 //! out, or its layers or the budget run out) T-RRT* starts from a roadmap
 //! of long pushes.
 //!
-//! Related: minimum-link paths in polygons (S. Suri, "A linear time
-//! algorithm for minimum link paths inside a simple polygon", CVGIP 35,
-//! 1986) grow the same breadth-first "reachable with k links" layers; here
-//! the links are constrained to the motion cones and the layers are sampled.
+//! Related: minimum-link paths in polygons (S. Suri, CVGIP 35, 1986) grow
+//! the same "reachable with k links" layers; here the links are constrained
+//! to the motion cones, sampled ([`translations`]: exhaustive in a plane).
 
 mod fan;
 mod finish;
 mod layer;
 mod to_go;
+mod translations;
 mod two_pushes;
 
 use super::roadmap::{GoalReach, Roadmap};

@@ -16,7 +16,7 @@ const BISECTIONS: u32 = 9;
 /// push differently) sees the push inside.
 const CONE_REACH_SHORTFALL: f64 = 1e-9;
 /// Generators are pulled this far towards the cone's axis.
-const INWARD: f64 = 0.12;
+pub(super) const INWARD: f64 = 0.12;
 
 /// The longest valid push from `from` along unit direction `d` (up to
 /// `reach`), or, when `backward`, the longest push ending at `from` along
@@ -144,7 +144,10 @@ pub(super) fn fan(
 ) -> Vec<Twist> {
     let metric = &space.metric;
     let cone = space.validator.cone(space.pusher(j), q);
-    let unit = |v: [f64; 3]| unit_twist(space, v);
+    let unit = |v: [f64; 3]| {
+        let n = metric.twist_norm(Twist::from_array(v));
+        (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
+    };
     let gens: Vec<[f64; 3]> = cone.generators().iter().filter_map(|g| unit(*g)).collect();
     if gens.is_empty() {
         return Vec::new();
@@ -180,8 +183,13 @@ pub(super) fn fan(
         None
     };
     if let Some([a, b]) = wedge {
-        for e in pulled_edges(a, b) {
-            push([e[0], e[1], 0.0]);
+        let mid = [a[0] + b[0], a[1] + b[1]];
+        for e in [a, b] {
+            push([
+                (1.0 - INWARD) * e[0] + INWARD * mid[0],
+                (1.0 - INWARD) * e[1] + INWARD * mid[1],
+                0.0,
+            ]);
         }
         let t = [aim.vx, aim.vz];
         if inside_wedge(a, b, t) {
@@ -199,25 +207,6 @@ pub(super) fn fan(
         push(v);
     }
     out
-}
-
-/// `v` scaled to unit length in the space's metric, `None` when it is
-/// (nearly) zero.
-pub(super) fn unit_twist(space: &Space, v: [f64; 3]) -> Option<[f64; 3]> {
-    let n = space.metric.twist_norm(Twist::from_array(v));
-    (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
-}
-
-/// A translation wedge's edges `a`, `b` pulled [`INWARD`] towards each
-/// other (towards their sum), so that pushes along them start inside.
-pub(super) fn pulled_edges(a: [f64; 2], b: [f64; 2]) -> [[f64; 2]; 2] {
-    let mid = [a[0] + b[0], a[1] + b[1]];
-    [a, b].map(|e| {
-        [
-            (1.0 - INWARD) * e[0] + INWARD * mid[0],
-            (1.0 - INWARD) * e[1] + INWARD * mid[1],
-        ]
-    })
 }
 
 /// The edges `[a, b]` (counter-clockwise from `a`) of a motion cone's

@@ -21,7 +21,7 @@
 //! one or two pushes more). Not complete: the pushes are sampled (three
 //! directions per wedge) and only every few cells push on.
 
-use super::fan::{backward_fan, longest, pulled_edges, reach, translation_wedge, unit_twist};
+use super::fan::{backward_fan, longest, reach, translation_wedge, INWARD};
 use super::{Backward, Kept, LongPushSettings, SegmentSearch};
 use crate::model::edge_cost;
 use crate::se2::{Pose, Twist};
@@ -148,23 +148,32 @@ impl SegmentSearch<'_, '_> {
             .cone(space.pusher(j), q)
             .generators()
             .iter()
-            .filter_map(|g| unit_twist(space, *g))
+            .filter_map(|g| {
+                let n = metric.twist_norm(Twist::from_array(*g));
+                (n > 1e-12).then(|| [g[0] / n, g[1] / n, g[2] / n])
+            })
             .collect();
         let Some([a, b]) = translation_wedge(&gens) else {
             return;
         };
-        let [pa, pb] = pulled_edges(a, b);
         let mid = [a[0] + b[0], a[1] + b[1]];
+        let pull = |e: [f64; 2]| {
+            [
+                (1.0 - INWARD) * e[0] + INWARD * mid[0],
+                (1.0 - INWARD) * e[1] + INWARD * mid[1],
+            ]
+        };
         let reach = reach(space);
         let cell = |q: Pose| {
             let p = q.finger_center();
             ((p[0] / h).floor() as i64, (p[1] / h).floor() as i64, j)
         };
-        for d in [pa, mid, pb] {
-            let Some(d) = unit_twist(space, [d[0], d[1], 0.0]) else {
+        for d in [pull(a), mid, pull(b)] {
+            let norm = metric.twist_norm(Twist::from_array([d[0], d[1], 0.0]));
+            if norm < 1e-12 {
                 continue;
-            };
-            let d = Twist::from_array(d);
+            }
+            let d = Twist::from_array([d[0] / norm, d[1] / norm, 0.0]);
             let s = longest(space, q, d, j, reach, false);
             if s < 1e-6 * reach {
                 continue;

@@ -78,8 +78,7 @@ impl TrrtStar {
             let found_round = search.long_pushes(settings, rng);
             // After the first round, the exhaustive layers of pure
             // translations, once (the rounds' schedule stays the one their
-            // own plans set).
-            // (`"first"` keeps the first round's plan.)
+            // own plans set; `"first"` keeps the first round's plan).
             if round == 1 && !(found_round && s.stop == Stop::First) {
                 self.translation_stage(search, rng, termination, max_segments, layers);
             }

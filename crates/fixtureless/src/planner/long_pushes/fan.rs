@@ -3,6 +3,7 @@
 //! backwards into the goal.
 
 use super::super::space::Space;
+use super::translations::{pulled_edges, unit_twist};
 use super::{Backward, LongPushSettings};
 use crate::model::{KnownPush, PushAndPad, PushModel};
 use crate::planner::termination::Watch;
@@ -144,10 +145,7 @@ pub(super) fn fan(
 ) -> Vec<Twist> {
     let metric = &space.metric;
     let cone = space.validator.cone(space.pusher(j), q);
-    let unit = |v: [f64; 3]| {
-        let n = metric.twist_norm(Twist::from_array(v));
-        (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
-    };
+    let unit = |v: [f64; 3]| unit_twist(space, v);
     let gens: Vec<[f64; 3]> = cone.generators().iter().filter_map(|g| unit(*g)).collect();
     if gens.is_empty() {
         return Vec::new();
@@ -183,13 +181,8 @@ pub(super) fn fan(
         None
     };
     if let Some([a, b]) = wedge {
-        let mid = [a[0] + b[0], a[1] + b[1]];
-        for e in [a, b] {
-            push([
-                (1.0 - INWARD) * e[0] + INWARD * mid[0],
-                (1.0 - INWARD) * e[1] + INWARD * mid[1],
-                0.0,
-            ]);
+        for e in pulled_edges(a, b) {
+            push([e[0], e[1], 0.0]);
         }
         let t = [aim.vx, aim.vz];
         if inside_wedge(a, b, t) {

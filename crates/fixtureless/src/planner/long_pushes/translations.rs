@@ -21,6 +21,7 @@
 //! one or two pushes more). Not complete: the pushes are sampled (three
 //! directions per wedge) and only every few cells push on.
 
+use super::super::space::Space;
 use super::fan::{backward_fan, longest, reach, translation_wedge, INWARD};
 use super::{Backward, Kept, LongPushSettings, SegmentSearch};
 use crate::model::edge_cost;
@@ -148,32 +149,23 @@ impl SegmentSearch<'_, '_> {
             .cone(space.pusher(j), q)
             .generators()
             .iter()
-            .filter_map(|g| {
-                let n = metric.twist_norm(Twist::from_array(*g));
-                (n > 1e-12).then(|| [g[0] / n, g[1] / n, g[2] / n])
-            })
+            .filter_map(|g| unit_twist(space, *g))
             .collect();
         let Some([a, b]) = translation_wedge(&gens) else {
             return;
         };
+        let [pa, pb] = pulled_edges(a, b);
         let mid = [a[0] + b[0], a[1] + b[1]];
-        let pull = |e: [f64; 2]| {
-            [
-                (1.0 - INWARD) * e[0] + INWARD * mid[0],
-                (1.0 - INWARD) * e[1] + INWARD * mid[1],
-            ]
-        };
         let reach = reach(space);
         let cell = |q: Pose| {
             let p = q.finger_center();
             ((p[0] / h).floor() as i64, (p[1] / h).floor() as i64, j)
         };
-        for d in [pull(a), mid, pull(b)] {
-            let norm = metric.twist_norm(Twist::from_array([d[0], d[1], 0.0]));
-            if norm < 1e-12 {
+        for d in [pa, mid, pb] {
+            let Some(d) = unit_twist(space, [d[0], d[1], 0.0]) else {
                 continue;
-            }
-            let d = Twist::from_array([d[0] / norm, d[1] / norm, 0.0]);
+            };
+            let d = Twist::from_array(d);
             let s = longest(space, q, d, j, reach, false);
             if s < 1e-6 * reach {
                 continue;
@@ -213,4 +205,23 @@ impl SegmentSearch<'_, '_> {
             }
         }
     }
+}
+
+/// `v` scaled to unit length in the space's metric, `None` when it is
+/// (nearly) zero.
+pub(super) fn unit_twist(space: &Space, v: [f64; 3]) -> Option<[f64; 3]> {
+    let n = space.metric.twist_norm(Twist::from_array(v));
+    (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
+}
+
+/// A translation wedge's edges `a`, `b` pulled [`INWARD`] towards each
+/// other (towards their sum), so that pushes along them start inside.
+pub(super) fn pulled_edges(a: [f64; 2], b: [f64; 2]) -> [[f64; 2]; 2] {
+    let mid = [a[0] + b[0], a[1] + b[1]];
+    [a, b].map(|e| {
+        [
+            (1.0 - INWARD) * e[0] + INWARD * mid[0],
+            (1.0 - INWARD) * e[1] + INWARD * mid[1],
+        ]
+    })
 }

@@ -20,7 +20,7 @@
 
 use super::long_pushes::SegmentSearch;
 use super::roadmap::Roadmap;
-use super::settings::{MarginSettings, Objective, PlannerSettings, SettingsParts, Stop};
+use super::settings::{MarginSettings, Objective, PlannerSettings, Stop};
 use super::space::Space;
 use super::status::{PlannerOutcome, PlannerStatus};
 use super::termination::{Termination, Watch};
@@ -38,47 +38,51 @@ const PREFERRED_STREAM: u64 = 0x9e37_79b9_7f4a_7c15;
 const MIN_PREFERRED: f64 = 0.01;
 
 impl TrrtStar {
-    /// The planners held to the preferred margins, smallest first (the
-    /// largest, last, is tried first: see the module docs): the
-    /// halvings of `preferred_cone_margin` that are above `cone_margin`
-    /// (at least [`MIN_PREFERRED`]), each stopping at its first plan.
-    pub(super) fn preferred_planners(
-        space: &Space,
-        settings: &PlannerSettings,
-        parts: &SettingsParts,
-    ) -> Vec<TrrtStar> {
-        let mut planners = Vec::new();
+    /// The preferred margins, smallest first (the largest, last, is tried
+    /// first: see the module docs): the halvings of
+    /// `preferred_cone_margin` that are above `cone_margin` (at least
+    /// [`MIN_PREFERRED`]).
+    pub(super) fn preferred_margins(settings: &PlannerSettings) -> Vec<f64> {
+        let mut margins = Vec::new();
         let mut m = settings.preferred_cone_margin;
         while m > settings.cone_margin && m >= MIN_PREFERRED {
-            let s = PlannerSettings {
-                cone_margin: m,
-                preferred_cone_margin: m,
-                stop: Stop::First,
-                ..settings.clone()
-            };
-            let mut p = *parts;
-            p.margins = MarginSettings {
-                cone_margin: m,
-                preferred_cone_margin: m,
-            };
-            p.run.stop = Stop::First;
-            // The same space with its pushers held to `m`: the usable
-            // pushers, the bound and the validator are the task's, found
-            // once (a 10,000-face part spent seconds finding them again).
-            let at_m = Space {
-                pushers: space
-                    .task
-                    .pushers
-                    .iter()
-                    .map(|p| p.with_margin(m))
-                    .collect(),
-                ..space.clone()
-            };
-            planners.push(TrrtStar::from_space(at_m, s, p, Vec::new()));
+            margins.push(m);
             m *= 0.5;
         }
-        planners.reverse();
-        planners
+        margins.reverse();
+        margins
+    }
+
+    /// The same planner held to margin `m`, stopping at its first plan.
+    /// Built when its attempt comes (the paper's T needs only the largest:
+    /// building all three up front was 5 % of its plan), from this
+    /// planner's space with its pushers held to `m`: the usable pushers,
+    /// the bound, the validator and the heuristic's field are the task's,
+    /// found once (a 10,000-face part spent seconds finding them again).
+    fn at_margin(&self, m: f64) -> TrrtStar {
+        let settings = PlannerSettings {
+            cone_margin: m,
+            preferred_cone_margin: m,
+            stop: Stop::First,
+            ..self.settings.clone()
+        };
+        let mut parts = self.parts;
+        parts.margins = MarginSettings {
+            cone_margin: m,
+            preferred_cone_margin: m,
+        };
+        parts.run.stop = Stop::First;
+        let space = Space {
+            pushers: self
+                .space
+                .task
+                .pushers
+                .iter()
+                .map(|p| p.with_margin(m))
+                .collect(),
+            ..self.space.clone()
+        };
+        TrrtStar::from_space(space, settings, parts, Vec::new())
     }
 
     /// See the module docs.
@@ -103,7 +107,7 @@ impl TrrtStar {
         let bound = self.space.min_switches;
         // The largest margin first: where it finds a plan (the paper's T,
         // the rectangle) one attempt is all.
-        let (largest, rest) = self
+        let (&largest, rest) = self
             .preferred
             .split_last()
             .expect("checked non-empty above");
@@ -116,6 +120,7 @@ impl TrrtStar {
         };
         let robot_time = self.parts.run.objective == Objective::RobotTime;
         let time = |o: &PlannerOutcome| self.space.robot_time(&o.plan.steps, self.plan_record());
+        let largest = self.at_margin(largest);
         if let Some(first) = largest.first_segments_plan(&mut own, &left(termination), bound + 1) {
             if !robot_time {
                 return done(first);
@@ -141,8 +146,11 @@ impl TrrtStar {
             ..t.remaining(started)
         };
         let mut first = None;
-        for p in rest {
-            match p.first_segments_plan(&mut own, &capped(termination), bound + 1) {
+        for &m in rest {
+            match self
+                .at_margin(m)
+                .first_segments_plan(&mut own, &capped(termination), bound + 1)
+            {
                 Some(f) => first = Some(f),
                 None => break,
             }
@@ -208,19 +216,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn preferred_planners_share_the_tasks_space_and_differ_only_in_margin() {
+    fn planners_at_the_preferred_margins_share_the_tasks_space_and_differ_only_in_margin() {
         // Built from the main planner's space, not set up again: a part of
         // 10,000 faces spent seconds per preferred planner finding its
         // usable pushers.
         let l = crate::examples::EXAMPLES[2].load().unwrap();
         let main = TrrtStar::new(l.task, l.settings).unwrap();
-        assert!(!main.preferred.is_empty());
-        for p in &main.preferred {
+        assert_eq!(main.preferred, [0.1, 0.2, 0.4]);
+        for &m in &main.preferred {
+            let p = main.at_margin(m);
             assert!(std::sync::Arc::ptr_eq(&p.space.task, &main.space.task));
+            assert!(std::sync::Arc::ptr_eq(
+                &p.space.pad_field,
+                &main.space.pad_field
+            ));
             assert_eq!(p.space.usable, main.space.usable);
             assert_eq!(p.space.min_switches, main.space.min_switches);
-            let m = p.parts.margins.cone_margin;
-            assert!(m > main.parts.margins.cone_margin && p.preferred.is_empty());
+            assert!(p.preferred.is_empty());
+            assert_eq!(p.parts.margins.cone_margin, m);
             assert_eq!(p.settings.cone_margin, m);
             for (a, b) in p.space.pushers.iter().zip(&main.space.task.pushers) {
                 assert_eq!(a, &b.with_margin(m));

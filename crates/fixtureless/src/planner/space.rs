@@ -3,13 +3,14 @@
 //! may use, the rule that makes a push valid, and a proven lower bound on
 //! the switches ([`switch_lower_bound`]).
 
+use super::pad_distance::PadDistance;
 use super::settings::MarginSettings;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::model::Propagation;
 use crate::model::{edge_cost, GoalRegion, MotionValidator, PushModel, Task};
 use crate::se2::{Metric, Pose, Twist};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// The planning problem, owned (`Send + Sync + 'static`).
 #[derive(Debug, Clone)]
@@ -27,6 +28,10 @@ pub(crate) struct Space {
     pub model: PushModel,
     /// A proven lower bound on the pusher switches of any plan (0 or 1).
     pub min_switches: usize,
+    /// The pad's geodesic distance to the goal ([`Space::pad_distance`]),
+    /// built at first use and shared by the clones of this space (every
+    /// round and preferred margin of a solve); a new goal needs a new one.
+    pub pad_field: Arc<OnceLock<PadDistance>>,
 }
 
 impl Space {
@@ -95,6 +100,19 @@ impl Space {
             usable,
             model,
             task,
+            pad_field: Arc::default(),
+        })
+    }
+
+    /// The pad's geodesic distance field to the goal's pad position over the
+    /// object ([`PadDistance`]), the fewest-switch search's heuristic: built
+    /// once per goal (each round and margin building its own was 11 % of a
+    /// square's plan).
+    pub fn pad_distance(&self) -> &PadDistance {
+        self.pad_field.get_or_init(|| {
+            let t = &self.task;
+            let goal = self.goal.pose.finger_center();
+            PadDistance::new(&t.object.polygon, t.fingers.radius, goal)
         })
     }
 

@@ -60,10 +60,9 @@ pub struct TrrtStar {
     pub(crate) parts: SettingsParts,
     pub(crate) sampler: Sampler,
     pub(crate) propagator: Box<dyn Propagator>,
-    /// The same planner held to the preferred margins, smallest first,
-    /// tried before the settings' `cone_margin`
-    /// (`planner/preferred_margin.rs`).
-    pub(crate) preferred: Vec<TrrtStar>,
+    /// The preferred margins, smallest first, tried around the settings'
+    /// `cone_margin` (`planner/preferred_margin.rs`).
+    pub(crate) preferred: Vec<f64>,
 }
 
 impl TrrtStar {
@@ -75,7 +74,7 @@ impl TrrtStar {
         let task: Arc<Task> = task.into();
         let parts = settings.parts()?;
         let space = Space::new(task, parts.propagation.mode, &parts.margins)?;
-        let preferred = Self::preferred_planners(&space, &settings, &parts);
+        let preferred = Self::preferred_margins(&settings);
         Ok(Self::from_space(space, settings, parts, preferred))
     }
 
@@ -84,7 +83,7 @@ impl TrrtStar {
         space: Space,
         settings: PlannerSettings,
         parts: SettingsParts,
-        preferred: Vec<TrrtStar>,
+        preferred: Vec<f64>,
     ) -> Self {
         TrrtStar {
             sampler: Self::sampler(&space, &parts),
@@ -129,15 +128,12 @@ impl TrrtStar {
 
     fn with_goal_of(mut self, region: GoalRegion) -> Self {
         self.space.goal = region;
+        self.space.pad_field = Default::default();
         if self.space.model == PushModel::RobustCone {
             self.space.min_switches =
                 super::space::switch_lower_bound(&self.space.task, &region, &self.space.usable);
         }
         self.sampler = Self::sampler(&self.space, &self.parts);
-        self.preferred = std::mem::take(&mut self.preferred)
-            .into_iter()
-            .map(|p| p.with_goal_of(region))
-            .collect();
         self
     }
 

@@ -6,8 +6,9 @@ use super::super::pad_distance::PadDistance;
 use super::super::space::Space;
 use crate::se2::{wrap_angle, Pose, Twist};
 
-pub(super) struct Heuristic {
-    pad: PadDistance,
+pub(super) struct Heuristic<'s> {
+    /// The space's field ([`Space::pad_distance`]), built once per goal.
+    pad: &'s PadDistance,
     goal_theta: f64,
     length: f64,
 }
@@ -32,15 +33,10 @@ impl ToGo {
 /// the object turned on the way).
 pub(super) const TURN_WEIGHTS: [f64; 2] = [1.0, 0.1];
 
-impl Heuristic {
-    pub(super) fn new(space: &Space) -> Self {
-        let t = &space.task;
+impl<'s> Heuristic<'s> {
+    pub(super) fn new(space: &'s Space) -> Self {
         Heuristic {
-            pad: PadDistance::new(
-                &t.object.polygon,
-                t.fingers.radius,
-                space.goal.pose.finger_center(),
-            ),
+            pad: space.pad_distance(),
             goal_theta: space.goal.pose.theta,
             length: space.metric.length,
         }

@@ -29,13 +29,15 @@ fn switches(args: &[&str]) -> (u64, String) {
 }
 
 #[test]
-fn the_many_switches_hint_stop_budget_gives_fewer_switches() {
+fn the_many_switches_hint_where_the_rounds_stopped_on_their_own_helps_too() {
     let dir = tempfile::tempdir().unwrap();
-    // A U section: 8 switches at defaults, the widening rounds stop
-    // finding fewer before the budget is spent (`bench --random 48
-    // --random-seed 2`: the note is printed on 11 of its parts, and going
-    // on to the budget gives fewer switches on 4 of them, this one too).
-    let task = family_file(&dir, 2, 30);
+    // A notched block (`bench --random 48 --random-seed 2`, part 45): 6
+    // switches at defaults, and the widening rounds stop before the budget
+    // (11,528 of 20,000 iterations). The note is printed on five such
+    // parts of draws 1, 2 and 7; following it gives fewer switches on
+    // this one (4), the same on the others. Going on to the same budget
+    // gave fewer on none of them, so the note no longer offers that.
+    let task = family_file(&dir, 2, 45);
     // Iteration budgets only, so the plans are the same on any machine.
     let base = [
         "plan",
@@ -46,13 +48,18 @@ fn the_many_switches_hint_stop_budget_gives_fewer_switches() {
         "20000",
     ];
     let (k, err) = switches(&base);
-    assert!(
-        err.contains("What may help: `--stop budget`"),
-        "{k} switches: {err}"
-    );
-    let mut follow = base.to_vec();
-    follow.extend(["--stop", "budget"]);
-    let (k_followed, _) = switches(&follow);
+    let hint = "What may help: a larger budget (e.g. --max-iterations 200000, --time-limit 6000) with `--stop budget`";
+    assert!(err.contains(hint), "{k} switches: {err}");
+    let (k_followed, _) = switches(&[
+        "plan",
+        task.as_str(),
+        "--time-limit",
+        "6000",
+        "--max-iterations",
+        "200000",
+        "--stop",
+        "budget",
+    ]);
     assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
 }
 

@@ -76,6 +76,31 @@ fn a_segment_grows_for_more_than_three_rounds() {
 }
 
 #[test]
+fn converged_widens_past_two_rounds_that_found_no_fewer_switches() {
+    // An L section of the families (`bench --random 48 --random-seed 7`,
+    // part 40): the second and third rounds find no fewer switches than
+    // the first, and a wider one later finds a plan of 2. Stopping after
+    // two such rounds returned 10 and 6 switches on seeds 2 and 3; after
+    // four, 2 on both.
+    let text = family_task(7, 40, None).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "l-section.toml").unwrap();
+    assert!(
+        loaded.task.name.starts_with("l-section"),
+        "{}",
+        loaded.task.name
+    );
+    for seed in 2..=3 {
+        let out = solve(&loaded, settings(&loaded, seed, Stop::Converged, 20_000));
+        assert_eq!(out.status, PlannerStatus::Solved, "seed {seed}");
+        assert!(
+            out.plan.pusher_switches() <= 3,
+            "seed {seed}: {} switches",
+            out.plan.pusher_switches()
+        );
+    }
+}
+
+#[test]
 fn the_translation_layers_find_a_plan_the_beam_missed() {
     // A notched block of the families (`bench --random 8 --random-seed 9
     // --family notched`, part 5): the rounds' beam returned 3 switches on

@@ -3,7 +3,7 @@
 //! feature), each hint printed only where it helps. The CLI prints these
 //! as `note:` lines; Python returns them as `Plan.notes`.
 
-use super::settings::{PlannerSettings, Stop};
+use super::settings::PlannerSettings;
 use super::status::PlannerOutcome;
 use crate::contact::Pusher;
 use crate::model::Task;
@@ -126,25 +126,18 @@ pub fn diagnose(
     }
     let switches = o.plan.pusher_switches();
     if o.status.is_solved() && switches > MANY_SWITCHES {
-        // A run that spent its budget needs a larger one; one that stopped
-        // because its rounds stopped finding fewer switches needs only to
-        // go on.
-        let spent = o.iterations >= settings.max_iterations || o.plan_time_s >= settings.time_limit;
-        let what = if spent || settings.stop == Stop::Budget {
-            format!(
-                "a larger budget (e.g. {}, {}) with `{}`, which widens the search until the budget is spent",
-                set("max_iterations", &settings.max_iterations.saturating_mul(10).to_string()),
-                set("time_limit", &(settings.time_limit * 10.0).to_string()),
-                set("stop", "budget")
-            )
-        } else {
-            format!(
-                "`{}`, which keeps widening the search until the budget ({}, {}) is spent",
-                set("stop", "budget"),
-                set("max_iterations", "N"),
-                set("time_limit", "T")
-            )
-        };
+        // A larger budget with `stop = "budget"`, whether or not this run
+        // spent its own: since `"converged"` widens until four rounds in a
+        // row find no fewer switches, going on to the same budget gave
+        // fewer on none of the 96 family parts where it was printed (it
+        // had on 4 of 11 when the rounds stopped after two); ten times the
+        // budget did on one (docs/measured.md).
+        let what = format!(
+            "a larger budget (e.g. {}, {}) with `{}`, which widens the search until the budget is spent",
+            set("max_iterations", &settings.max_iterations.saturating_mul(10).to_string()),
+            set("time_limit", &(settings.time_limit * 10.0).to_string()),
+            set("stop", "budget")
+        );
         notes.push(format!(
             "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{}{feature}",
             o.switch_lower_bound,

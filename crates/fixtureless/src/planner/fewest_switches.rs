@@ -16,10 +16,12 @@ use rand::RngCore;
 const RANDOM_DIRECTIONS: usize = 2;
 
 /// Rounds in a row without fewer switches after which `stop =
-/// "converged"` stops widening (one stale round cost 13 more switches
-/// over 48 held-out family parts than two; three gained 2 more at 1.7x
-/// the time).
-const STALE_ROUNDS: usize = 2;
+/// "converged"` stops widening. On 192 family parts (four seeded draws,
+/// docs/measured.md) four took the median switches from 627 (two) to 616,
+/// 8 parts better and none worse, for 1.5x the planning time, all of it on
+/// parts more than one switch above the bound; three gave 624, six the
+/// same 616 as four (by then the budget is spent).
+const STALE_ROUNDS: usize = 4;
 
 /// The widest beam the widening rounds of the long-push search reach.
 const MAX_BEAM: usize = 10_000;

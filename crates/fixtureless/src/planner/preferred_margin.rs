@@ -135,10 +135,10 @@ impl TrrtStar {
         // attempt costs the most: its layers searched in vain). Their
         // plans have the proven fewest switches, so they replace that plan
         // where it has more (their own generator gives the search another
-        // chance: 5 of 240 family parts had a switch fewer for it), or
+        // chance: 5 of 192 family parts had a switch fewer for it), or
         // where it has as many, at a larger margin. Each gets no more
         // iterations than that plan took, so the attempts cost at most
-        // twice the plan (on the 240 parts no median switch count changed
+        // twice the plan (on the 192 parts no median switch count changed
         // for the cap).
         let plan = self.solve_at_margin(rng, &left(termination));
         let capped = |t: &Termination| Termination {

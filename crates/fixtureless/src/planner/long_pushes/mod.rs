@@ -56,7 +56,7 @@ pub(super) const STOPS: usize = 6;
 /// Backward poses each kept forward pose tries to reach.
 const BACKWARD_TRIES: usize = 6;
 /// Rounds per layer that continue each kept pose with its own pusher (six,
-/// not three: 658 -> 632 median switches, 240 family parts; docs/measured.md).
+/// not three: 658 -> 632 median switches, 192 family parts; docs/measured.md).
 const SEGMENT_ROUNDS: usize = 6;
 
 /// A pose kept by the search.

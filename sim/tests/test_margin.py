@@ -1,9 +1,11 @@
-"""The cone margin in MuJoCo (README, "MuJoCo evidence"): the paper's T with
-a pusher friction interval [0.4, 0.6], replayed with the ledge at 0.4 (the
-low end) at the default sweep's hardest point (0.062 kg, 30 N, finger
-friction 1.0). Planned on the cones' boundary (margin 0), its stem-bottom
-push slides diagonally along the ledge and creeps past the paper's 0.2 mm;
-the default plan keeps the preferred margin and holds."""
+"""The cone margin in MuJoCo (docs/task-format.md, "MuJoCo evidence"): the
+paper's T with a pusher friction interval [0.4, 0.6], replayed with the
+ledge at 0.4 (the low end) at the default sweep's hardest point (0.062 kg,
+30 N, finger friction 1.0). A plan on the cones' boundary (margin 0, as the
+planner made it before each first push's end and middle were tried in turn;
+kept in `data/`) slides the pad diagonally along the ledge in its
+stem-bottom push and creeps past the paper's 0.2 mm; the default plan keeps
+the preferred margin and holds."""
 
 import json
 import pathlib
@@ -17,11 +19,17 @@ T = (ROOT / "examples/tasks/t-shape.toml").read_text().replace("friction = 0.5",
 HARDEST = dict(mass=0.062, grasp_force=30.0, finger_friction=1.0)
 
 
-def _replay(exe, tmp, name, flags):
+BOUNDARY = pathlib.Path(__file__).resolve().parent / "data" / "t-interval-boundary.plan.json"
+
+
+def _replay(exe, tmp, name, flags, recorded=None):
     task = tmp / "t.toml"
     task.write_text(T)
     plan, motion = tmp / f"{name}.plan.json", tmp / f"{name}.motion.json"
-    subprocess.run([exe, "plan", str(task), "-o", str(plan), *flags], check=True, capture_output=True)
+    if recorded is None:
+        subprocess.run([exe, "plan", str(task), "-o", str(plan), *flags], check=True, capture_output=True)
+    else:
+        plan.write_text(recorded.read_text())
     subprocess.run([exe, "execute", str(task), str(plan), "-o", str(motion)], check=True, capture_output=True)
     resolved = json.loads(subprocess.run([exe, "check", str(task), "--json"], check=True,
                                          capture_output=True, text=True).stdout)
@@ -37,7 +45,7 @@ def test_the_default_margin_holds_where_the_boundary_creeps(fixtureless_bin, tmp
     assert max(s.max_dx_mm for s in r.segments) < 0.2
     assert max(s.max_dz_mm for s in r.segments) < 0.1
 
-    edge, r0 = _replay(fixtureless_bin, tmp_path, "edge", ["--cone-margin", "0", "--preferred-cone-margin", "0"])
+    edge, r0 = _replay(fixtureless_bin, tmp_path, "edge", [], recorded=BOUNDARY)
     assert "cone_margin" not in edge and edge["pusher_switches"] == 1
     assert not r0.grasp_lost  # it creeps, it does not fall
     stem = [s for s in r0.segments if s.pusher == "stem-bottom"]

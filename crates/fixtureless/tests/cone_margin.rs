@@ -122,9 +122,15 @@ fn a_margin_plans_as_the_lower_friction_would() {
 
 #[test]
 fn verify_rejects_a_margin_the_pushes_do_not_keep() {
-    // The T with μ_p = [0.4, 0.6]: its margin-0 plan ends a push on a
-    // cone's edge (the plan that crept in MuJoCo, docs/task-format.md).
-    let t = loaded(&T.replace("friction = 0.5", "friction = [0.4, 0.6]"));
+    // The suite's slippery rectangle: its margin-0 plan ends a push on a
+    // cone's edge. (The T with μ_p = [0.4, 0.6], whose margin-0 plan crept
+    // in MuJoCo, docs/task-format.md, did too until the first pushes' ends
+    // and middles were tried in turn: its margin-0 plan now keeps 0.5.)
+    let (name, toml) = fixtureless::examples::HARD
+        .iter()
+        .find(|(name, _)| *name == "rectangle-low-friction")
+        .expect("the suite's slippery rectangle");
+    let t = LoadedTask::from_toml_str(toml, name).unwrap();
     let mut file = plan(&t, 0.0);
     let resolved = file.resolve(&t.task, "p.json").unwrap();
     let kept = kept_margin(&t.task, &resolved).unwrap();

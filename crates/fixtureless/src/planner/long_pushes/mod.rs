@@ -8,9 +8,9 @@
 //! pusher's *fan* is a handful of twist directions in its robust motion
 //! cone (its generators pulled slightly inwards, their sum, the projection
 //! of the twist to the goal, seeded random mixtures and, in wider rounds,
-//! the cone's pure translations); each direction is
-//! pushed as far as it stays valid (a prefix of a valid straight push is
-//! valid, so the longest one is found by bisection with the exact
+//! the cone's pure translations); each direction is pushed as far as it
+//! stays valid (a prefix of a valid straight push is valid, so the longest
+//! one is found by bisection with the exact
 //! [`crate::model::MotionValidator`]). The search is bidirectional in its
 //! last push: poses from which one straight push reaches the goal are
 //! found the same way, backwards from the goal, and every kept pose tries a
@@ -24,10 +24,10 @@
 //! layer that reaches the goal ends the search, after the rest of the layer
 //! has had its chance at fewer switches. Every kept pose joins the
 //! search's [`Roadmap`], which T-RRT* takes when the search is done
-//! ([`SegmentSearch::into_parts`]): a plan more than one switch above the proven bound is T-RRT*'s to
-//! improve ([`super::TrrtStar`]), and when the search fails (the beam dies
-//! out, or its layers or the budget run out) T-RRT* starts from a roadmap
-//! of long pushes.
+//! ([`SegmentSearch::into_parts`]): a plan more than one switch above the
+//! proven bound is T-RRT*'s to improve ([`super::TrrtStar`]), and when the
+//! search fails (the beam dies out, or its layers or the budget run out)
+//! T-RRT* starts from a roadmap of long pushes.
 //!
 //! Related: minimum-link paths in polygons (S. Suri, CVGIP 35, 1986) grow
 //! the same "reachable with k links" layers; here the links are constrained
@@ -55,8 +55,8 @@ use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
 pub(super) const STOPS: usize = 6;
 /// Backward poses each kept forward pose tries to reach.
 const BACKWARD_TRIES: usize = 6;
-/// Rounds per layer that continue each kept pose with its own pusher (six,
-/// not three: 658 -> 632 median switches, 192 family parts; docs/measured.md).
+/// Rounds per layer that continue each kept pose with its own pusher (six, not
+/// three: 658 -> 632 median switches, 192 family parts; docs/measured.md).
 const SEGMENT_ROUNDS: usize = 6;
 
 /// A pose kept by the search.
@@ -196,10 +196,10 @@ impl SegmentSearch<'_, '_> {
                 rng,
             );
             if heuristic.is_none() && least == 2 {
-                // Before paying for the heuristic: the ends of the first
-                // pushes may reach the goal with the one switch needed.
-                'pre: for f in [1.0, 0.5] {
-                    for &(k, j, d, s) in &raw {
+                // Before paying for the heuristic: each first push's end,
+                // then its middle, may reach the goal with the one switch.
+                'pre: for &(k, j, d, s) in &raw {
+                    for f in [1.0, 0.5] {
                         let w = d.scale(f * s);
                         let q = self.map.tree.node(k.node).q.step(w);
                         let gd = space.goal.distance(&space.metric, q);

@@ -28,6 +28,26 @@ fn switches(args: &[&str]) -> (u64, String) {
     )
 }
 
+/// Plans `task` with `iterations` (the time limit high, so the budget is
+/// the iterations: the same plans on any machine), asserts the
+/// many-switches note offers ten times the budget with `--stop budget`,
+/// and that following it gives fewer switches.
+fn many_switches_hint_helps(task: &str, iterations: u64) {
+    let (few, many) = (iterations.to_string(), (10 * iterations).to_string());
+    let plan = |max: &str, time: &str, stop: &[&str]| {
+        let mut a = vec!["plan", task, "--time-limit", time, "--max-iterations", max];
+        a.extend(stop);
+        switches(&a)
+    };
+    let (k, err) = plan(&few, "600", &[]);
+    let hint = format!(
+        "What may help: a larger budget (e.g. --max-iterations {many}, --time-limit 6000) with `--stop budget`"
+    );
+    assert!(err.contains(&hint), "{k} switches: {err}");
+    let (k_followed, _) = plan(&many, "6000", &["--stop", "budget"]);
+    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+}
+
 #[test]
 fn the_many_switches_hint_where_the_rounds_stopped_on_their_own_helps_too() {
     let dir = tempfile::tempdir().unwrap();
@@ -37,61 +57,13 @@ fn the_many_switches_hint_where_the_rounds_stopped_on_their_own_helps_too() {
     // parts of draws 1, 2 and 7; following it gives fewer switches on
     // this one (4), the same on the others. Going on to the same budget
     // gave fewer on none of them, so the note no longer offers that.
-    let task = family_file(&dir, 2, 45);
-    // Iteration budgets only, so the plans are the same on any machine.
-    let base = [
-        "plan",
-        task.as_str(),
-        "--time-limit",
-        "600",
-        "--max-iterations",
-        "20000",
-    ];
-    let (k, err) = switches(&base);
-    let hint = "What may help: a larger budget (e.g. --max-iterations 200000, --time-limit 6000) with `--stop budget`";
-    assert!(err.contains(hint), "{k} switches: {err}");
-    let (k_followed, _) = switches(&[
-        "plan",
-        task.as_str(),
-        "--time-limit",
-        "6000",
-        "--max-iterations",
-        "200000",
-        "--stop",
-        "budget",
-    ]);
-    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+    many_switches_hint_helps(&family_file(&dir, 2, 45), 20_000);
 }
 
 #[test]
 fn the_many_switches_hint_after_a_spent_budget_a_larger_one_gives_fewer_switches() {
     let dir = tempfile::tempdir().unwrap();
-    let task = family_file(&dir, 1, 30); // a U section
-    let (k, err) = switches(&[
-        "plan",
-        task.as_str(),
-        "--time-limit",
-        "600",
-        "--max-iterations",
-        "2000",
-    ]);
-    assert!(
-        err.contains(
-            "What may help: a larger budget (e.g. --max-iterations 20000, --time-limit 6000) with `--stop budget`"
-        ),
-        "{k} switches: {err}"
-    );
-    let (k_followed, _) = switches(&[
-        "plan",
-        task.as_str(),
-        "--time-limit",
-        "6000",
-        "--max-iterations",
-        "20000",
-        "--stop",
-        "budget",
-    ]);
-    assert!(k_followed < k, "{k} switches, {k_followed} with the hint");
+    many_switches_hint_helps(&family_file(&dir, 1, 30), 2_000); // a U section
 }
 
 #[test]

@@ -246,6 +246,7 @@ fn check_inputs(plan: &Plan, settings: &ExecuteSettings) -> Result<(), Error> {
 pub fn execute(verified: &VerifiedPlan<'_>, settings: &ExecuteSettings) -> Result<Motion, Error> {
     let (task, plan) = (verified.task(), verified.plan());
     check_inputs(plan, settings)?;
+    let plan = &placement::continuous_angles(plan);
     let placements = placement::placements(task, plan);
     let (segments, transfers) = transfer::segments(task, plan, &placements, settings);
     let waypoints = timing::waypoints(&segments, settings)?;

@@ -3,7 +3,7 @@
 use super::*;
 use crate::examples::EXAMPLES;
 use crate::io::task_from_toml;
-use crate::model::Task;
+use crate::model::{PlanStep, Task};
 use crate::planner::TrrtStar;
 use crate::verify::verified;
 
@@ -104,6 +104,58 @@ fn gripper_path_is_continuous_and_time_increases() {
             // Speeds respect the limits (5 mm/s, 10°/s).
             let dt = b.t - a.t;
             assert!(d / dt <= 5.0 * 1.5 + 1e-6 && r / dt <= 10.0 * 1.5 + 1e-6);
+        }
+    }
+}
+
+#[test]
+fn a_push_written_a_whole_turn_off_the_one_before_keeps_the_gripper_continuous() {
+    // A plan may write a push's start angle 2π off the end of the push
+    // before (the square turned 180° against a deep ledge, seed 1, wrote
+    // 198.85° after -161.15°, the same pusher): the gripper turned a whole
+    // turn in one waypoint during a push, and in MuJoCo swept its finger
+    // through the ledge (moving the object's placement instead made the
+    // object's angle jump a whole turn). Here every step of the T's plan (a switch), and of
+    // the same plan with its first push split in two (the same pusher), is
+    // written 2π·k further on: the motion is the same.
+    let (task, plan, _) = motion(2);
+    let mut split = plan.clone();
+    let first = split.steps[0];
+    let half = first.twist.scale(0.5);
+    let mid = first.from.step(half);
+    split.steps[0] = PlanStep {
+        to: mid,
+        twist: half,
+        ..first
+    };
+    split.steps.insert(
+        1,
+        PlanStep {
+            from: mid,
+            twist: half,
+            ..first
+        },
+    );
+    let turn = 2.0 * std::f64::consts::PI;
+    for plan in [plan, split] {
+        let run =
+            |p: Plan| execute(&verified(&task, p).unwrap(), &ExecuteSettings::default()).unwrap();
+        let mut shifted = plan.clone();
+        for (k, st) in shifted.steps.iter_mut().enumerate() {
+            st.from.theta += turn * k as f64;
+            st.to.theta += turn * k as f64;
+        }
+        let (m, m2) = (run(plan), run(shifted));
+        assert_eq!(m2.waypoints.len(), m.waypoints.len());
+        let off = m2.waypoints[0].gripper.theta - m.waypoints[0].gripper.theta;
+        for (a, b) in m.waypoints.iter().zip(&m2.waypoints) {
+            assert!((a.gripper.x - b.gripper.x).abs() < 1e-9);
+            assert!((a.gripper.z - b.gripper.z).abs() < 1e-9);
+            let d = b.gripper.theta - a.gripper.theta - off;
+            assert!(d.abs() < 1e-9, "{d} rad off at {} s", b.t);
+            // The object's angle in the world too (MuJoCo's replay
+            // interpolates it between waypoints).
+            assert!((a.object.theta - b.object.theta).abs() < 1e-9);
         }
     }
 }

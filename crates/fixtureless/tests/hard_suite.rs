@@ -40,6 +40,27 @@ fn every_solved_plan_of_the_suite_verifies_and_executes() {
                 continue;
             }
             solved += 1;
+            // The angles run on from the start: each push starts at the
+            // angle the last ended at and turns by its twist (the square
+            // turned 180°, seed 1, wrote a push's end at 198.85° for
+            // -161.15°, and `execute` turned the gripper a whole turn).
+            let steps = &out.plan.steps;
+            for (i, st) in steps.iter().enumerate() {
+                let turned = st.from.theta + st.twist.omega;
+                assert!(
+                    (st.to.theta - turned).abs() < 1e-9,
+                    "{} seed {seed} step {i}",
+                    task.name
+                );
+                if i > 0 {
+                    assert_eq!(
+                        st.from.theta,
+                        steps[i - 1].to.theta,
+                        "{} seed {seed} step {i}",
+                        task.name
+                    );
+                }
+            }
             let report = fixtureless::verify::verify(&task, &out.plan);
             assert!(
                 report.ok(),

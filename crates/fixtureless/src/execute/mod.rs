@@ -246,7 +246,12 @@ fn check_inputs(plan: &Plan, settings: &ExecuteSettings) -> Result<(), Error> {
 pub fn execute(verified: &VerifiedPlan<'_>, settings: &ExecuteSettings) -> Result<Motion, Error> {
     let (task, plan) = (verified.task(), verified.plan());
     check_inputs(plan, settings)?;
-    let plan = &placement::continuous_angles(plan);
+    // A whole turn read into a plan's angles would turn the gripper a
+    // whole turn in one waypoint (the plan of another version, or written
+    // by hand: the planner's own are continuous already).
+    let mut plan = plan.clone();
+    crate::model::continuous_angles(&mut plan.steps);
+    let plan = &plan;
     let placements = placement::placements(task, plan);
     let (segments, transfers) = transfer::segments(task, plan, &placements, settings);
     let waypoints = timing::waypoints(&segments, settings)?;

@@ -12,26 +12,6 @@ fn unwrap_near(a: f64, reference: f64) -> f64 {
     a + 2.0 * PI * ((reference - a) / (2.0 * PI)).round()
 }
 
-/// The plan with each push's angles written on from the end of the push
-/// before. A plan may write a push's start angle `2πk` off the end of the
-/// push before (the same configuration: `verify` compares poses, not angle
-/// representations; the square turned 180° against a deep ledge, seed 1,
-/// wrote 198.85° after −161.15°). The gripper's angle is the placement's
-/// less the configuration's, so without this it turned a whole turn in one
-/// waypoint during a push (in MuJoCo sweeping a finger through the ledge),
-/// or a whole turn more in a transfer.
-pub(crate) fn continuous_angles(plan: &Plan) -> Plan {
-    let mut out = plan.clone();
-    for i in 1..out.steps.len() {
-        let end = out.steps[i - 1].at(1.0).theta;
-        let st = &mut out.steps[i];
-        let shift = unwrap_near(st.from.theta, end) - st.from.theta;
-        st.from.theta += shift;
-        st.to.theta += shift;
-    }
-    out
-}
-
 /// The lowest world `z` of the object's vertices at world pose `g`.
 pub(crate) fn lowest(task: &Task, g: Pose) -> f64 {
     task.object

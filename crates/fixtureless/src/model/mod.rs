@@ -15,8 +15,8 @@ pub(crate) use carry::check_start_is_carried;
 pub use feature::{not_provided, object_pose_on_feature, Feature, FeatureKind};
 pub use goal::{GoalBox, GoalRegion};
 pub use plan::{
-    edge_cost, plan_cost, pusher_switches, Plan, PlanStep, Propagation, Segment, SAME_PUSHER_COST,
-    SWITCH_COST,
+    continuous_angles, edge_cost, plan_cost, pusher_switches, Plan, PlanStep, Propagation, Segment,
+    SAME_PUSHER_COST, SWITCH_COST,
 };
 pub use task::{
     describe_balance, Fingers, ObjectModel, PadFit, Task, Uncertainty, DEFAULT_ANGLE_TOLERANCE_DEG,

@@ -9,6 +9,7 @@
 use crate::dynamics::PhysicalParameters;
 use crate::se2::{Pose, Twist};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
 use std::fmt;
 
 /// Cost of an edge that keeps the parent's pusher (docs/design.md, "The
@@ -114,6 +115,27 @@ impl PlanStep {
     }
 }
 
+/// Writes each push's angles on from the push before: `from` at the angle
+/// the push before ends at, `to` at `from`'s angle plus the twist's turn
+/// (`from · exp(twist)` to the letter). A plan may write either `2πk` off
+/// (the same configurations: `verify` compares poses, not angle
+/// representations; a push onto the goal pose takes the goal's angle as
+/// written), and a whole turn read into it turns a gripper a whole turn in
+/// one waypoint (`execute`). The first `from` is kept.
+pub fn continuous_angles(steps: &mut [PlanStep]) {
+    let near = |a: f64, reference: f64| a + TAU * ((reference - a) / TAU).round();
+    let mut end: Option<f64> = None;
+    for st in steps {
+        if let Some(e) = end {
+            let shift = near(st.from.theta, e) - st.from.theta;
+            st.from.theta += shift;
+            st.to.theta += shift;
+        }
+        st.to.theta = near(st.to.theta, st.from.theta + st.twist.omega);
+        end = Some(st.to.theta);
+    }
+}
+
 /// A run of consecutive pushes with one pusher.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Segment {
@@ -200,6 +222,44 @@ mod tests {
         assert!((plan_cost([0, 0, 1, 1, 1]) - 2.3).abs() < 1e-12);
         assert_eq!(pusher_switches([0, 0, 1, 1, 0]), 2);
         assert_eq!(pusher_switches([]), 0);
+    }
+
+    #[test]
+    fn continuous_angles_takes_out_whole_turns_and_nothing_else() {
+        let turn = std::f64::consts::TAU;
+        let twist = Twist::new(1.0, 0.5, -0.3);
+        let a = Pose::new(0.0, 0.0, 3.0);
+        let b = a.step(twist);
+        let c = b.step(twist);
+        let written = |k1: f64, k2: f64| {
+            vec![
+                PlanStep {
+                    pusher: 0,
+                    from: a,
+                    to: Pose::new(b.x, b.z, b.theta + k1 * turn),
+                    twist,
+                },
+                PlanStep {
+                    pusher: 0,
+                    from: Pose::new(b.x, b.z, b.theta + k2 * turn),
+                    to: Pose::new(c.x, c.z, c.theta - turn),
+                    twist,
+                },
+            ]
+        };
+        let mut steps = written(1.0, -2.0);
+        continuous_angles(&mut steps);
+        assert_eq!(steps[0].from, a);
+        assert!((steps[0].to.theta - (3.0 - 0.3)).abs() < 1e-12);
+        assert_eq!(steps[1].from.theta, steps[0].to.theta);
+        assert!((steps[1].to.theta - (3.0 - 0.6)).abs() < 1e-12);
+        // Positions untouched, and angles already continuous kept to the bit.
+        assert_eq!((steps[1].to.x, steps[1].to.z), (c.x, c.z));
+        let mut plain = written(0.0, 0.0);
+        plain[1].to = c;
+        let before = plain.clone();
+        continuous_angles(&mut plain);
+        assert_eq!(plain, before);
     }
 
     #[test]

@@ -170,7 +170,7 @@ impl Roadmap {
     ) -> PlannerOutcome {
         let space = &pl.space;
         let closest = self.tree.closest_to_goal();
-        let (steps, cost) = match self.best.take() {
+        let (mut steps, cost) = match self.best.take() {
             Some(b) if status.is_solved() => b,
             _ => {
                 let s = self.tree.path_to(closest);
@@ -178,6 +178,9 @@ impl Roadmap {
                 (s, c)
             }
         };
+        // The tree's poses keep the angles they were made with (a push onto
+        // the goal takes the goal's): the plan's run on from its start.
+        crate::model::continuous_angles(&mut steps);
         let closest_q = if status.is_solved() {
             steps.last().map(|s| s.to).unwrap_or(space.task.start)
         } else {

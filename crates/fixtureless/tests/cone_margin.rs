@@ -65,12 +65,11 @@ fn default_plans_record_and_keep_a_margin() {
 
 #[test]
 fn the_preferred_margin_never_costs_a_switch() {
-    // It is kept for a plan with the proven fewest switches, or for the
-    // largest margin's plan where the minimum margin's has as many
-    // switches or more; otherwise the plan is the one held to the minimum
-    // margin, push for push (the attempts draw from their own generator).
+    // It is kept only for a plan with the proven fewest switches; where it
+    // finds none, the plan is the one held to the minimum margin, push for
+    // push (its attempt draws from its own generator).
     let d = PlannerSettings::default();
-    let (mut kept, mut above) = (0, 0);
+    let mut kept = 0;
     for index in 0..16 {
         let t = loaded(&family_task(2, index, None).unwrap());
         let with = plan_preferring(&t, d.cone_margin, d.preferred_cone_margin);
@@ -85,37 +84,12 @@ fn the_preferred_margin_never_costs_a_switch() {
         );
         if with.cone_margin > Some(d.cone_margin) {
             kept += 1;
-            if Some(with.pusher_switches) != with.switch_lower_bound {
-                above += 1;
-                assert_eq!(with.cone_margin, Some(d.preferred_cone_margin));
-            }
+            assert_eq!(Some(with.pusher_switches), with.switch_lower_bound);
         } else {
             assert_eq!(with.steps, without.steps, "{}", t.task.name);
         }
     }
     assert!(kept > 0 && kept < 16, "kept on {kept} of 16 parts");
-    assert!(
-        above > 0,
-        "no plan above the bound kept the preferred margin"
-    );
-}
-
-#[test]
-fn the_largest_margins_plan_above_the_bound_is_kept_where_the_minimum_margins_has_as_many_switches()
-{
-    // The suite's 24-gon, seed 2: the attempt at 0.4 finds a plan with one
-    // switch (a 0-switch plan was wanted), as does the plan held to 0.05.
-    // That plan was dropped, and the plan returned ran on the 0.05 cones.
-    let mut t = loaded(include_str!("../../../examples/tasks/hard/polygon-24.toml"));
-    t.settings.seed = 2;
-    let d = PlannerSettings::default();
-    let with = plan_preferring(&t, d.cone_margin, d.preferred_cone_margin);
-    let without = plan(&t, d.cone_margin);
-    assert_eq!(with.switch_lower_bound, Some(0));
-    assert_eq!((with.pusher_switches, without.pusher_switches), (1, 1));
-    assert_eq!(with.cone_margin, Some(d.preferred_cone_margin));
-    let resolved = with.resolve(&t.task, "p.json").unwrap();
-    assert!(kept_margin(&t.task, &resolved).unwrap() >= d.preferred_cone_margin - 2e-4);
 }
 
 #[test]

@@ -15,9 +15,6 @@
 //! stops at its first plan or gives up). The plan of the largest margin
 //! that found one cannot be beaten on switches and is returned (under the
 //! robot-time objective, when the plan held to `cone_margin` is not
-//! faster); otherwise the first attempt's plan above the bound, where it
-//! found one (its pushes into the goal may add segments) and the plan held
-//! to `cone_margin` has as many switches or more (under robot time: is no
 //! faster); otherwise the plan held to `cone_margin`.
 //! An attempt costs a layer or two of the search.
 
@@ -123,17 +120,15 @@ impl TrrtStar {
         };
         let robot_time = self.parts.run.objective == Objective::RobotTime;
         let time = |o: &PlannerOutcome| self.space.robot_time(&o.plan.steps, self.plan_record());
-        let switches = |o: &PlannerOutcome| o.plan.pusher_switches();
         let largest = self.at_margin(largest);
-        let attempt = largest.first_segments_plan(&mut own, &left(termination), bound + 1);
-        if let Some(first) = attempt.as_ref().filter(|f| switches(f) <= bound) {
+        if let Some(first) = largest.first_segments_plan(&mut own, &left(termination), bound + 1) {
             if !robot_time {
-                return done(first.clone());
+                return done(first);
             }
             // Robot time: the plan at the minimum margin may be faster.
             let plan = self.solve_at_margin(rng, &left(termination));
-            let keep_first = !plan.status.is_solved() || time(first) <= time(&plan);
-            return done(if keep_first { first.clone() } else { plan });
+            let keep_first = !plan.status.is_solved() || time(&first) <= time(&plan);
+            return done(if keep_first { first } else { plan });
         }
         // Otherwise the plan at the minimum margin, then the smaller
         // margins, smallest first, climbing while they find one (a failed
@@ -146,20 +141,6 @@ impl TrrtStar {
         // twice the plan (on the 192 parts no median switch count changed
         // for the cap).
         let plan = self.solve_at_margin(rng, &left(termination));
-        // The largest margin's plan above the bound (its layers stop short
-        // of more segments, its pushes into the goal may add some) costs nothing where the plan at the minimum
-        // margin has as many switches or more (under robot time: where it
-        // is no slower); it is kept unless a smaller margin below finds the
-        // proven fewest.
-        let no_worse = |f: &PlannerOutcome| {
-            !plan.status.is_solved()
-                || if robot_time {
-                    time(f) <= time(&plan)
-                } else {
-                    switches(f) <= switches(&plan)
-                }
-        };
-        let fallback = attempt.filter(|f| no_worse(f));
         let capped = |t: &Termination| Termination {
             max_iterations: t.max_iterations.min(plan.iterations.max(1)),
             ..t.remaining(started)
@@ -170,21 +151,18 @@ impl TrrtStar {
                 .at_margin(m)
                 .first_segments_plan(&mut own, &capped(termination), bound + 1)
             {
-                Some(f) if switches(&f) <= bound => first = Some(f),
-                _ => break,
+                Some(f) => first = Some(f),
+                None => break,
             }
         }
-        done(match (first, fallback) {
-            (Some(f), _) if !robot_time || !plan.status.is_solved() || time(&f) <= time(&plan) => f,
-            (_, Some(f)) => f,
+        done(match first {
+            Some(f) if !robot_time || !plan.status.is_solved() || time(&f) <= time(&plan) => f,
             _ => plan,
         })
     }
 
     /// The first plan of the fewest-switch search's first round (or of the
-    /// straight push to the goal), without T-RRT*, its layers searched up
-    /// to `max_segments` segments (the pushes into the goal from the last
-    /// layer may add more): `None` when it finds
+    /// straight push to the goal), without T-RRT*: `None` when it finds
     /// none, or when the start is invalid, already at the goal, or the
     /// propagation does not use the search (the planner at the minimum
     /// margin then says why).
@@ -220,7 +198,10 @@ impl TrrtStar {
         if search.map.best.is_none() {
             self.fewest_switches(&mut search, rng, termination, max_segments)?;
         }
-        search.map.best_switches()?;
+        let switches = search.map.best_switches()?;
+        if switches + 1 > max_segments {
+            return None; // found, but with more switches than wanted
+        }
         let fans = search.map.fans;
         Some(
             search

@@ -132,10 +132,8 @@ pub struct PlannerSettings {
     pub cone_margin: f64,
     /// A larger margin the planner tries first, then half of it and so
     /// on while above `cone_margin`, for a plan with the proven fewest
-    /// switches, kept when found, and its plan with more switches kept
-    /// where the plan held to `cone_margin` has as many (docs/design.md
-    /// §4, "margin"); not above `cone_margin`: no such attempt. In
-    /// `[0, 0.5)`.
+    /// switches, kept when found (docs/design.md §4, "margin"); not above
+    /// `cone_margin`: no such attempt. In `[0, 0.5)`.
     pub preferred_cone_margin: f64,
     /// Reject projected twists shorter than this fraction of the step.
     pub min_step_fraction: f64,

@@ -16,6 +16,12 @@
 use std::f64::consts::PI;
 use std::ops::Mul;
 
+/// The angle `a + 2πk` nearest `reference` (radians).
+#[inline]
+pub fn unwrap_near(a: f64, reference: f64) -> f64 {
+    a + 2.0 * PI * ((reference - a) / (2.0 * PI)).round()
+}
+
 /// Wraps an angle in radians to `(−π, π]`.
 #[inline]
 pub fn wrap_angle(theta: f64) -> f64 {

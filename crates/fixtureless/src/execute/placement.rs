@@ -2,15 +2,9 @@
 //! gripper's pose along the push (docs/design.md §7, "Pushes").
 
 use crate::model::{Plan, Task};
-use crate::se2::Pose;
-use std::f64::consts::PI;
+use crate::se2::{unwrap_near, Pose};
 
 pub use crate::model::object_pose_on_feature;
-
-/// The angle `a + 2πk` nearest `reference`.
-fn unwrap_near(a: f64, reference: f64) -> f64 {
-    a + 2.0 * PI * ((reference - a) / (2.0 * PI)).round()
-}
 
 /// The lowest world `z` of the object's vertices at world pose `g`.
 pub(crate) fn lowest(task: &Task, g: Pose) -> f64 {

@@ -7,9 +7,8 @@
 //! works on the [`Plan`].
 
 use crate::dynamics::PhysicalParameters;
-use crate::se2::{Pose, Twist};
+use crate::se2::{unwrap_near, Pose, Twist};
 use serde::{Deserialize, Serialize};
-use std::f64::consts::TAU;
 use std::fmt;
 
 /// Cost of an edge that keeps the parent's pusher (docs/design.md, "The
@@ -123,15 +122,14 @@ impl PlanStep {
 /// written), and a whole turn read into it turns a gripper a whole turn in
 /// one waypoint (`execute`). The first `from` is kept.
 pub fn continuous_angles(steps: &mut [PlanStep]) {
-    let near = |a: f64, reference: f64| a + TAU * ((reference - a) / TAU).round();
     let mut end: Option<f64> = None;
     for st in steps {
         if let Some(e) = end {
-            let shift = near(st.from.theta, e) - st.from.theta;
+            let shift = unwrap_near(st.from.theta, e) - st.from.theta;
             st.from.theta += shift;
             st.to.theta += shift;
         }
-        st.to.theta = near(st.to.theta, st.from.theta + st.twist.omega);
+        st.to.theta = unwrap_near(st.to.theta, st.from.theta + st.twist.omega);
         end = Some(st.to.theta);
     }
 }

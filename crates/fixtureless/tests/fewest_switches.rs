@@ -316,3 +316,24 @@ fn a_goal_one_push_reaches_within_its_tolerances_needs_no_switch() {
         );
     }
 }
+
+#[test]
+fn ranking_by_the_segments_to_go_finds_plans_with_fewer_switches() {
+    // The beam's third ranking counts the segments the pad still needs
+    // (`planner/pad_links.rs`). Without it, seed 1 gave a nut of the
+    // families (`bench --random 48 --random-seed 7`, part 12) 2 switches
+    // and a U section (part 18) 9; with it 1 and 7.
+    for (index, most) in [(12, 1), (18, 7)] {
+        let text = family_task(7, index, None).unwrap();
+        let loaded = LoadedTask::from_toml_str(&text, "family.toml").unwrap();
+        let s = settings(&loaded, 1, Stop::Converged, loaded.settings.max_iterations);
+        let out = solve(&loaded, s);
+        assert!(out.status.is_solved(), "{}", loaded.task.name);
+        let switches = out.plan.pusher_switches();
+        assert!(
+            switches <= most,
+            "{}: {switches} switches",
+            loaded.task.name
+        );
+    }
+}

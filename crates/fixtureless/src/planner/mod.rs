@@ -14,6 +14,7 @@ mod long_pushes;
 pub mod nearest;
 mod pad_cone;
 mod pad_distance;
+mod pad_links;
 mod preferred_margin;
 mod propagation;
 mod roadmap;

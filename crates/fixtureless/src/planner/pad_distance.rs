@@ -22,6 +22,27 @@ fn norm(x: f64, z: f64) -> f64 {
 /// Cells along the longer side of the object's bounding box.
 pub(crate) const MAX_CELLS_PER_SIDE: usize = 64;
 
+/// The pad's grid over `polygon`'s bounding box (at most
+/// [`MAX_CELLS_PER_SIDE`] square cells a side) and its free cells: those
+/// whose centre lies within half a cell diagonal of the polygon eroded by
+/// the pad's `radius` (optimistic, so narrow passages stay connected).
+pub(crate) fn pad_grid(polygon: &Polygon, radius: f64) -> (CellGrid, Vec<bool>) {
+    let (lo, hi) = polygon.bounding_box();
+    let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+    let cell = extent / MAX_CELLS_PER_SIDE as f64;
+    let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+    let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+    let slack = 0.5 * std::f64::consts::SQRT_2 * cell;
+    let grid = CellGrid {
+        origin: lo,
+        cell,
+        nx,
+        ny,
+    };
+    let free = cells_at_depth(polygon, &grid, radius - slack);
+    (grid, free)
+}
+
 /// Geodesic distance (mm) from a pad position to the goal's, over the
 /// pad's free region.
 #[derive(Debug, Clone)]
@@ -40,25 +61,13 @@ impl PadDistance {
     /// The distance field towards `goal` (the pad centre in the object
     /// frame, mm) for a pad of radius `radius` on `polygon`.
     pub fn new(polygon: &Polygon, radius: f64, goal: [f64; 2]) -> Self {
-        let (lo, hi) = polygon.bounding_box();
-        let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-        let cell = extent / MAX_CELLS_PER_SIDE as f64;
-        let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
-        let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
-        let slack = 0.5 * std::f64::consts::SQRT_2 * cell;
-        let grid = CellGrid {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-        };
-        let mut free = cells_at_depth(polygon, &grid, radius - slack);
+        let (grid, mut free) = pad_grid(polygon, radius);
         let mut field = PadDistance {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-            distance: vec![f64::INFINITY; nx * ny],
+            origin: grid.origin,
+            cell: grid.cell,
+            nx: grid.nx,
+            ny: grid.ny,
+            distance: vec![f64::INFINITY; grid.nx * grid.ny],
             goal,
         };
         let g = field.cell_of(goal);

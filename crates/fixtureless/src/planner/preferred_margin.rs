@@ -227,8 +227,8 @@ mod tests {
             let p = main.at_margin(m);
             assert!(std::sync::Arc::ptr_eq(&p.space.task, &main.space.task));
             assert!(std::sync::Arc::ptr_eq(
-                &p.space.pad_field,
-                &main.space.pad_field
+                &p.space.pad_field.distance,
+                &main.space.pad_field.distance
             ));
             assert_eq!(p.space.usable, main.space.usable);
             assert_eq!(p.space.min_switches, main.space.min_switches);

@@ -4,13 +4,14 @@
 //! the switches ([`switch_lower_bound`]).
 
 use super::pad_distance::PadDistance;
+use super::pad_links::PadFields;
 use super::settings::MarginSettings;
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::model::Propagation;
 use crate::model::{edge_cost, GoalRegion, MotionValidator, PushModel, Task};
 use crate::se2::{Metric, Pose, Twist};
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 /// The planning problem, owned (`Send + Sync + 'static`).
 #[derive(Debug, Clone)]
@@ -28,10 +29,10 @@ pub(crate) struct Space {
     pub model: PushModel,
     /// A proven lower bound on the pusher switches of any plan (0 or 1).
     pub min_switches: usize,
-    /// The pad's geodesic distance to the goal ([`Space::pad_distance`]),
-    /// built at first use and shared by the clones of this space (every
-    /// round and preferred margin of a solve); a new goal needs a new one.
-    pub pad_field: Arc<OnceLock<PadDistance>>,
+    /// The pad's fields towards the goal ([`PadFields`]), built at first
+    /// use and shared by the clones of this space (every round and
+    /// preferred margin of a solve); a new goal needs new ones.
+    pub pad_field: PadFields,
 }
 
 impl Space {
@@ -100,7 +101,7 @@ impl Space {
             usable,
             model,
             task,
-            pad_field: Arc::default(),
+            pad_field: PadFields::default(),
         })
     }
 
@@ -109,7 +110,7 @@ impl Space {
     /// once per goal (each round and margin building its own was 11 % of a
     /// square's plan).
     pub fn pad_distance(&self) -> &PadDistance {
-        self.pad_field.get_or_init(|| {
+        self.pad_field.distance.get_or_init(|| {
             let t = &self.task;
             let goal = self.goal.pose.finger_center();
             PadDistance::new(&t.object.polygon, t.fingers.radius, goal)
@@ -282,7 +283,7 @@ pub fn pad_can_reach(task: &Task, goal: &GoalRegion, pushers: &[usize]) -> bool 
 /// for a goal region, the spread of its pad positions
 /// ([`crate::model::GoalBox::pad_spread`], measured from the region's
 /// centre, to which `q`'s pad position adds its distance).
-pub(super) fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
+pub(crate) fn goal_slack(goal: &GoalRegion, q: Pose) -> f64 {
     let tolerances = goal.position_tolerance + goal.angle_tolerance * q.x.hypot(q.z) + 1e-9;
     match &goal.bounds {
         None => tolerances,

@@ -3,7 +3,7 @@
 //! layer's best poses for the next.
 
 use super::super::space::Space;
-use super::to_go::{Heuristic, ToGo, TURN_WEIGHTS};
+use super::to_go::{Heuristic, Ranking, ToGo};
 use super::SegmentSearch;
 use super::{Backward, Kept, STOPS};
 use crate::model::edge_cost;
@@ -34,13 +34,13 @@ pub(super) fn cell(space: &Space, q: Pose) -> (i64, i64, i64) {
 
 /// The `beam` best of a layer's poses, taken in turn from the rankings
 /// (all of them when there are no more).
-pub(super) fn best_of(mut layer: Vec<Kept>, beam: usize) -> Vec<Kept> {
+pub(super) fn best_of(mut layer: Vec<Kept>, beam: usize, rankings: &[Ranking]) -> Vec<Kept> {
     if layer.len() <= beam {
         return layer;
     }
     let mut out = Vec::with_capacity(beam);
     let mut taken = vec![false; layer.len()];
-    let orders: Vec<Vec<usize>> = TURN_WEIGHTS
+    let orders: Vec<Vec<usize>> = rankings
         .iter()
         .map(|&w| {
             let mut o: Vec<usize> = (0..layer.len()).collect();
@@ -94,7 +94,7 @@ impl SegmentSearch<'_, '_> {
                     (sm, heuristic.at(q.step(d.scale(sm))))
                 })
                 .collect();
-            for w in TURN_WEIGHTS {
+            for &w in heuristic.rankings() {
                 let best = along
                     .iter()
                     .copied()
@@ -109,7 +109,9 @@ impl SegmentSearch<'_, '_> {
             // some ranking.
             let parent = k.to_go;
             let improves = |t: ToGo| {
-                !same || parent.is_none_or(|p| TURN_WEIGHTS.iter().any(|&w| t.rank(w) < p.rank(w)))
+                !same
+                    || parent
+                        .is_none_or(|p| heuristic.rankings().iter().any(|&w| t.rank(w) < p.rank(w)))
             };
             for (sm, to_go) in stops {
                 if !improves(to_go) {
@@ -129,11 +131,13 @@ impl SegmentSearch<'_, '_> {
     }
 
     /// One child per cell no layer has seen, at most `beam`, taken in turn
-    /// from the rankings, best first; each joins the tree and tries the
+    /// from the heuristic's rankings, best first; each joins the tree and tries the
     /// goal, and the layer ends once a plan of at most `enough` segments
     /// (the proven fewest) is found. The cells are marked visited.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn keep(
         &mut self,
+        heuristic: &Heuristic,
         children: &[Child],
         visited: &mut HashSet<(i64, i64, i64)>,
         beam: usize,
@@ -142,7 +146,8 @@ impl SegmentSearch<'_, '_> {
         enough: usize,
     ) -> Vec<Kept> {
         let space = &self.planner.space;
-        let ranked: Vec<Vec<usize>> = TURN_WEIGHTS
+        let ranked: Vec<Vec<usize>> = heuristic
+            .rankings()
             .iter()
             .map(|&w| {
                 let mut order: Vec<usize> = (0..children.len()).collect();

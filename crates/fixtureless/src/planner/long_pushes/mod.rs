@@ -48,7 +48,7 @@ use fan::{backward_fan, fan, longest, reach};
 use layer::{best_of, cell};
 use rand::RngCore;
 use std::collections::HashSet;
-use to_go::{Heuristic, ToGo, FAN_PUSHERS, TURN_WEIGHTS};
+use to_go::{Heuristic, ToGo, FAN_PUSHERS};
 
 /// Points along a push at which the heuristic is sampled for a better
 /// stopping point than its end.
@@ -248,6 +248,7 @@ impl SegmentSearch<'_, '_> {
             // pusher's cones, and layer `k` holds what `k` segments reach.
             let children = self.children(&raw, heuristic, false);
             let mut next = self.keep(
+                heuristic,
                 &children,
                 &mut visited,
                 settings.beam,
@@ -258,17 +259,7 @@ impl SegmentSearch<'_, '_> {
             let mut grown = next.clone();
             // The layer's best rank under each ranking: growing goes on
             // while a round improves one of them.
-            let best = |poses: &[Kept]| -> Vec<f64> {
-                TURN_WEIGHTS
-                    .iter()
-                    .map(|&w| {
-                        poses
-                            .iter()
-                            .filter_map(|k| k.to_go.map(|t| t.rank(w)))
-                            .fold(f64::INFINITY, f64::min)
-                    })
-                    .collect()
-            };
+            let best = |poses: &[Kept]| heuristic.best_ranks(poses);
             let mut layer_best = best(&next);
             for _ in 0..SEGMENT_ROUNDS {
                 if grown.is_empty()
@@ -281,6 +272,7 @@ impl SegmentSearch<'_, '_> {
                 let raw = self.fans(&grown, Some(heuristic), settings, &mut pushers, true, rng);
                 let children = self.children(&raw, heuristic, true);
                 grown = self.keep(
+                    heuristic,
                     &children,
                     &mut visited,
                     settings.beam,
@@ -300,7 +292,7 @@ impl SegmentSearch<'_, '_> {
                     .map(|(r, b)| r.min(*b))
                     .collect();
             }
-            frontier = best_of(next, settings.beam);
+            frontier = best_of(next, settings.beam, heuristic.rankings());
         }
         match found {
             Some((_, g)) => {

@@ -3,12 +3,16 @@
 //! and the turn left), and the twist it would like to take.
 
 use super::super::pad_distance::PadDistance;
+use super::super::pad_links::PadLinks;
 use super::super::space::Space;
 use crate::se2::{wrap_angle, Pose, Twist};
 
 pub(super) struct Heuristic<'s> {
     /// The space's field ([`Space::pad_distance`]), built once per goal.
     pad: &'s PadDistance,
+    /// The segments the pad still needs.
+    links: &'s PadLinks,
+    rankings: Vec<Ranking>,
     goal_theta: f64,
     length: f64,
 }
@@ -19,33 +23,79 @@ pub(super) struct Heuristic<'s> {
 pub(super) struct ToGo {
     pad: f64,
     turn: f64,
+    /// The segments still needed ([`PadLinks`]).
+    links: f64,
 }
 
 impl ToGo {
-    /// The rank under weight `w` of the turn.
-    pub(super) fn rank(self, w: f64) -> f64 {
-        self.pad + w * self.turn
+    /// The rank under ranking `r`.
+    pub(super) fn rank(self, r: Ranking) -> f64 {
+        r.links * self.links + self.pad + r.turn * self.turn
     }
 }
 
-/// Weights of the turn in the two rankings that share the beam: the plain
-/// sum, and one that lets the pad travel first (a narrow passage may need
-/// the object turned on the way).
+/// One way to rank poses by what they have to go: the weight of the turn
+/// left, and the price of a segment still needed (mm).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Ranking {
+    turn: f64,
+    links: f64,
+}
+
+/// Weights of the turn in two of the rankings that share the beam: the
+/// plain sum, and one that lets the pad travel first (a narrow passage may
+/// need the object turned on the way). The third ranking adds the
+/// segments the pad still needs ([`PadLinks`]) at [`LINK_PRICE`] each.
 pub(super) const TURN_WEIGHTS: [f64; 2] = [1.0, 0.1];
+
+/// The price of a segment still needed, in object diameters of the pad's
+/// travel (0.3, 1 and 3 gave the same switches on 192 family parts within
+/// one: docs/measured.md, "Segments to go").
+const LINK_PRICE: f64 = 1.0;
 
 impl<'s> Heuristic<'s> {
     pub(super) fn new(space: &'s Space) -> Self {
+        let mut rankings: Vec<Ranking> = TURN_WEIGHTS
+            .iter()
+            .map(|&turn| Ranking { turn, links: 0.0 })
+            .collect();
+        rankings.push(Ranking {
+            turn: 1.0,
+            links: LINK_PRICE * space.task.object.polygon.diameter(),
+        });
         Heuristic {
             pad: space.pad_distance(),
+            links: space.pad_links(),
+            rankings,
             goal_theta: space.goal.pose.theta,
             length: space.metric.length,
         }
     }
 
+    /// The best rank of `poses` under each ranking.
+    pub(super) fn best_ranks(&self, poses: &[super::Kept]) -> Vec<f64> {
+        self.rankings
+            .iter()
+            .map(|&r| {
+                poses
+                    .iter()
+                    .filter_map(|k| k.to_go.map(|t| t.rank(r)))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect()
+    }
+
+    /// The rankings that share the beam.
+    pub(super) fn rankings(&self) -> &[Ranking] {
+        &self.rankings
+    }
+
     pub(super) fn at(&self, q: Pose) -> ToGo {
+        let p = q.finger_center();
         ToGo {
-            pad: self.pad.at(q.finger_center()),
+            pad: self.pad.at(p),
             turn: self.length * wrap_angle(q.theta - self.goal_theta).abs(),
+            links: f64::from(self.links.at(p)),
         }
     }
 

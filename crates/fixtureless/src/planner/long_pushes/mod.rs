@@ -20,7 +20,8 @@
 //! Layers are kept small by a beam: children are merged per cell of pad
 //! position and angle (cells an earlier layer visited are dropped: it got
 //! there with fewer pushes) and ranked by the pad's geodesic distance to its
-//! goal position ([`super::pad_distance`]) plus `L · |Δθ|`. The first
+//! goal position ([`super::pad_distance`]) plus `L · |Δθ|`, and by the
+//! segments the pad still needs ([`super::pad_links`]). The first
 //! layer that reaches the goal ends the search, after the rest of the layer
 //! has had its chance at fewer switches. Every kept pose joins the
 //! search's [`Roadmap`], which T-RRT* takes when the search is done

@@ -1,6 +1,7 @@
 //! The long-push search's sense of direction: how far a pose is from the
 //! goal (the pad's geodesic over the object, [`super::super::pad_distance`],
-//! and the turn left), and the twist it would like to take.
+//! the turn left, and the segments the pad still needs,
+//! [`super::super::pad_links`]), and the twist it would like to take.
 
 use super::super::pad_distance::PadDistance;
 use super::super::pad_links::PadLinks;

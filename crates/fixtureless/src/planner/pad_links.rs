@@ -288,6 +288,58 @@ mod tests {
         .unwrap()
     }
 
+    /// A U channel of the given outer width and height, arms and floor
+    /// `wall` thick.
+    fn u_of(width: f64, height: f64, wall: f64) -> Polygon {
+        let (w, h) = (0.5 * width, 0.5 * height);
+        Polygon::new(vec![
+            [-w, -h],
+            [w, -h],
+            [w, h],
+            [w - wall, h],
+            [w - wall, -h + wall],
+            [-w + wall, -h + wall],
+            [-w + wall, h],
+            [-w, h],
+        ])
+        .unwrap()
+    }
+
+    fn cone(angle: f64, mu: f64) -> ([f64; 2], [f64; 2], f64) {
+        let (s, c) = angle.sin_cos();
+        ([c, s], [-s, c], mu)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// More cones never need more segments: each layer of the larger
+        /// set holds the smaller set's (a bug in which cells a layer is
+        /// searched from would break it).
+        #[test]
+        fn another_cone_never_raises_a_count(
+            width in 40.0..90.0f64,
+            height in 30.0..70.0f64,
+            wall in 9.0..14.0f64,
+            angles in proptest::collection::vec(0.0..std::f64::consts::TAU, 1..5),
+            mus in proptest::collection::vec(0.1..1.0f64, 5),
+            extra in 0.0..std::f64::consts::TAU,
+            goal_x in -0.4..0.4f64,
+        ) {
+            let polygon = u_of(width, height, wall);
+            let goal = [goal_x * width, -0.5 * height + 0.5 * wall];
+            let few: Vec<_> = angles.iter().zip(&mus).map(|(&a, &m)| cone(a, m)).collect();
+            let mut more = few.clone();
+            more.push(cone(extra, mus[4]));
+            let a = PadLinks::new(&polygon, 4.0, goal, 0.5, &few);
+            let b = PadLinks::new(&polygon, 4.0, goal, 0.5, &more);
+            proptest::prop_assert_eq!(a.links.len(), b.links.len());
+            for (i, (&x, &y)) in a.links.iter().zip(&b.links).enumerate() {
+                proptest::prop_assert!(y <= x, "cell {}: {} with the extra cone, {} without", i, y, x);
+            }
+        }
+    }
+
     #[test]
     fn one_cone_per_leg_counts_the_legs_around_a_u_channel() {
         // Cones along ±x and ±z only (μ 0.1): from the top of one arm to

@@ -33,6 +33,17 @@ impl CellGrid {
             self.origin[1] + (iy as f64 + 0.5) * self.cell,
         ]
     }
+
+    /// The row-major index of the cell holding `p`, clamped to the grid
+    /// (a point outside takes the nearest border cell).
+    #[inline]
+    pub fn cell_of(&self, p: [f64; 2]) -> usize {
+        let ix = ((p[0] - self.origin[0]) / self.cell).floor();
+        let iy = ((p[1] - self.origin[1]) / self.cell).floor();
+        let ix = (ix.max(0.0) as usize).min(self.nx - 1);
+        let iy = (iy.max(0.0) as usize).min(self.ny - 1);
+        iy * self.nx + ix
+    }
 }
 
 /// Per cell of `grid`: whether `polygon.signed_distance(centre) >= depth`

@@ -121,11 +121,13 @@ impl PadDistance {
     }
 
     fn cell_of(&self, p: [f64; 2]) -> usize {
-        let ix = ((p[0] - self.origin[0]) / self.cell).floor();
-        let iy = ((p[1] - self.origin[1]) / self.cell).floor();
-        let ix = (ix.max(0.0) as usize).min(self.nx - 1);
-        let iy = (iy.max(0.0) as usize).min(self.ny - 1);
-        iy * self.nx + ix
+        CellGrid {
+            origin: self.origin,
+            cell: self.cell,
+            nx: self.nx,
+            ny: self.ny,
+        }
+        .cell_of(p)
     }
 
     /// The geodesic distance (mm) from pad position `p` to the goal's: the

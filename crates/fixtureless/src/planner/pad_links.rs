@@ -137,7 +137,7 @@ impl PadLinks {
         let size = b.width * (grid.ny + 2 * REACH as usize);
         let mut links = vec![UNREACHED; size];
         let mut free = vec![false; size];
-        let g = cell_of(&grid, goal);
+        let g = grid.cell_of(goal);
         let near = slack + 0.5 * std::f64::consts::SQRT_2 * grid.cell;
         let mut cells = Vec::new();
         for iy in 0..grid.ny {
@@ -148,7 +148,7 @@ impl PadLinks {
                 }
                 let i = b.index(ix, iy);
                 free[i] = true;
-                cells.push((ix, iy, i));
+                cells.push(i);
                 let c = grid.centre(ix, iy);
                 if k == g || (c[0] - goal[0]).hypot(c[1] - goal[1]) <= near {
                     links[i] = 0;
@@ -163,11 +163,7 @@ impl PadLinks {
         // free cells, to a cell of layer `k − 1` (only those: a cell that
         // leads to an older layer is in an older layer itself), found by a
         // search backwards from that layer, through cells of any layer.
-        let mut frontier: Vec<usize> = cells
-            .iter()
-            .map(|c| c.2)
-            .filter(|&i| links[i] == 0)
-            .collect();
+        let mut frontier: Vec<usize> = cells.iter().copied().filter(|&i| links[i] == 0).collect();
         let mut left = cells.len() - frontier.len();
         let (mut seen, mut mark) = (vec![0u32; size], 0u32);
         let mut queue = Vec::new();
@@ -221,7 +217,7 @@ impl PadLinks {
     /// one more than any count where none is known.
     pub fn at(&self, p: [f64; 2]) -> u16 {
         let b = Bordered::of(&self.grid);
-        let k = cell_of(&self.grid, p);
+        let k = self.grid.cell_of(p);
         let i = b.index(k % self.grid.nx, k / self.grid.nx);
         if self.links[i] != UNREACHED {
             return self.links[i];
@@ -235,14 +231,6 @@ impl PadLinks {
         }
         best
     }
-}
-
-fn cell_of(grid: &CellGrid, p: [f64; 2]) -> usize {
-    let ix = ((p[0] - grid.origin[0]) / grid.cell).floor();
-    let iy = ((p[1] - grid.origin[1]) / grid.cell).floor();
-    let ix = (ix.max(0.0) as usize).min(grid.nx - 1);
-    let iy = (iy.max(0.0) as usize).min(grid.ny - 1);
-    iy * grid.nx + ix
 }
 
 impl Space {
@@ -273,36 +261,26 @@ mod tests {
     use super::*;
     use crate::geometry::Polygon;
 
-    /// A 60 × 40 block with a 36 × 24 groove from the top.
-    fn u_channel() -> Polygon {
-        Polygon::new(vec![
-            [-30.0, -20.0],
-            [30.0, -20.0],
-            [30.0, 20.0],
-            [18.0, 20.0],
-            [18.0, -4.0],
-            [-18.0, -4.0],
-            [-18.0, 20.0],
-            [-30.0, 20.0],
-        ])
-        .unwrap()
-    }
-
-    /// A U channel of the given outer width and height, arms and floor
-    /// `wall` thick.
-    fn u_of(width: f64, height: f64, wall: f64) -> Polygon {
+    /// A U channel of the given outer width and height, its arms `arm`
+    /// and its floor `floor` thick.
+    fn u_of(width: f64, height: f64, arm: f64, floor: f64) -> Polygon {
         let (w, h) = (0.5 * width, 0.5 * height);
         Polygon::new(vec![
             [-w, -h],
             [w, -h],
             [w, h],
-            [w - wall, h],
-            [w - wall, -h + wall],
-            [-w + wall, -h + wall],
-            [-w + wall, h],
+            [w - arm, h],
+            [w - arm, -h + floor],
+            [-w + arm, -h + floor],
+            [-w + arm, h],
             [-w, h],
         ])
         .unwrap()
+    }
+
+    /// A 60 × 40 block with a 36 × 24 groove from the top.
+    fn u_channel() -> Polygon {
+        u_of(60.0, 40.0, 12.0, 16.0)
     }
 
     fn cone(angle: f64, mu: f64) -> ([f64; 2], [f64; 2], f64) {
@@ -326,7 +304,7 @@ mod tests {
             extra in 0.0..std::f64::consts::TAU,
             goal_x in -0.4..0.4f64,
         ) {
-            let polygon = u_of(width, height, wall);
+            let polygon = u_of(width, height, wall, wall);
             let goal = [goal_x * width, -0.5 * height + 0.5 * wall];
             let few: Vec<_> = angles.iter().zip(&mus).map(|(&a, &m)| cone(a, m)).collect();
             let mut more = few.clone();

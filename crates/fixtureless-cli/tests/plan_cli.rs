@@ -436,7 +436,8 @@ fn an_unreachable_goal_is_explained_with_the_pushers_that_would_reach_it() {
     );
     // No advice to spend more budget on it.
     assert!(!err.contains("a larger budget"), "{err}");
+    // `check` says the same, where it gave a bound of 1 before.
     let o = run(&["check", "examples/tasks/hard/l-bracket.toml"]);
     assert!(String::from_utf8_lossy(&o.stdout)
-        .contains("pusher switches needed (robust planning): at least 1"));
+        .contains("pusher switches needed (robust planning): no plan can exist"));
 }

@@ -6,12 +6,15 @@
 //! end unsolved on its budget, which is part of the figure); `box_cones`
 //! plans the hard L-bracket and U-channel under box cones (seeds 1–10 in
 //! turn); `pushers` plans one regrasp of a rounded square with 8 to 132
-//! faces, all pushers.
+//! faces, all pushers; `switch_bound` proves the switch bound of four
+//! tasks of `tasks/hard/` (the grid of `planner/switch_bound/`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fixtureless::examples::EXAMPLES;
 use fixtureless::io::LoadedTask;
-use fixtureless::planner::{plan_many, BatchOptions, Propagation, Query, TrrtStar};
+use fixtureless::planner::{
+    plan_many, switch_lower_bound, BatchOptions, Propagation, Query, TrrtStar,
+};
 use std::sync::Arc;
 
 fn planner(c: &mut Criterion) {
@@ -159,5 +162,33 @@ fn pushers(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, planner, batch, hard, box_cones, pushers);
+/// The switch bound with the pad kept on the object: the grid and its
+/// layers (3 to 24 cones).
+fn switch_bound(c: &mut Criterion) {
+    let mut g = c.benchmark_group("switch_bound");
+    for name in [
+        "u-channel",
+        "polygon-24",
+        "rectangle-low-friction",
+        "trapezoid",
+    ] {
+        let path = format!("{}/tasks/hard/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let task = LoadedTask::load(std::path::Path::new(&path)).unwrap().task;
+        let (goal, usable) = (task.goal_region(), task.usable_pushers());
+        g.bench_function(name, |b| {
+            b.iter(|| switch_lower_bound(&task, &goal, &usable))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    planner,
+    batch,
+    hard,
+    box_cones,
+    pushers,
+    switch_bound
+);
 criterion_main!(benches);

@@ -12,3 +12,21 @@ pub(crate) fn proptest_config() -> Config {
         ..Config::default()
     }
 }
+
+/// A U section of the given outer width and height (mm), centred on the
+/// origin, its arms `arm` and its floor `floor` thick, the groove open
+/// towards `+z`.
+pub(crate) fn u_section(width: f64, height: f64, arm: f64, floor: f64) -> crate::geometry::Polygon {
+    let (w, h) = (0.5 * width, 0.5 * height);
+    crate::geometry::Polygon::new(vec![
+        [-w, -h],
+        [w, -h],
+        [w, h],
+        [w - arm, h],
+        [w - arm, -h + floor],
+        [-w + arm, -h + floor],
+        [-w + arm, h],
+        [-w, h],
+    ])
+    .expect("a U section with arms and floor thinner than the block is a valid polygon")
+}

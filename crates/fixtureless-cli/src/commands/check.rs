@@ -118,11 +118,22 @@ pub fn report(task: &Task, settings: &PlannerSettings) -> String {
     let usable = task.usable_pushers();
     let bound = if usable.is_empty() {
         "no usable pusher".to_string()
-    } else if fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) > 0 {
-        "at least 1 (no single usable pusher can slide the pad from its start to its goal position)"
-            .to_string()
+    } else if !fixtureless::planner::pad_can_reach(task, &task.goal_region(), &usable)
+        || fixtureless::planner::segments_needed(task, &task.goal_region(), &usable)
+            == Some(fixtureless::planner::PadReach::Never)
+    {
+        "no plan can exist (the pad, kept on the object, cannot reach its goal position from its start with the usable pushers' cones, in any number of runs of pushes)".to_string()
     } else {
-        "no lower bound (a single usable pusher's cone contains the pad's displacement)".to_string()
+        match fixtureless::planner::switch_lower_bound(task, &task.goal_region(), &usable) {
+            0 => "no lower bound (a single usable pusher's cone contains the pad's displacement)"
+                .to_string(),
+            1 => "at least 1 (no single usable pusher can slide the pad from its start to its goal position)"
+                .to_string(),
+            k => format!(
+                "at least {k} (the pad, kept on the object, needs {} runs of pushes from its start to its goal position, each inside one usable pusher's cone)",
+                k + 1
+            ),
+        }
     };
     let _ = writeln!(s, "pusher switches needed (robust planning): {bound}");
     let m = settings.cone_margin;

@@ -73,7 +73,7 @@ pub fn diagnose(
     let robust = o.plan.propagation() == crate::model::Propagation::RobustCones;
     let needs_switch = robust
         && !usable.is_empty()
-        && super::space::switch_lower_bound(task, &task.goal_region(), &usable) > 0;
+        && super::switch_bound::switch_lower_bound(task, &task.goal_region(), &usable) > 0;
     let goal = task.goal_region();
     let unreachable =
         robust && !usable.is_empty() && !super::space::pad_can_reach(task, &goal, &usable);

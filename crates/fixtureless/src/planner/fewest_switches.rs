@@ -91,7 +91,8 @@ impl TrrtStar {
                 stale = 0;
             }
             // The proven fewest switches cannot be beaten on switches.
-            let proven = s.objective == Objective::Switches && now == Some(bound);
+            let proven = s.objective == Objective::Switches
+                && now.is_some_and(|k| self.space.proves_fewest(k));
             if proven || (now.is_some() && s.stop == Stop::First) {
                 return Some(PlannerStatus::Solved);
             }

@@ -137,7 +137,7 @@ impl Space {
     /// The pushes into the tolerances of [`Space::connect_goal`], robust
     /// cones only: a pusher is tried only when the pads' displacement to
     /// the goal comes within the goal's slack of its Coulomb cone (a
-    /// necessary condition, as in [`super::space::switch_lower_bound`]).
+    /// necessary condition, as in [`super::switch_bound::switch_lower_bound`]).
     fn connect_within_tolerance(
         &self,
         from: Pose,

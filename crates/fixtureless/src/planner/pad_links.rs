@@ -4,7 +4,7 @@
 //!
 //! Along a robust push with pusher `j` the pad slides over the object
 //! inside `−cone(n_j ± μ_j t_j)` (docs/design.md §4; the bound of
-//! [`super::space::switch_lower_bound`]), whatever the object's angle, and
+//! [`super::switch_bound::switch_lower_bound`]), whatever the object's angle, and
 //! so along a whole segment (several pushes with `j`, curved): a segment
 //! moves the pad along a path whose every step lies in that cone. On the
 //! pad's grid ([`super::pad_distance::pad_grid`]) layer `k` of this field
@@ -26,14 +26,17 @@ use super::space::{goal_slack, Space};
 use crate::geometry::raster::CellGrid;
 use std::sync::{Arc, OnceLock};
 
-/// The heuristics' fields over the pad's grid, towards one goal, each
-/// built at first use and shared by the clones of a space.
+/// The heuristics' fields over the pad's grid, and the proven switch
+/// bound, towards one goal, each built at first use and shared by the
+/// clones of a space.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct PadFields {
     /// The geodesic distance ([`Space::pad_distance`]).
     pub distance: Arc<OnceLock<PadDistance>>,
     /// The segment counts ([`Space::pad_links`]).
     pub links: Arc<OnceLock<PadLinks>>,
+    /// The proven switch bound ([`Space::switches_proven`]).
+    pub bound: Arc<OnceLock<usize>>,
 }
 
 /// Longest grid step of a cone, in cells (either axis).
@@ -261,22 +264,7 @@ mod tests {
     use super::*;
     use crate::geometry::Polygon;
 
-    /// A U channel of the given outer width and height, its arms `arm`
-    /// and its floor `floor` thick.
-    fn u_of(width: f64, height: f64, arm: f64, floor: f64) -> Polygon {
-        let (w, h) = (0.5 * width, 0.5 * height);
-        Polygon::new(vec![
-            [-w, -h],
-            [w, -h],
-            [w, h],
-            [w - arm, h],
-            [w - arm, -h + floor],
-            [-w + arm, -h + floor],
-            [-w + arm, h],
-            [-w, h],
-        ])
-        .unwrap()
-    }
+    use crate::testing::u_section as u_of;
 
     /// A 60 × 40 block with a 36 × 24 groove from the top.
     fn u_channel() -> Polygon {

@@ -181,6 +181,16 @@ impl Roadmap {
         // The tree's poses keep the angles they were made with (a push onto
         // the goal takes the goal's): the plan's run on from its start.
         crate::model::continuous_angles(&mut steps);
+        // The deeper bound costs a grid search: asked for only where the
+        // straight one leaves a gap of two or more.
+        let switches = pusher_switches(steps.iter().map(|s| s.pusher));
+        // (A run that ends without a plan asks for it at its end,
+        // [`TrrtStar::solve_with_rng_until`].)
+        let switch_lower_bound = if status.is_solved() && space.seeks_deeper(switches) {
+            space.switches_proven()
+        } else {
+            space.min_switches
+        };
         let closest_q = if status.is_solved() {
             steps.last().map(|s| s.to).unwrap_or(space.task.start)
         } else {
@@ -194,7 +204,7 @@ impl Roadmap {
                 ..pl.plan_record()
             },
             cost,
-            switch_lower_bound: space.min_switches,
+            switch_lower_bound,
             cone_margin: pl.parts.margins.cone_margin,
             closest_distance: space.goal.distance(&space.metric, closest_q),
             closest: closest_q,

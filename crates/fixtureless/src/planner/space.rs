@@ -1,11 +1,12 @@
 //! What the planner knows of the problem (OMPL's `SpaceInformation`): the
 //! task, the goal region, the motion validator, the metric, the pushers it
-//! may use, the rule that makes a push valid, and a proven lower bound on
-//! the switches ([`switch_lower_bound`]).
+//! may use, the rule that makes a push valid, and the straight lower bound
+//! on the switches (the deeper one: [`super::switch_bound`]).
 
 use super::pad_distance::PadDistance;
 use super::pad_links::PadFields;
 use super::settings::MarginSettings;
+use super::switch_bound::{straight_switch_bound, switch_lower_bound};
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::model::Propagation;
@@ -81,7 +82,7 @@ impl Space {
         };
         let min_switches = match model {
             PushModel::RobustCone => {
-                super::space::switch_lower_bound(&task, &task.goal_region(), &usable)
+                super::switch_bound::straight_switch_bound(&task, &task.goal_region(), &usable)
             }
             PushModel::StablePush(_) | PushModel::BoxCones(_) => 0,
         };
@@ -204,29 +205,6 @@ impl Space {
     }
 }
 
-/// A lower bound on the switches of any robust plan from `start` to the
-/// goal region: 1 when no single usable pusher can carry the pad there, else
-/// 0.
-///
-/// Along a push with pusher `j` the velocity `u` of the object at the pad
-/// lies in the pusher's Coulomb cone `cone(n ± μ t)` (the first two rows of
-/// `H(p) v ∈ W`, docs/design.md §4), all along the push, so the pad's
-/// displacement over the object, `−∫u`, lies in `−cone(n ± μ t)`; a plan
-/// with one pusher only moves the pad inside that cone. The goal region
-/// lets the pad end within `position_tolerance + angle_tolerance · |q_goal|`
-/// of the goal's pad position.
-pub fn switch_lower_bound(task: &Task, goal: &GoalRegion, usable: &[usize]) -> usize {
-    let p0 = task.start.finger_center();
-    let p1 = goal.pose.finger_center();
-    let d = [p1[0] - p0[0], p1[1] - p0[1]];
-    let q = goal.pose;
-    let slack = goal_slack(goal, q);
-    let one_pusher = usable
-        .iter()
-        .any(|&j| super::pad_cone::coulomb_cone_near(&task.pushers[j], d, slack));
-    usize::from(!one_pusher)
-}
-
 /// Whether any robust plan, with any number of switches, could carry the
 /// pad from its start to its goal position using only `pushers`: the pad's
 /// displacement must lie in the conic hull of their cones (each push moves
@@ -336,10 +314,13 @@ pub fn switch_bound_fault(
     switches: Option<usize>,
 ) -> Option<String> {
     let usable = task.usable_pushers();
-    let proven = if robust && !usable.is_empty() {
-        switch_lower_bound(task, &task.goal_region(), &usable)
-    } else {
-        0
+    let goal = task.goal_region();
+    // The straight bound first: the grid's is sought only for a claim
+    // above it.
+    let proven = match robust && !usable.is_empty() {
+        true if bound <= straight_switch_bound(task, &goal, &usable) => bound,
+        true => switch_lower_bound(task, &goal, &usable),
+        false => 0,
     };
     if bound > proven {
         return Some(format!(

@@ -96,9 +96,10 @@ pub struct PlannerOutcome {
     /// The plan's cost ([`crate::model::plan_cost`]).
     pub cost: f64,
     /// The fewest pusher switches any plan to this goal needs, as proven
-    /// before the search ([`crate::planner::switch_lower_bound`]: 1 when no
-    /// usable pusher's Coulomb cone carries the pad from start to goal; 0
-    /// when nothing is proven, and under the box-cones and sampled-dynamics
+    /// ([`crate::planner::switch_lower_bound`]: the straight bound, 1 when
+    /// no usable pusher's Coulomb cone carries the pad from start to goal,
+    /// or the segments the pad needs on the object, less one; 0 when
+    /// nothing is proven, and under the box-cones and sampled-dynamics
     /// propagations).
     pub switch_lower_bound: usize,
     /// The cone margin every push of the plan keeps: the settings'

@@ -130,8 +130,11 @@ impl TrrtStar {
         self.space.goal = region;
         self.space.pad_field = Default::default();
         if self.space.model == PushModel::RobustCone {
-            self.space.min_switches =
-                super::space::switch_lower_bound(&self.space.task, &region, &self.space.usable);
+            self.space.min_switches = super::switch_bound::straight_switch_bound(
+                &self.space.task,
+                &region,
+                &self.space.usable,
+            );
         }
         self.sampler = Self::sampler(&self.space, &self.parts);
         self
@@ -229,7 +232,15 @@ impl TrrtStar {
         rng: &mut R,
         termination: &Termination,
     ) -> PlannerOutcome {
-        self.solve_preferring_margin(rng, termination)
+        let mut out = self.solve_preferring_margin(rng, termination);
+        // A run that spent its iterations without a plan reports the
+        // deeper bound (the stages' outcomes leave it to here: a failed
+        // preferred-margin attempt does not need it; one out of time or
+        // cancelled is not kept waiting for it).
+        if out.status == PlannerStatus::IterationBudgetSpent {
+            out.switch_lower_bound = out.switch_lower_bound.max(self.space.switches_proven());
+        }
+        out
     }
 
     /// The outcome known before any search, if there is one: an invalid
@@ -316,7 +327,14 @@ impl TrrtStar {
         let (s, stop) = (&self.parts.rrt_star, self.parts.run.stop);
         // A plan with the proven fewest switches and one push per pusher
         // cannot be beaten by more than a few 0.1s: accept it at once.
+        // (The deeper bound is asked for only once a plan costs more than
+        // the straight one's.)
         let threshold = s.cost_threshold.max(self.space.min_switches as f64 + 1.05);
+        let cheap_enough = |c: f64, switches: usize| {
+            c <= threshold
+                || (self.space.seeks_deeper(switches)
+                    && c <= self.space.switches_proven() as f64 + 1.05)
+        };
         // The long-push search's fans count against the budget.
         let mut iterations = search.map.fans;
         let seeded = search.map.best.is_some() && search.map.fans > 0;
@@ -325,14 +343,14 @@ impl TrrtStar {
         while iterations < termination.max_iterations {
             if let Some((steps, c)) = &search.map.best {
                 let c = *c;
-                if c <= threshold || stop == Stop::First {
+                let switches = crate::model::pusher_switches(steps.iter().map(|s| s.pusher));
+                if cheap_enough(c, switches) || stop == Stop::First {
                     break;
                 }
                 let (first, last, best) = progress.get_or_insert((iterations, iterations, c));
                 if c < *best {
                     (*last, *best) = (iterations, c);
                 }
-                let switches = crate::model::pusher_switches(steps.iter().map(|s| s.pusher));
                 // A plan of the long-push search is already short: T-RRT*
                 // gets at most `SEEDED_ROUNDS` rounds of patience to beat it,
                 // counted from iteration 0 (its plan is "found" there), so

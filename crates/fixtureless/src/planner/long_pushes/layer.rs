@@ -132,8 +132,9 @@ impl SegmentSearch<'_, '_> {
 
     /// One child per cell no layer has seen, at most `beam`, taken in turn
     /// from the heuristic's rankings, best first; each joins the tree and tries the
-    /// goal, and the layer ends once a plan of at most `enough` segments
-    /// (the proven fewest) is found. The cells are marked visited.
+    /// goal, and the layer ends once a plan with the proven fewest switches
+    /// is found ([`crate::planner::space::Space::proves_fewest`]). The
+    /// cells are marked visited.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn keep(
         &mut self,
@@ -143,7 +144,6 @@ impl SegmentSearch<'_, '_> {
         beam: usize,
         backward: &[Backward],
         found: &mut Option<(usize, usize)>,
-        enough: usize,
     ) -> Vec<Kept> {
         let space = &self.planner.space;
         let ranked: Vec<Vec<usize>> = heuristic
@@ -189,7 +189,9 @@ impl SegmentSearch<'_, '_> {
                     self.try_goal(kept, backward, found);
                     next.push(kept);
                     any = true;
-                    if next.len() >= beam || found.is_some_and(|(k, _)| k <= enough) {
+                    if next.len() >= beam
+                        || found.is_some_and(|(k, _)| space.proves_fewest(k.saturating_sub(1)))
+                    {
                         break 'fill;
                     }
                     break;

@@ -166,7 +166,7 @@ impl SegmentSearch<'_, '_> {
         self.try_goal(root, &backward, &mut found);
         // A plan with the proven fewest switches cannot be beaten.
         let least = space.min_switches + 1;
-        if found.is_some_and(|(k, _)| k <= least) {
+        if found.is_some_and(|(k, _)| space.proves_fewest(k.saturating_sub(1))) {
             let g = found.expect("just checked").1;
             self.record_goal(g);
             return true;
@@ -214,13 +214,13 @@ impl SegmentSearch<'_, '_> {
                             &backward,
                             &mut found,
                         );
-                        if found.is_some_and(|(f, _)| f <= least) {
+                        if found.is_some_and(|(f, _)| space.proves_fewest(f.saturating_sub(1))) {
                             break 'pre;
                         }
                     }
                 }
                 if let Some((f, g)) = found {
-                    if f <= least {
+                    if space.proves_fewest(f.saturating_sub(1)) {
                         self.record_goal(g);
                         return true;
                     }
@@ -255,7 +255,6 @@ impl SegmentSearch<'_, '_> {
                 settings.beam,
                 &backward,
                 &mut found,
-                least,
             );
             let mut grown = next.clone();
             // The layer's best rank under each ranking: growing goes on
@@ -279,7 +278,6 @@ impl SegmentSearch<'_, '_> {
                     settings.beam,
                     &backward,
                     &mut found,
-                    least,
                 );
                 next.extend(grown.iter().copied());
                 let round_best = best(&grown);

@@ -1,0 +1,272 @@
+//! The grid of the minimum-link bound (the module docs of
+//! [`super`]): free cells, cones swept along an axis, the layers.
+
+use super::cones::{rays_of, Axis, PadCone, SweptCone};
+use super::sweep::Sweep;
+use super::PadReach;
+use crate::geometry::raster::{cells_at_depth, CellGrid};
+use crate::geometry::Polygon;
+
+/// Cells along the longer side of the object's bounding box (a row of
+/// cells is one `u128`).
+pub(crate) const CELLS_PER_SIDE: usize = 128;
+
+/// Layers searched at most (a bound this large would be a plan no robot
+/// runs).
+pub(super) const MAX_SEGMENTS: usize = 256;
+
+/// [`segments_needed`] for a pad of `radius` on `polygon` from `start` to
+/// within `slack` of `target` (pad centres in the object's frame, mm), with
+/// `cones`.
+pub(super) fn segments_over(
+    polygon: &Polygon,
+    radius: f64,
+    start: [f64; 2],
+    target: [f64; 2],
+    slack: f64,
+    cones: &[PadCone],
+) -> Option<PadReach> {
+    let mut swept = Vec::with_capacity(cones.len());
+    for r in rays_of(cones) {
+        swept.push(SweptCone::of(r)?);
+    }
+    if swept.is_empty() {
+        return None;
+    }
+    Some(Field::new(polygon, radius, target, slack).layers(&swept, start))
+}
+
+/// A set of cells as 128 lines of 128 bits: rows (line `iy`, bit `ix`)
+/// or columns (line `ix`, bit `iy`).
+pub(super) type Bits = [u128; CELLS_PER_SIDE];
+
+/// A set of cells in both orientations.
+#[derive(Clone)]
+struct Cells {
+    rows: Bits,
+    cols: Bits,
+}
+
+impl Cells {
+    fn empty() -> Self {
+        Cells {
+            rows: [0; CELLS_PER_SIDE],
+            cols: [0; CELLS_PER_SIDE],
+        }
+    }
+
+    fn of_rows(rows: Bits) -> Self {
+        Cells {
+            cols: transpose(rows),
+            rows,
+        }
+    }
+
+    fn union(&mut self, other: &Cells) {
+        for (a, b) in self.rows.iter_mut().zip(&other.rows) {
+            *a |= b;
+        }
+        for (a, b) in self.cols.iter_mut().zip(&other.cols) {
+            *a |= b;
+        }
+    }
+
+    /// The lines a cone swept along `axis` reads.
+    fn along(&self, axis: Axis) -> &Bits {
+        match axis {
+            Axis::PlusZ | Axis::MinusZ => &self.rows,
+            Axis::PlusX | Axis::MinusX => &self.cols,
+        }
+    }
+}
+
+/// The grid, its free cells and the goal's cells.
+struct Field {
+    grid: CellGrid,
+    free: Cells,
+    /// The cells within the goal's slack of its pad position.
+    goal: Cells,
+}
+
+impl Field {
+    fn new(polygon: &Polygon, radius: f64, target: [f64; 2], slack: f64) -> Self {
+        let (lo, hi) = polygon.bounding_box();
+        let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+        let cell = extent / CELLS_PER_SIDE as f64;
+        let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, CELLS_PER_SIDE);
+        let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, CELLS_PER_SIDE);
+        let grid = CellGrid {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+        };
+        // Every point of the eroded object lies in a cell whose centre is
+        // within half a diagonal of it.
+        let half_diagonal = 0.5 * std::f64::consts::SQRT_2 * cell;
+        let free = cells_at_depth(polygon, &grid, radius - half_diagonal);
+        let mut free_rows = [0u128; CELLS_PER_SIDE];
+        for (iy, row) in free_rows.iter_mut().enumerate().take(ny) {
+            for ix in 0..nx {
+                if free[iy * nx + ix] {
+                    *row |= 1 << ix;
+                }
+            }
+        }
+        // The cells whose nearest point to the target is within the slack.
+        let mut goal_rows = [0u128; CELLS_PER_SIDE];
+        let span = |t: f64, o: f64, n: usize| {
+            let a = ((t - slack - o) / cell).floor().max(0.0) as usize;
+            let b = (((t + slack - o) / cell).floor().max(0.0) as usize).min(n - 1);
+            a.min(n - 1)..=b
+        };
+        for iy in span(target[1], lo[1], ny) {
+            for ix in span(target[0], lo[0], nx) {
+                let x0 = lo[0] + ix as f64 * cell;
+                let z0 = lo[1] + iy as f64 * cell;
+                let dx = (x0 - target[0]).max(target[0] - x0 - cell).max(0.0);
+                let dz = (z0 - target[1]).max(target[1] - z0 - cell).max(0.0);
+                if dx.hypot(dz) <= slack {
+                    goal_rows[iy] |= 1 << ix;
+                }
+            }
+        }
+        Field {
+            grid,
+            free: Cells::of_rows(free_rows),
+            goal: Cells::of_rows(goal_rows),
+        }
+    }
+
+    /// The cells whose closure holds `p`, as (row, column) pairs.
+    fn cells_holding(&self, p: [f64; 2]) -> Vec<(usize, usize)> {
+        let g = &self.grid;
+        let around = |v: f64, o: f64, n: usize| -> Vec<usize> {
+            let u = (v - o) / g.cell;
+            let mut out = Vec::new();
+            for c in [(u - 1e-9).floor(), (u + 1e-9).floor()] {
+                if c >= 0.0 && (c as usize) < n && !out.contains(&(c as usize)) {
+                    out.push(c as usize);
+                }
+            }
+            out
+        };
+        let xs = around(p[0], g.origin[0], g.nx);
+        let zs = around(p[1], g.origin[1], g.ny);
+        zs.iter()
+            .flat_map(|&iy| xs.iter().map(move |&ix| (iy, ix)))
+            .collect()
+    }
+
+    /// Layers of the minimum-link search until one holds `start` (module
+    /// docs): their count, the segments every plan needs. Each cone keeps
+    /// its own set (the positions whose first segment is in it), swept
+    /// from the goal's and the other cones' only: a segment in one cone
+    /// after another in the same is one segment, and sweeping a cone's
+    /// cells again would only add the grid's rounding, layer after layer.
+    fn layers(&self, cones: &[SweptCone], start: [f64; 2]) -> PadReach {
+        let holding = self.cells_holding(start);
+        let reached = |c: &Cells| holding.iter().any(|&(iy, ix)| c.rows[iy] >> ix & 1 == 1);
+        let (nx, ny) = (self.grid.nx, self.grid.ny);
+        if holding.is_empty() || reached(&self.goal) {
+            return PadReach::Segments(0);
+        }
+        let n = cones.len();
+        let mut sets: Vec<Cells> = vec![Cells::empty(); n];
+        // Unions of the goal and the sets before (after) each cone.
+        let mut before: Vec<Cells> = vec![Cells::empty(); n + 1];
+        let mut after: Vec<Cells> = vec![Cells::empty(); n + 1];
+        let mut scratch = Sweep::default();
+        for k in 1..=MAX_SEGMENTS {
+            before[0] = self.goal.clone();
+            for j in 0..n {
+                let mut u = before[j].clone();
+                u.union(&sets[j]);
+                before[j + 1] = u;
+            }
+            after[n] = Cells::empty();
+            for j in (0..n).rev() {
+                let mut u = after[j + 1].clone();
+                u.union(&sets[j]);
+                after[j] = u;
+            }
+            let mut changed = false;
+            for (j, cone) in cones.iter().enumerate() {
+                let mut from = before[j].clone();
+                from.union(&after[j + 1]);
+                let (lines, width) = match cone.axis {
+                    Axis::PlusZ | Axis::MinusZ => (ny, nx),
+                    Axis::PlusX | Axis::MinusX => (nx, ny),
+                };
+                let swept = scratch.run(
+                    from.along(cone.axis),
+                    self.free.along(cone.axis),
+                    cone,
+                    lines,
+                    width,
+                );
+                let swept = match cone.axis {
+                    Axis::PlusZ | Axis::MinusZ => Cells::of_rows(swept),
+                    Axis::PlusX | Axis::MinusX => Cells::of_rows(transpose(swept)),
+                };
+                let old = &sets[j];
+                changed |= swept.rows.iter().zip(&old.rows).any(|(s, o)| s & !o != 0);
+                sets[j].union(&swept);
+            }
+            if sets.iter().any(&reached) {
+                return PadReach::Segments(k);
+            }
+            if !changed {
+                return PadReach::Never;
+            }
+        }
+        PadReach::Segments(MAX_SEGMENTS)
+    }
+}
+
+/// A 128 × 128 bit matrix transposed (bit `c` of line `l` to bit `l` of
+/// line `c`): six rounds of block swaps, from 64 × 64 blocks down to 1 × 1
+/// (Warren, *Hacker's Delight*, §7-3).
+fn transpose(mut a: Bits) -> Bits {
+    let mut j = 64usize;
+    let mut m: u128 = (1u128 << 64) - 1;
+    while j != 0 {
+        let mut k = 0usize;
+        while k < CELLS_PER_SIDE {
+            // Swap the high `j` bits of line `k` (within each 2j block)
+            // with the low `j` bits of line `k + j`.
+            let t = ((a[k] >> j) ^ a[k + j]) & m;
+            a[k] ^= t << j;
+            a[k + j] ^= t;
+            k = (k + j + 1) & !j;
+        }
+        j >>= 1;
+        m ^= m << j;
+    }
+    a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// The block-swap transpose moves every bit as the cell-by-cell
+        /// one does.
+        #[test]
+        fn the_transpose_moves_each_bit_across(
+            set in proptest::collection::vec((0..CELLS_PER_SIDE, 0..CELLS_PER_SIDE), 0..300),
+        ) {
+            let mut a = [0u128; CELLS_PER_SIDE];
+            let mut want = [0u128; CELLS_PER_SIDE];
+            for &(l, c) in &set {
+                a[l] |= 1 << c;
+                want[c] |= 1 << l;
+            }
+            prop_assert_eq!(transpose(a), want);
+        }
+    }
+}

@@ -164,6 +164,9 @@ impl Field {
     /// from the goal's and the other cones' only: a segment in one cone
     /// after another in the same is one segment, and sweeping a cone's
     /// cells again would only add the grid's rounding, layer after layer.
+    /// Between cones swept along the same lines (rows, or columns) a set
+    /// passes as its exact intervals, so the zig-zag of two opposite faces
+    /// is not rounded to cells at each switch.
     fn layers(&self, cones: &[SweptCone], start: [f64; 2]) -> PadReach {
         let holding = self.cells_holding(start);
         let reached = |c: &Cells| holding.iter().any(|&(iy, ix)| c.rows[iy] >> ix & 1 == 1);
@@ -172,47 +175,59 @@ impl Field {
             return PadReach::Segments(0);
         }
         let n = cones.len();
+        let by_rows = |c: &SweptCone| matches!(c.axis, Axis::PlusZ | Axis::MinusZ);
         let mut sets: Vec<Cells> = vec![Cells::empty(); n];
-        // Unions of the goal and the sets before (after) each cone.
-        let mut before: Vec<Cells> = vec![Cells::empty(); n + 1];
-        let mut after: Vec<Cells> = vec![Cells::empty(); n + 1];
+        // Per cone, per band of its own lines: its positions' intervals.
+        let mut exact: Vec<Vec<Vec<[f64; 2]>>> = cones
+            .iter()
+            .map(|c| vec![Vec::new(); if by_rows(c) { ny } else { nx }])
+            .collect();
         let mut scratch = Sweep::default();
         for k in 1..=MAX_SEGMENTS {
-            before[0] = self.goal.clone();
-            for j in 0..n {
-                let mut u = before[j].clone();
-                u.union(&sets[j]);
-                before[j + 1] = u;
-            }
-            after[n] = Cells::empty();
-            for j in (0..n).rev() {
-                let mut u = after[j + 1].clone();
-                u.union(&sets[j]);
-                after[j] = u;
+            // The goal and the sets of the cones swept the other way, as
+            // cells.
+            let mut across = [self.goal.clone(), self.goal.clone()];
+            for (set, cone) in sets.iter().zip(cones) {
+                across[usize::from(!by_rows(cone))].union(set);
             }
             let mut changed = false;
+            let mut next_exact = Vec::with_capacity(n);
             for (j, cone) in cones.iter().enumerate() {
-                let mut from = before[j].clone();
-                from.union(&after[j + 1]);
-                let (lines, width) = match cone.axis {
-                    Axis::PlusZ | Axis::MinusZ => (ny, nx),
-                    Axis::PlusX | Axis::MinusX => (nx, ny),
-                };
-                let swept = scratch.run(
+                let rows = by_rows(cone);
+                let (lines, width) = if rows { (ny, nx) } else { (nx, ny) };
+                // Same orientation, every other cone: exact intervals.
+                let mut from_exact: Vec<Vec<[f64; 2]>> = vec![Vec::new(); lines];
+                for (i, other) in cones.iter().enumerate() {
+                    if i != j && by_rows(other) == rows {
+                        for (f, e) in from_exact.iter_mut().zip(&exact[i]) {
+                            f.extend_from_slice(e);
+                        }
+                    }
+                }
+                let from = &across[usize::from(rows)];
+                let (swept, reach) = scratch.run(
                     from.along(cone.axis),
+                    &from_exact,
                     self.free.along(cone.axis),
                     cone,
                     lines,
                     width,
                 );
-                let swept = match cone.axis {
-                    Axis::PlusZ | Axis::MinusZ => Cells::of_rows(swept),
-                    Axis::PlusX | Axis::MinusX => Cells::of_rows(transpose(swept)),
+                let swept = if rows {
+                    Cells::of_rows(swept)
+                } else {
+                    Cells::of_rows(transpose(swept))
                 };
-                let old = &sets[j];
-                changed |= swept.rows.iter().zip(&old.rows).any(|(s, o)| s & !o != 0);
+                changed |= swept
+                    .rows
+                    .iter()
+                    .zip(&sets[j].rows)
+                    .any(|(s, o)| s & !o != 0);
+                changed |= reach != exact[j];
                 sets[j].union(&swept);
+                next_exact.push(reach);
             }
+            exact = next_exact;
             if sets.iter().any(&reached) {
                 return PadReach::Segments(k);
             }

@@ -30,19 +30,24 @@ pub(super) struct Sweep {
 }
 
 impl Sweep {
-    /// One cone's backward sweep over the first `n` of `lines` (the
-    /// earlier layer's cells, each line a band across the cone's axis,
-    /// `width` cells wide): the free cells from which a path monotone in
-    /// the cone, through the free cells' closures, reaches one of them
+    /// One cone's backward sweep over the first `n` lines (bands across
+    /// the cone's axis, `width` cells wide): `lines` are the earlier
+    /// layer's cells and `exact[l]` more of its positions in band `l`, as
+    /// lateral intervals (cells), kept exact where a cone of the same
+    /// orientation found them. Returns the free cells from which a path
+    /// monotone in the cone, through the free cells' closures, reaches one
+    /// of them, and per band the exact intervals of those positions
     /// (module docs).
     pub(super) fn run(
         &mut self,
         lines: &Bits,
+        exact: &[Vec<[f64; 2]>],
         free: &Bits,
         cone: &SweptCone,
         n: usize,
         width: usize,
-    ) -> Bits {
+    ) -> (Bits, Vec<Vec<[f64; 2]>>) {
+        let mut reach = vec![Vec::new(); n];
         let mut out = [0u128; CELLS_PER_SIDE];
         self.carried.clear();
         // The pad advances towards higher lines along +x/+z: the sweep goes
@@ -51,6 +56,7 @@ impl Sweep {
         for i in 0..n {
             let l = if ahead { n - 1 - i } else { i };
             runs(lines[l], &mut self.target);
+            self.target.extend_from_slice(&exact[l]);
             runs(free[l], &mut self.free_runs);
             // (Y_next ∪ T) ⊕ E, merged.
             self.grown.clear();
@@ -96,7 +102,8 @@ impl Sweep {
                 }
             }
             out[l] = bits & free[l];
+            reach[l].clone_from(&self.carried);
         }
-        out
+        (out, reach)
     }
 }

@@ -44,6 +44,24 @@ fn a_u_channels_legs_and_floor_need_a_segment_each() {
 }
 
 #[test]
+fn a_zig_zag_down_a_thin_arm_counts_its_legs() {
+    // A 10 × 60 arm, pad radius 3: the pad's centre moves in x ∈ [3, 7]. With
+    // only the two side faces (μ = 0.25) each leg across the arm goes down
+    // at most 1 mm, so 40 mm down takes 40 legs (a path of exactly 40
+    // exists). The free cells' optimism (a third of a cell a side) allows
+    // a few fewer: 34; passing the sets between the two sides as cells,
+    // rounded at each switch, allowed 29.
+    let arm =
+        crate::geometry::Polygon::new(vec![[0.0, 0.0], [10.0, 0.0], [10.0, 60.0], [0.0, 60.0]])
+            .unwrap();
+    let sides = [face(0.0, 0.25), face(std::f64::consts::PI, 0.25)];
+    match segments_over(&arm, 3.0, [3.0, 50.0], [3.0, 10.0], 0.01, &sides) {
+        Some(PadReach::Segments(k)) => assert!((32..=40).contains(&k), "{k} segments"),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
 fn a_cone_no_grid_axis_can_sweep_proves_nothing() {
     // μ = 1.5: 112° wide, pointing at 45°: no axis has both rays ahead.
     let wide = face(std::f64::consts::FRAC_PI_4 + std::f64::consts::PI, 1.5);

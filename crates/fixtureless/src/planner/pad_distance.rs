@@ -27,11 +27,18 @@ pub(crate) const MAX_CELLS_PER_SIDE: usize = 64;
 /// whose centre lies within half a cell diagonal of the polygon eroded by
 /// the pad's `radius` (optimistic, so narrow passages stay connected).
 pub(crate) fn pad_grid(polygon: &Polygon, radius: f64) -> (CellGrid, Vec<bool>) {
+    pad_grid_of(polygon, radius, MAX_CELLS_PER_SIDE)
+}
+
+/// [`pad_grid`] with at most `cells` cells a side. Every point of the
+/// eroded polygon lies in a free cell (its cell's centre is within half a
+/// diagonal of it), which the switch bound's proof needs.
+pub(crate) fn pad_grid_of(polygon: &Polygon, radius: f64, cells: usize) -> (CellGrid, Vec<bool>) {
     let (lo, hi) = polygon.bounding_box();
     let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-    let cell = extent / MAX_CELLS_PER_SIDE as f64;
-    let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
-    let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+    let cell = extent / cells as f64;
+    let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, cells);
+    let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, cells);
     let slack = 0.5 * std::f64::consts::SQRT_2 * cell;
     let grid = CellGrid {
         origin: lo,

@@ -4,8 +4,9 @@
 use super::cones::{rays_of, Axis, PadCone, SweptCone};
 use super::sweep::Sweep;
 use super::PadReach;
-use crate::geometry::raster::{cells_at_depth, CellGrid};
+use crate::geometry::raster::CellGrid;
 use crate::geometry::Polygon;
+use crate::planner::pad_distance::pad_grid_of;
 
 /// Cells along the longer side of the object's bounding box (a row of
 /// cells is one `u128`).
@@ -90,21 +91,9 @@ struct Field {
 
 impl Field {
     fn new(polygon: &Polygon, radius: f64, target: [f64; 2], slack: f64) -> Self {
-        let (lo, hi) = polygon.bounding_box();
-        let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
-        let cell = extent / CELLS_PER_SIDE as f64;
-        let nx = (((hi[0] - lo[0]) / cell).ceil() as usize).clamp(1, CELLS_PER_SIDE);
-        let ny = (((hi[1] - lo[1]) / cell).ceil() as usize).clamp(1, CELLS_PER_SIDE);
-        let grid = CellGrid {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-        };
-        // Every point of the eroded object lies in a cell whose centre is
-        // within half a diagonal of it.
-        let half_diagonal = 0.5 * std::f64::consts::SQRT_2 * cell;
-        let free = cells_at_depth(polygon, &grid, radius - half_diagonal);
+        // Every point of the eroded object lies in a free cell.
+        let (grid, free) = pad_grid_of(polygon, radius, CELLS_PER_SIDE);
+        let (nx, ny, cell, lo) = (grid.nx, grid.ny, grid.cell, grid.origin);
         let mut free_rows = [0u128; CELLS_PER_SIDE];
         for (iy, row) in free_rows.iter_mut().enumerate().take(ny) {
             for ix in 0..nx {

@@ -35,7 +35,7 @@ use crate::contact::{FingerLimitSurface, Pusher};
 use crate::dynamics::{least_stable_push_margin, PhysicalParameters};
 use crate::geometry::Polygon;
 use crate::se2::{Metric, Pose, Twist};
-use pad_path::{prove_clearance, PadPath, Unproved};
+use pad_path::{prove_clearance_from, PadPath, Unproved};
 
 mod push_model;
 pub use push_model::{GravityOrientation, PushModel};
@@ -338,13 +338,22 @@ impl MotionValidator {
 
     /// Pad fit all along the motion (Lipschitz bisection).
     pub fn check_pad(&self, from: Pose, v: Twist) -> Result<(), MotionFault> {
-        self.check_pad_on(&PadPath::new(from, v), v)
+        self.check_pad_on(&PadPath::new(from, v), v, None)
     }
 
-    pub(super) fn check_pad_on(&self, path: &PadPath, v: Twist) -> Result<(), MotionFault> {
+    /// [`MotionValidator::check_pad`] along `path`; `start_clearance`, when
+    /// the caller knows it, is [`MotionValidator::clearance`] at its start.
+    pub(super) fn check_pad_on(
+        &self,
+        path: &PadPath,
+        v: Twist,
+        start_clearance: Option<f64>,
+    ) -> Result<(), MotionFault> {
         let (polygon, r) = (&self.polygon, self.pad_radius);
         let clearance = |s: f64| polygon.disk_clearance(path.at(s), r);
-        prove_clearance(path.speed(v), clearance).map_err(|e| match e {
+        let c_start = start_clearance.unwrap_or_else(|| clearance(0.0));
+        debug_assert_eq!(c_start.to_bits(), clearance(0.0).to_bits());
+        prove_clearance_from(path.speed(v), c_start, clearance).map_err(|e| match e {
             Unproved::Below { s, clearance } => MotionFault::PadOff { s, clearance },
             Unproved::Stalled { s } => MotionFault::PadUnproven { s },
         })

@@ -32,9 +32,14 @@ impl PadPath {
         }
     }
 
-    /// `p(s) = c₀ + R(−sω)(p_a − c₀)`, or `p_a − s (v_x, v_z)`.
+    /// `p(s) = c₀ + R(−sω)(p_a − c₀)`, or `p_a − s (v_x, v_z)`; exactly
+    /// `p_a` at `s = 0`, so that a clearance known at the start is the
+    /// clearance of the path's start ([`prove_clearance_from`]).
     #[inline]
     pub fn at(&self, s: f64) -> [f64; 2] {
+        if s == 0.0 {
+            return self.start;
+        }
         match self.turn {
             None => [self.start[0] - s * self.v[0], self.start[1] - s * self.v[1]],
             Some((c0, w)) => {
@@ -84,8 +89,19 @@ pub(crate) enum Unproved {
 /// evaluated points it cannot dip below `½(c₀ + c₁ − speed · Δs)`; bisect
 /// where that bound is not enough.
 pub(crate) fn prove_clearance(speed: f64, at: impl Fn(f64) -> f64) -> Result<(), Unproved> {
+    prove_clearance_from(speed, at(0.0), at)
+}
+
+/// [`prove_clearance`] with the clearance at `s = 0` known: `c_start` must
+/// be `at(0.0)` (forwards from a pose whose clearance was computed once,
+/// every push of a bisection starts there).
+pub(crate) fn prove_clearance_from(
+    speed: f64,
+    c_start: f64,
+    at: impl Fn(f64) -> f64,
+) -> Result<(), Unproved> {
     use crate::model::task::GEOMETRY_TOLERANCE;
-    let (c_start, c_end) = (at(0.0), at(1.0));
+    let c_end = at(1.0);
     for (s, c) in [(0.0, c_start), (1.0, c_end)] {
         if c < -GEOMETRY_TOLERANCE {
             return Err(Unproved::Below { s, clearance: c });

@@ -155,7 +155,25 @@ impl MotionValidator {
         model: PushModel,
         known: KnownPush,
     ) -> Result<(), PushAndPad> {
-        let pad = || self.check_pad(from, v).map_err(PushAndPad::Pad);
+        self.check_part_push_and_pad_from(from, None, v, pusher, model, known)
+    }
+
+    /// [`MotionValidator::check_part_push_and_pad`] with the pads'
+    /// clearance at `from` ([`MotionValidator::clearance`]) known to the
+    /// caller, who checks many pushes from one pose.
+    pub(crate) fn check_part_push_and_pad_from(
+        &self,
+        from: Pose,
+        start_clearance: Option<f64>,
+        v: Twist,
+        pusher: &Pusher,
+        model: PushModel,
+        known: KnownPush,
+    ) -> Result<(), PushAndPad> {
+        let pad = || {
+            self.check_pad_on(&PadPath::new(from, v), v, start_clearance)
+                .map_err(PushAndPad::Pad)
+        };
         match known {
             // Only the pad: the wrenches of a probe are not needed.
             KnownPush::Push => return pad(),
@@ -175,11 +193,12 @@ impl MotionValidator {
         let probe = self.probe(from, v);
         self.check_push_probed(&probe, pusher, model)
             .map_err(PushAndPad::Push)?;
-        self.check_pad_probed(&probe).map_err(PushAndPad::Pad)
+        self.check_pad_on(&probe.path, probe.v, start_clearance)
+            .map_err(PushAndPad::Pad)
     }
 
     /// [`MotionValidator::check_pad`] of a probed motion.
     pub fn check_pad_probed(&self, probe: &MotionProbe) -> Result<(), MotionFault> {
-        self.check_pad_on(&probe.path, probe.v)
+        self.check_pad_on(&probe.path, probe.v, None)
     }
 }

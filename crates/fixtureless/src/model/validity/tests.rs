@@ -180,4 +180,28 @@ proptest! {
         prop_assert_eq!(full, known);
         prop_assert_eq!(full.is_ok(), val.check_push_and_pad(q0, w, p, PushModel::RobustCone).is_ok());
     }
+
+    /// The long pushes' bisection computes the pads' clearance at its pose
+    /// once and hands it to every push from there: the verdict, the fault
+    /// and its place are those of the check that computes it itself
+    /// (pushes from anywhere, also off the object, every face, both
+    /// knowledge levels).
+    #[test]
+    fn a_start_clearance_known_to_the_caller_changes_no_verdict(
+        which in 0usize..4, x in -60.0..60.0f64, z in -60.0..60.0f64, th in -3.2..3.2f64,
+        lambda in prop::array::uniform4(0.0..1.0f64), size in 0.1..40.0f64,
+        pad_only in any::<bool>())
+    {
+        let text = include_str!("../../../tasks/hard/square-turn-180.toml");
+        let task = crate::io::task_from_toml(text, "square").unwrap();
+        let val = MotionValidator::new(&task);
+        let p = &task.pushers[which];
+        let from = Pose::new(x, z, th);
+        let v = twist_in_cone(&val, p, from, lambda, size);
+        let known = if pad_only { KnownPush::Push } else { KnownPush::Nothing };
+        let computed = val.check_part_push_and_pad(from, v, p, PushModel::RobustCone, known);
+        let given = val.check_part_push_and_pad_from(
+            from, Some(val.clearance(from)), v, p, PushModel::RobustCone, known);
+        prop_assert_eq!(computed, given);
+    }
 }

@@ -5,6 +5,7 @@
 use super::super::space::Space;
 use super::translations::{pulled_edges, unit_twist};
 use super::{Backward, LongPushSettings};
+use crate::model::task::GEOMETRY_TOLERANCE;
 use crate::model::{KnownPush, PushAndPad, PushModel};
 use crate::planner::termination::Watch;
 use crate::se2::{Pose, Twist};
@@ -83,6 +84,11 @@ fn bisect(
     backward: bool,
     model_known: bool,
 ) -> f64 {
+    // Forwards, every push starts at `from`: its clearance is computed once.
+    let start_clearance = (!backward).then(|| space.validator.clearance(from));
+    if start_clearance.is_some_and(|c| c < -GEOMETRY_TOLERANCE) {
+        return 0.0;
+    }
     // The longest length at which the push (not the pad) held.
     let mut push_held = 0.0f64;
     // Ok, or the length beyond which the push is known to be invalid.
@@ -94,7 +100,8 @@ fn bisect(
             from
         };
         let at = |f: f64| if backward { (1.0 - f) * len } else { f * len };
-        if !space.validator.state_valid(q0) {
+        // Forwards every push starts at `from`, checked once above.
+        if backward && !space.validator.state_valid(q0) {
             return Err(at(0.0));
         }
         let known = if len <= push_held && (model_known || space.model == PushModel::RobustCone) {
@@ -104,10 +111,14 @@ fn bisect(
         } else {
             KnownPush::Nothing
         };
-        let result =
-            space
-                .validator
-                .check_part_push_and_pad(q0, w, space.pusher(j), space.model, known);
+        let result = space.validator.check_part_push_and_pad_from(
+            q0,
+            start_clearance,
+            w,
+            space.pusher(j),
+            space.model,
+            known,
+        );
         match result {
             Ok(()) => Ok(()),
             Err(PushAndPad::Pad(fault)) => {

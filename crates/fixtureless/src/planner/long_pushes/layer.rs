@@ -32,6 +32,14 @@ pub(super) fn cell(space: &Space, q: Pose) -> (i64, i64, i64) {
     )
 }
 
+/// The indices `0..n` ordered by `key`, ties by index (what a stable sort
+/// by `key` gives), each key computed once.
+fn order_by(n: usize, key: impl Fn(usize) -> f64) -> Vec<usize> {
+    let mut keyed: Vec<(f64, usize)> = (0..n).map(|i| (key(i), i)).collect();
+    keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    keyed.into_iter().map(|(_, i)| i).collect()
+}
+
 /// The `beam` best of a layer's poses, taken in turn from the rankings
 /// (all of them when there are no more).
 pub(super) fn best_of(mut layer: Vec<Kept>, beam: usize, rankings: &[Ranking]) -> Vec<Kept> {
@@ -43,10 +51,9 @@ pub(super) fn best_of(mut layer: Vec<Kept>, beam: usize, rankings: &[Ranking]) -
     let orders: Vec<Vec<usize>> = rankings
         .iter()
         .map(|&w| {
-            let mut o: Vec<usize> = (0..layer.len()).collect();
-            let rank = |k: &Kept| k.to_go.map_or(f64::INFINITY, |t| t.rank(w));
-            o.sort_by(|&a, &b| rank(&layer[a]).total_cmp(&rank(&layer[b])).then(a.cmp(&b)));
-            o
+            order_by(layer.len(), |i| {
+                layer[i].to_go.map_or(f64::INFINITY, |t| t.rank(w))
+            })
         })
         .collect();
     let mut cursor = vec![0; orders.len()];
@@ -84,23 +91,28 @@ impl SegmentSearch<'_, '_> {
         heuristic: &Heuristic,
         same: bool,
     ) -> Vec<Child> {
-        let mut children = Vec::new();
+        let mut children = Vec::with_capacity(raw.len());
+        // Each push's stops and the points along it, (length, pose, to go):
+        // buffers reused from push to push.
+        let mut stops: Vec<(f64, Pose, ToGo)> = Vec::new();
+        let mut along: Vec<(f64, Pose, ToGo)> = Vec::with_capacity(STOPS);
         for &(k, j, d, s) in raw {
             let q = self.map.tree.node(k.node).q;
-            let mut stops = vec![(s, heuristic.at(q.step(d.scale(s))))];
-            let along: Vec<(f64, ToGo)> = (1..STOPS)
-                .map(|m| {
-                    let sm = s * m as f64 / STOPS as f64;
-                    (sm, heuristic.at(q.step(d.scale(sm))))
-                })
-                .collect();
+            let stop = |sm: f64| {
+                let end = q.step(d.scale(sm));
+                (sm, end, heuristic.at(end))
+            };
+            stops.clear();
+            stops.push(stop(s));
+            along.clear();
+            along.extend((1..STOPS).map(|m| stop(s * m as f64 / STOPS as f64)));
             for &w in heuristic.rankings() {
                 let best = along
                     .iter()
                     .copied()
-                    .min_by(|a, b| a.1.rank(w).total_cmp(&b.1.rank(w)));
+                    .min_by(|a, b| a.2.rank(w).total_cmp(&b.2.rank(w)));
                 if let Some(b) = best {
-                    if b.1.rank(w) < stops[0].1.rank(w) && !stops.iter().any(|x| x.0 == b.0) {
+                    if b.2.rank(w) < stops[0].2.rank(w) && !stops.iter().any(|x| x.0 == b.0) {
                         stops.push(b);
                     }
                 }
@@ -113,7 +125,7 @@ impl SegmentSearch<'_, '_> {
                     || parent
                         .is_none_or(|p| heuristic.rankings().iter().any(|&w| t.rank(w) < p.rank(w)))
             };
-            for (sm, to_go) in stops {
+            for &(sm, end, to_go) in &stops {
                 if !improves(to_go) {
                     continue;
                 }
@@ -122,7 +134,7 @@ impl SegmentSearch<'_, '_> {
                     pushes: k.pushes + usize::from(!same),
                     pusher: j,
                     twist: d.scale(sm),
-                    q: q.step(d.scale(sm)),
+                    q: end,
                     to_go,
                 });
             }
@@ -149,16 +161,7 @@ impl SegmentSearch<'_, '_> {
         let ranked: Vec<Vec<usize>> = heuristic
             .rankings()
             .iter()
-            .map(|&w| {
-                let mut order: Vec<usize> = (0..children.len()).collect();
-                order.sort_by(|&a, &b| {
-                    children[a]
-                        .to_go
-                        .rank(w)
-                        .total_cmp(&children[b].to_go.rank(w))
-                });
-                order
-            })
+            .map(|&w| order_by(children.len(), |i| children[i].to_go.rank(w)))
             .collect();
         let mut seen: HashSet<(i64, i64, i64)> = HashSet::new();
         let mut next = Vec::new();
@@ -203,5 +206,28 @@ impl SegmentSearch<'_, '_> {
         }
         visited.extend(seen);
         next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::order_by;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// The beam's orders are those of a stable sort by the key (the
+        /// search's plans depend on the order of equal ranks): keys drawn
+        /// from a few values so that ties are common, NaN and infinities
+        /// among them.
+        #[test]
+        fn order_by_is_a_stable_sort_by_key(picks in prop::collection::vec(0usize..6, 0..40)) {
+            let values = [0.5, -1.0, f64::INFINITY, f64::NAN, 0.5 + 1e-12, -0.0];
+            let keys: Vec<f64> = picks.iter().map(|&k| values[k]).collect();
+            let mut stable: Vec<usize> = (0..keys.len()).collect();
+            stable.sort_by(|&a, &b| keys[a].total_cmp(&keys[b]));
+            prop_assert_eq!(order_by(keys.len(), |i| keys[i]), stable);
+        }
     }
 }

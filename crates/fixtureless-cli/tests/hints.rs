@@ -51,19 +51,22 @@ fn many_switches_hint_helps(task: &str, iterations: u64) {
 #[test]
 fn the_many_switches_hint_where_the_rounds_stopped_on_their_own_helps_too() {
     let dir = tempfile::tempdir().unwrap();
-    // A notched block (`bench --random 48 --random-seed 2`, part 45): 6
+    // A U section (`bench --random 48 --random-seed 2`, part 30): 7
     // switches at defaults, and the widening rounds stop before the budget
-    // (11,528 of 20,000 iterations). The note is printed on five such
-    // parts of draws 1, 2 and 7; following it gives fewer switches on
-    // this one (4), the same on the others. Going on to the same budget
-    // gave fewer on none of them, so the note no longer offers that.
-    many_switches_hint_helps(&family_file(&dir, 2, 45), 20_000);
+    // (12,120 of 20,000 iterations); following the note gives 5. (The
+    // notched block this test first used, part 45, now plans in its proven
+    // fewest switches at defaults, and a proven plan gets no note.) Going
+    // on to the same budget gave fewer on none of the parts of draws 1, 2
+    // and 7 where the note was printed, so the note does not offer that.
+    many_switches_hint_helps(&family_file(&dir, 2, 30), 20_000);
 }
 
 #[test]
 fn the_many_switches_hint_after_a_spent_budget_a_larger_one_gives_fewer_switches() {
     let dir = tempfile::tempdir().unwrap();
-    many_switches_hint_helps(&family_file(&dir, 1, 30), 2_000); // a U section
+    // A U section (draw 1, part 42): 13 switches after 2,000 iterations,
+    // 11 with ten times as many.
+    many_switches_hint_helps(&family_file(&dir, 1, 42), 2_000);
 }
 
 #[test]
@@ -150,6 +153,22 @@ fn a_plan_at_its_proven_minimum_gets_no_hint() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.contains("1 pusher switch (proven minimum)"), "{out}");
     assert!(!String::from_utf8_lossy(&o.stderr).contains("may help"));
+}
+
+#[test]
+fn a_plan_of_many_switches_at_its_proven_minimum_gets_no_budget_hint() {
+    // The notched block of draw 2, part 45: 4 switches, which the pad's
+    // own bound proves the fewest. The many-switches note offered ten
+    // times the budget there, and that gave 4 again.
+    let dir = tempfile::tempdir().unwrap();
+    let task = family_file(&dir, 2, 45);
+    let args = ["--time-limit", "600", "--max-iterations", "20000"];
+    let o = run(&[&["plan", task.as_str()][..], &args[..]].concat());
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("4 pusher switches (proven minimum)"), "{out}");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("What may help"), "{err}");
 }
 
 #[test]

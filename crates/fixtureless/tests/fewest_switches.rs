@@ -416,3 +416,24 @@ fn a_plan_that_meets_the_deeper_bound_ends_the_search() {
     assert_eq!(out.switch_lower_bound, 2);
     assert!(out.iterations < budget / 4, "{} iterations", out.iterations);
 }
+
+#[test]
+fn a_zig_zag_down_a_notch_drops_as_steeply_as_the_wedge_edges_let_it() {
+    // A notched block of the held-out draw (`bench --random 48
+    // --random-seed 2`, part 45): the pad zig-zags down the notch in pure
+    // translations, two faces in turn, each leg dropping as much as its
+    // cone's translation wedge lets it. Along the wedge's edges pulled in
+    // as far as the generators are (12 %), 6 switches on every seed; just
+    // inside them, 4, which the pad's own bound proves the fewest.
+    let loaded = family_of(2, 45, None);
+    assert_eq!(loaded.task.name, "notched-2-45");
+    let t = &loaded.task;
+    let iterations = loaded.settings.max_iterations;
+    let out = TrrtStar::new(t.clone(), settings(&loaded, 1, Stop::Converged, iterations))
+        .unwrap()
+        .solve();
+    assert!(out.status.is_solved());
+    assert!(verify(t, &out.plan).ok());
+    assert_eq!(out.plan.pusher_switches(), 4);
+    assert_eq!(out.switch_lower_bound, 4);
+}

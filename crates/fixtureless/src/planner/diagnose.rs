@@ -125,7 +125,9 @@ pub fn diagnose(
         _ => {}
     }
     let switches = o.plan.pusher_switches();
-    if o.status.is_solved() && switches > MANY_SWITCHES {
+    // A plan with the proven fewest switches of these pushers gets none:
+    // no budget can shorten it.
+    if o.status.is_solved() && switches > MANY_SWITCHES && switches > o.switch_lower_bound {
         // A larger budget with `stop = "budget"`, whether or not this run
         // spent its own: since `"converged"` widens until four rounds in a
         // row find no fewer switches, going on to the same budget gave

@@ -22,7 +22,7 @@
 //! directions per wedge) and only every few cells push on.
 
 use super::super::space::Space;
-use super::fan::{backward_fan, longest, reach, translation_wedge, INWARD};
+use super::fan::{backward_fan, longest, reach, translation_wedge};
 use super::{Backward, Kept, LongPushSettings, SegmentSearch};
 use crate::model::edge_cost;
 use crate::se2::{Pose, Twist};
@@ -214,14 +214,25 @@ pub(super) fn unit_twist(space: &Space, v: [f64; 3]) -> Option<[f64; 3]> {
     (n > 1e-12).then(|| [v[0] / n, v[1] / n, v[2] / n])
 }
 
-/// A translation wedge's edges `a`, `b` pulled [`INWARD`] towards each
-/// other (towards their sum), so that pushes along them start inside.
+/// The edges of a cone's pure translations ([`translation_wedge`]) are
+/// pulled this far towards each other: just inside, so that a push along
+/// one starts in the cone and can stay in it while the cone moves with the
+/// pad (on the edge itself, 0, it leaves at once), and no further, since
+/// the pad's zig-zags down a thin arm (the U, I and Z sections) drop
+/// as steeply as the edge lets each leg. The cone already keeps the
+/// planner's margin ([`crate::planner::PlannerSettings::cone_margin`]).
+/// At [`super::fan::INWARD`] (as the generators), 604 median switches over 192 family
+/// parts; at 0.001–0.01, 527–537, at 0.05, 572 (docs/measured.md).
+const WEDGE_INWARD: f64 = 0.005;
+
+/// A translation wedge's edges `a`, `b` pulled [`WEDGE_INWARD`] towards
+/// each other (towards their sum), so that pushes along them start inside.
 pub(super) fn pulled_edges(a: [f64; 2], b: [f64; 2]) -> [[f64; 2]; 2] {
     let mid = [a[0] + b[0], a[1] + b[1]];
     [a, b].map(|e| {
         [
-            (1.0 - INWARD) * e[0] + INWARD * mid[0],
-            (1.0 - INWARD) * e[1] + INWARD * mid[1],
+            (1.0 - WEDGE_INWARD) * e[0] + WEDGE_INWARD * mid[0],
+            (1.0 - WEDGE_INWARD) * e[1] + WEDGE_INWARD * mid[1],
         ]
     })
 }

@@ -101,7 +101,15 @@ impl MotionValidator {
     /// Whether the grasp is maintained at `q`: the whole pad on the object.
     #[inline]
     pub fn state_valid(&self, q: Pose) -> bool {
-        self.clearance(q) >= -GEOMETRY_TOLERANCE
+        Self::clearance_holds(self.clearance(q))
+    }
+
+    /// Whether a pads' clearance ([`MotionValidator::clearance`]) keeps
+    /// the grasp: [`MotionValidator::state_valid`] of a pose whose
+    /// clearance the caller has computed.
+    #[inline]
+    pub fn clearance_holds(clearance: f64) -> bool {
+        clearance >= -GEOMETRY_TOLERANCE
     }
 
     /// The signed margin of twist `v` in `pusher`'s robust motion cone

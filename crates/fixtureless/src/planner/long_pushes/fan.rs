@@ -5,8 +5,7 @@
 use super::super::space::Space;
 use super::translations::{pulled_edges, unit_twist};
 use super::{Backward, LongPushSettings};
-use crate::model::task::GEOMETRY_TOLERANCE;
-use crate::model::{KnownPush, PushAndPad, PushModel};
+use crate::model::{KnownPush, MotionValidator, PushAndPad, PushModel};
 use crate::planner::termination::Watch;
 use crate::se2::{Pose, Twist};
 use rand::{Rng, RngCore};
@@ -86,7 +85,7 @@ fn bisect(
 ) -> f64 {
     // Forwards, every push starts at `from`: its clearance is computed once.
     let start_clearance = (!backward).then(|| space.validator.clearance(from));
-    if start_clearance.is_some_and(|c| c < -GEOMETRY_TOLERANCE) {
+    if start_clearance.is_some_and(|c| !MotionValidator::clearance_holds(c)) {
         return 0.0;
     }
     // The longest length at which the push (not the pad) held.

@@ -66,3 +66,46 @@ def test_a_touch_of_another_feature_than_the_push_s_is_caught(files):
     r = replay.replay(task, dict(motion, waypoints=cut))
     assert r.stray_touch is not None
     assert r.stray_touch["feature"] == wps[first]["feature"]
+
+
+BRACKET = ROOT / "examples/tasks/workcell/l-bracket-edge-block.toml"
+
+
+@pytest.fixture(scope="module")
+def bracket(fixtureless_bin, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("bracket")
+    plan, motion = tmp / "plan.json", tmp / "motion.json"
+    subprocess.run([fixtureless_bin, "plan", str(BRACKET), "-o", str(plan)], check=True, capture_output=True)
+    subprocess.run([fixtureless_bin, "execute", str(BRACKET), str(plan), "-o", str(motion)], check=True,
+                   capture_output=True)
+    resolved = json.loads(subprocess.run([fixtureless_bin, "check", str(BRACKET), "--json"], check=True,
+                                         capture_output=True, text=True).stdout)
+    return replay.load_motion(motion), from_resolved(resolved, "l-bracket-edge-block")
+
+
+def test_an_inner_face_on_the_block_sits_right_though_the_part_is_placed_half_a_millimetre_off(bracket):
+    # The L-bracket's inner face 3 is 4 mm longer than the block is wide.
+    # Its stretch on the block once started at the inner corner, the other
+    # arm flush against the block's side: a part arriving in the grasp a
+    # little off (the pushes before leave it some hundredths of a
+    # millimetre off) landed that arm on the block's corner, and the push
+    # drifted 17-22 mm and 17-21 degrees (docs/simulation.md). The stretch
+    # now keeps the arm the block's side clearance (1 mm) off its side:
+    # the first push on face 3, from the turn before it, with the part
+    # 0.5 mm off towards the block, still sits on the block and sticks.
+    motion, task = bracket
+    wps = motion["waypoints"]
+    push = next(i for i, w in enumerate(wps) if w["phase"] == "push" and w["pusher"] == "face-3@block")
+    turn = next(i for i in range(push, -1, -1) if wps[i]["phase"] == "turn")
+    start = next(i for i in range(turn, -1, -1) if wps[i]["phase"] != "turn") + 1
+    end = next(i for i in range(push, len(wps)) if wps[i]["phase"] != "push")
+    block = next(f for f in scene.features_of(motion) if f["name"] == "block")
+    x, z, theta = wps[start]["object"]
+    toward = 1.0 if block["position"][0] > x else -1.0
+    cut = [dict(w, t=w["t"] - wps[start]["t"]) for w in wps[start:end]]
+    cut[0] = dict(cut[0], object=[x + 0.5 * toward, z, theta])
+    r = replay.replay(task, dict(motion, waypoints=cut))
+    assert [s.pusher for s in r.segments] == ["face-3@block"]
+    s = r.segments[0]
+    assert s.max_dx_mm < 0.2 and s.max_dz_mm < 0.1 and s.max_dtheta_deg < 0.5, s
+    assert not r.grasp_lost

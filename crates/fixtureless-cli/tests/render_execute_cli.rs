@@ -87,7 +87,7 @@ fn execute_writes_exactly_the_motion_shape() {
         .keys()
         .map(String::as_str)
         .collect();
-    assert_eq!(fk, ["kind", "position", "width"]);
+    assert_eq!(fk, ["kind", "position", "width", "side_clearance"]);
     let wps = v["waypoints"].as_array().unwrap();
     assert_eq!(wps[0]["t"], 0.0);
     for w in wps {

@@ -234,9 +234,11 @@ impl Task {
 
     /// The task's first feature (its only one, for a task with a single
     /// `[feature]` table), as `execute`'s motion records it: a dict with
-    /// `"position"` (`[x, z]` of its top centre, mm), `"width"` (mm), and
-    /// `"depth"` (mm along Y), `"height"` (mm above the floor), `"name"`
-    /// and `"friction"` (`[low, high]`) when the task gives them.
+    /// `"position"` (`[x, z]` of its top centre, mm), `"width"` (mm),
+    /// `"side_clearance"` (mm: how far the object's other faces stay from
+    /// its sides), and `"depth"` (mm along Y), `"height"` (mm above the
+    /// floor), `"name"` and `"friction"` (`[low, high]`) when the task gives
+    /// them.
     #[getter]
     fn feature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let text = serde_json::to_string(&self.task.features[0]).expect("features serialise");

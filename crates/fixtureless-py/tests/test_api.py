@@ -29,8 +29,10 @@ def test_task_attributes(tasks):
     np.testing.assert_allclose(task.start, [0.0, 0.0, 0.0])
     np.testing.assert_allclose(task.goal, [25.0, 17.5, 0.0])
     assert set(task.usable_pushers) <= set(task.pushers)
-    # The ledge: as wide as the longest pusher by default, no depth, no floor.
-    assert task.feature == {"kind": "ledge", "position": [0.0, 0.0], "width": 70.0}
+    # The ledge: as wide as the longest pusher by default, no depth, no
+    # floor, the other faces kept 1 mm off its sides.
+    assert task.feature == {"kind": "ledge", "position": [0.0, 0.0], "width": 70.0,
+                            "side_clearance": 1.0}
 
 
 def test_the_ledge_is_the_tasks_and_the_motion_records_it(tasks):
@@ -38,7 +40,7 @@ def test_the_ledge_is_the_tasks_and_the_motion_records_it(tasks):
         "[task]", "[feature]\nheight = 30\nfriction = 0.45\n\n[task]")
     task = fx.Task.from_toml(text)
     assert task.feature == {"kind": "ledge", "position": [0.0, 0.0], "width": 70.0, "height": 30.0,
-                            "friction": [0.45, 0.45]}
+                            "friction": [0.45, 0.45], "side_clearance": 1.0}
     assert task.features == [task.feature]
     plan = fx.plan(task, seed=1)
     motion = fx.execute(task, plan)

@@ -285,7 +285,13 @@ fn a_z_section_flange_to_flange_is_solved_at_defaults() {
     // Only its two outer flange faces are usable, so the pad zig-zags
     // along each flange: 74 switches, past the 64 layers the search once
     // gave up at (then unsolved by every mode).
-    let text = family_task(2, 17, None).unwrap();
+    // Its web faces fit the default ledge exactly, a flange flush beside
+    // it: `side_clearance = 0` keeps them, as the planner this guards
+    // had them (with the default 1 mm clearance the part takes 75
+    // switches on seed 1, docs/measured.md).
+    let text = family_task(2, 17, None)
+        .unwrap()
+        .replace("[task]", "[feature]\nside_clearance = 0\n[task]");
     let loaded = LoadedTask::from_toml_str(&text, "z.toml").unwrap();
     assert!(loaded.task.name.starts_with("z-section"));
     let out = solve(&loaded, settings(&loaded, 1, Stop::Converged, 20_000));
@@ -300,11 +306,13 @@ fn a_z_section_flange_to_flange_is_solved_at_defaults() {
 
 #[test]
 fn a_goal_one_push_reaches_within_its_tolerances_needs_no_switch() {
-    // A key (family seed 2, part 3) turned 40°: no push of one pusher ends
-    // on the goal pose, so the search returned 1 switch on seeds 1–3; one
-    // push of face 10 ends 0.1 mm and 0.1° from it, within the tolerances.
-    let text = family_task(2, 3, None).unwrap();
-    let loaded = LoadedTask::from_toml_str(&text, "key.toml").unwrap();
+    // A slotted plate (family seed 2, part 46) turned 22°: no push of one
+    // pusher ends on the goal pose; one push ends within the tolerances.
+    // (The case was a key, family seed 2, part 3, whose one push rested on
+    // a face that fitted the default ledge exactly, the key's head flush
+    // beside it: not provided since the features' side clearance.)
+    let text = family_task(2, 46, None).unwrap();
+    let loaded = LoadedTask::from_toml_str(&text, "slotted.toml").unwrap();
     for seed in [1, 3] {
         let out = solve(&loaded, settings(&loaded, seed, Stop::Converged, 20_000));
         assert_eq!(out.status, PlannerStatus::Solved);

@@ -72,11 +72,12 @@ fn pushers_without_a_friction_take_the_ledges_and_none_at_all_is_an_error() {
     assert!(t.pushers.iter().all(|p| p.friction() == 0.45));
 }
 
-/// The bar's underside on a ledge as wide as it: the stem hangs 25 mm
+/// The bar's underside (22.5 mm) on a ledge 2 mm narrower, its stretch
+/// kept the side clearance (1 mm) off the stem: the stem hangs 25 mm
 /// beside the ledge, so a ledge 20 mm tall puts it 5 mm below the floor.
 #[test]
 fn a_part_that_hangs_below_a_short_ledge_is_not_provided() {
-    let short = load("[feature]\nfriction = 0.5\nwidth = 22.5\nheight = 20")
+    let short = load("[feature]\nfriction = 0.5\nwidth = 20.5\nheight = 20")
         .unwrap()
         .task;
     let why = not_provided(&short, 2).unwrap();
@@ -85,12 +86,16 @@ fn a_part_that_hangs_below_a_short_ledge_is_not_provided() {
         "{why}"
     );
     assert_eq!(not_provided(&short, 1), None, "bar-left lies on the ledge");
-    let tall = load("[feature]\nfriction = 0.5\nwidth = 22.5\nheight = 30")
+    assert_eq!(
+        short.pushers[2].contacts(),
+        vec![[-56.5, -12.5], [-36.0, -12.5]]
+    );
+    let tall = load("[feature]\nfriction = 0.5\nwidth = 20.5\nheight = 30")
         .unwrap()
         .task;
     assert_eq!(not_provided(&tall, 2), None);
     // No height: no floor.
-    let t = load("[feature]\nfriction = 0.5\nwidth = 22.5")
+    let t = load("[feature]\nfriction = 0.5\nwidth = 20.5")
         .unwrap()
         .task;
     assert_eq!(not_provided(&t, 2), None);

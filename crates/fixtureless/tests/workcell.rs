@@ -195,6 +195,54 @@ fn a_face_whose_object_would_run_into_another_feature_is_not_provided() {
 }
 
 #[test]
+fn an_inner_face_longer_than_the_block_rests_its_side_clearance_off_the_inner_corner() {
+    // Face 3, (16, 16) → (16, 60), on the 40 mm block: centred under the
+    // centre of mass its stretch would start at the inner corner, the
+    // other arm flush against the block's side (in MuJoCo it landed that
+    // arm on the block's corner: sim/tests/test_workcell.py).
+    let cell = workcell();
+    let t = &cell.task;
+    let j = |name: &str| t.pushers.iter().position(|p| p.name() == name).unwrap();
+    assert_eq!(
+        t.pushers[j("face-3@block")].contacts(),
+        vec![[16.0, 17.0], [16.0, 57.0]]
+    );
+    assert_eq!(
+        t.pushers[j("face-2@block")].contacts(),
+        vec![[57.0, 16.0], [17.0, 16.0]]
+    );
+    assert_eq!(not_provided(t, j("face-3@block")), None);
+    // No clearance asked for: flush, as before.
+    let text = include_str!("../tasks/workcell/l-bracket-edge-block.toml");
+    let flush = text.replace("height = 60\n", "height = 60\nside_clearance = 0\n");
+    let t0 = LoadedTask::from_toml_str(&flush, "l.toml").unwrap().task;
+    assert_eq!(
+        t0.pushers[j("face-3@block")].contacts(),
+        vec![[16.0, 16.0], [16.0, 56.0]]
+    );
+    // More than the face leaves room for (4 mm): not provided, and `check`
+    // says why.
+    let wide = text.replace("height = 60\n", "height = 60\nside_clearance = 5\n");
+    let t5 = LoadedTask::from_toml_str(&wide, "l.toml").unwrap().task;
+    let why = not_provided(&t5, j("face-3@block")).unwrap();
+    assert!(
+        why.contains("0.000 mm beside feature \"block\"'s side") && why.contains("side_clearance"),
+        "{why}"
+    );
+    // A bad clearance names its field.
+    for bad in ["-1", "nan", "inf"] {
+        let text = text.replace(
+            "height = 60\n",
+            &format!("height = 60\nside_clearance = {bad}\n"),
+        );
+        let e = LoadedTask::from_toml_str(&text, "l.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("feature[1].side_clearance"), "{bad}: {e}");
+    }
+}
+
+#[test]
 fn the_l_bracket_needs_a_second_feature_and_plans_verifies_and_executes_with_it() {
     // The edge alone: the faces inside the corner cannot rest on it.
     let alone = LoadedTask::from_toml_str(

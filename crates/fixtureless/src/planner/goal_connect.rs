@@ -253,10 +253,13 @@ mod tests {
     use crate::planner::{PlannerSettings, TrrtStar};
     use rand::{Rng, SeedableRng};
 
-    /// A key of the seeded part families (seed 2, part 3), whose goal one
-    /// push of face 10 reaches within the tolerances but not exactly.
-    fn key() -> Space {
-        let text = crate::examples::family_task(2, 3, None).unwrap();
+    /// A slotted plate of the seeded part families (seed 2, part 46), whose
+    /// goal one push from the start reaches within the tolerances but not
+    /// exactly. (It was the key of part 3, whose push of face 10 rested
+    /// with the key's head flush beside the ledge, before the features'
+    /// side clearance.)
+    fn slotted() -> Space {
+        let text = crate::examples::family_task(2, 46, None).unwrap();
         let task = crate::io::task_from_toml(&text, "key.toml").unwrap();
         TrrtStar::new(task, PlannerSettings::default())
             .unwrap()
@@ -265,7 +268,7 @@ mod tests {
 
     #[test]
     fn a_push_into_the_tolerances_ends_there_and_holds_all_along() {
-        let s = key();
+        let s = slotted();
         let goal = s.goal.pose;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         let (mut exact, mut within) = (0, 0);
@@ -317,7 +320,7 @@ mod tests {
         fn the_coulomb_cone_test_is_the_distance_to_the_cone(
             j in 0usize..14, dx in -20.0..20.0f64, dz in -20.0..20.0f64, slack in 0.0..3.0f64)
         {
-            let s = key();
+            let s = slotted();
             let p = s.pusher(j % s.task.pushers.len());
             let (n, t, mu) = (p.normal(), p.tangent(), p.friction());
             let rays = [
@@ -331,8 +334,8 @@ mod tests {
     }
 
     #[test]
-    fn the_start_of_the_key_reaches_its_goal_in_one_push_within_the_tolerances() {
-        let s = key();
+    fn the_start_of_the_slotted_plate_reaches_its_goal_in_one_push_within_the_tolerances() {
+        let s = slotted();
         let start = s.task.start;
         assert!(s.connect_goal_pose(start, None).is_none());
         let (to, (j, w, _)) = s.connect_goal(start, None).expect("one push");

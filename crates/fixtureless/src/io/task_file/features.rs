@@ -7,7 +7,7 @@
 //! put it at the same place, and a feature without one stands on it.
 
 use super::schema::{FeatureSection, FeatureSections, FrictionSpec, PusherSection, TaskFile};
-use super::values::{coordinates, finite, friction_spec, length};
+use super::values::{clearance, coordinates, finite, friction_spec, length};
 use crate::contact::Pusher;
 use crate::error::Error;
 use crate::limits::{self, printable};
@@ -32,6 +32,8 @@ pub(super) struct Draft {
     pub friction: Option<FrictionSpec>,
     /// `[low, high]` of it, checked.
     pub friction_range: Option<[f64; 2]>,
+    /// `side_clearance`, checked, or the default.
+    pub side_clearance: f64,
 }
 
 /// The features of a task file, and whether they are `[[feature]]` tables
@@ -54,6 +56,7 @@ pub(super) fn drafts(
                     height: None,
                     friction: None,
                     friction_range: None,
+                    side_clearance: Feature::DEFAULT_SIDE_CLEARANCE,
                 }],
                 false,
             ))
@@ -133,6 +136,11 @@ pub(super) fn drafts(
             height: len("height", f.height)?,
             friction,
             friction_range,
+            side_clearance: f
+                .side_clearance
+                .map_or(Ok(Feature::DEFAULT_SIDE_CLEARANCE), |v| {
+                    clearance(file, &format!("{field}.side_clearance"), v)
+                })?,
             field,
         });
     }
@@ -219,6 +227,7 @@ impl Draft {
             depth: self.depth,
             height: self.height,
             friction: self.friction_range,
+            side_clearance: self.side_clearance,
         }
     }
 
@@ -299,7 +308,7 @@ pub(super) fn pushers_on_features(
         let mine = super::validate::pushers(file, raw, &on, object, d)?;
         let feature = d.feature(longest_line(&mine).max(1.0));
         let mine = match d.width {
-            Some(w) => rest_on_ledge(file, mine, w, object)?,
+            Some(w) => rest_on_ledge(file, mine, w, d.side_clearance, object)?,
             None => mine,
         };
         let suffix = |p: Pusher| match (&d.name, many) {
@@ -327,15 +336,18 @@ pub(super) fn pushers_on_features(
 }
 
 /// A line pusher longer than the ledge is wide rests on part of its face:
-/// the ledge-wide stretch centred under the centre of mass (clamped to the
-/// face), whose ends become the pusher's contacts and friction cone
-/// (docs/design.md §7).
+/// the ledge-wide stretch nearest the one centred under the centre of mass
+/// (clamped to the face) that keeps the rest of the object `side_clearance`
+/// off the ledge's sides ([`crate::model::ledge_stretch_start`]), whose
+/// ends become the pusher's contacts and friction cone (docs/design.md §7).
 fn rest_on_ledge(
     file: &str,
     pushers: Vec<Pusher>,
     width: f64,
+    side_clearance: f64,
     object: &ObjectModel,
 ) -> Result<Vec<Pusher>, Error> {
+    let tol = 1e-6 * object.polygon.diameter();
     pushers
         .into_iter()
         .map(|p| {
@@ -348,9 +360,15 @@ fn rest_on_ledge(
                 return Ok(p);
             }
             let t = [d[0] / len, d[1] / len];
-            let c = object.center_of_mass;
-            let along = (c[0] - a[0]) * t[0] + (c[1] - a[1]) * t[1];
-            let s0 = (along - 0.5 * width).clamp(0.0, len - width);
+            let s0 = crate::model::ledge_stretch_start(
+                object.polygon.vertices(),
+                [a, b],
+                p.normal(),
+                width,
+                side_clearance,
+                object.center_of_mass,
+                tol,
+            );
             let at = |s: f64| [a[0] + s * t[0], a[1] + s * t[1]];
             Pusher::line(
                 p.name().to_string(),

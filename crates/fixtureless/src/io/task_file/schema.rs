@@ -187,6 +187,9 @@ pub struct FeatureSection {
     /// The friction `μ_p` of a contact with the ledge, or an interval: the
     /// pushers' unless a pusher (or `[auto_pushers]`) sets its own.
     pub friction: Option<FrictionSpec>,
+    /// How far (mm) the object's faces beside the pressed one stay from the
+    /// ledge's sides; default 1.
+    pub side_clearance: Option<f64>,
 }
 
 /// `[object]`.

@@ -53,6 +53,23 @@ pub(super) fn non_negative(file: &str, field: &str, v: f64) -> Result<f64, Error
     }
 }
 
+/// A clearance, mm: not negative, at most `limits::MAX_LENGTH`.
+pub(super) fn clearance(file: &str, field: &str, v: f64) -> Result<f64, Error> {
+    let v = non_negative(file, field, v)?;
+    if v > limits::MAX_LENGTH {
+        return Err(Error::task(
+            file,
+            field,
+            format!(
+                "must be at most {:e} mm, got {}",
+                limits::MAX_LENGTH,
+                limits::show(v)
+            ),
+        ));
+    }
+    Ok(v)
+}
+
 /// Every coordinate within `±limits::MAX_COORDINATE` mm.
 pub(super) fn coordinates(file: &str, field: &str, v: &[f64]) -> Result<(), Error> {
     match v.iter().find(|c| c.abs() > limits::MAX_COORDINATE) {

@@ -93,6 +93,7 @@ mod tests {
             depth: Some(30.0),
             height: None,
             friction: None,
+            side_clearance: Feature::DEFAULT_SIDE_CLEARANCE,
         }
     }
 

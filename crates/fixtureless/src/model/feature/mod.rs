@@ -9,8 +9,13 @@
 //! `verify` and `execute` share this one model.
 
 mod fingers;
+mod solid;
+mod stretch;
 
 pub use fingers::{finger_clearance, FingerOutline};
+pub use stretch::ledge_stretch_start;
+
+use solid::{beside, cut_into};
 
 use super::task::Task;
 use crate::contact::Pusher;
@@ -62,6 +67,13 @@ pub struct Feature {
     /// that sets no friction of its own has it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub friction: Option<[f64; 2]>,
+    /// How far (mm) every part of the object but the face pressed on it
+    /// stays from its sides while any pusher rests on a feature
+    /// (`[feature] side_clearance`, default [`Feature::DEFAULT_SIDE_CLEARANCE`]):
+    /// a face flush against a feature's side is a contact the mechanics do
+    /// not model, and a placement a little off would land it on the
+    /// feature's top.
+    pub side_clearance: f64,
 }
 
 /// The kinds of feature (`[feature] kind`). A kind decides which faces a
@@ -98,6 +110,11 @@ impl FeatureKind {
 }
 
 impl Feature {
+    /// The side clearance (mm) of a feature whose task gives none: a part
+    /// placed on a feature within a millimetre along its top keeps its
+    /// other faces off the feature's sides.
+    pub const DEFAULT_SIDE_CLEARANCE: f64 = 1.0;
+
     /// How messages name it: `the ledge` for a task's single unnamed
     /// ledge, else `feature "fin"`.
     pub fn label(&self) -> String {
@@ -216,12 +233,14 @@ fn ledge_not_provided(task: &Task, p: &Pusher, feature: &Feature) -> Option<Stri
     let cut = if supported {
         None
     } else {
-        cut_into(task, g, feature, tol).map(|(depth, edge)| {
-            format!(
-                "with it on {l} the object would cut {depth:.3} mm into {l} (edge {edge}): the faces beside it stand below the ledge's top",
-                l = feature.label()
-            )
-        })
+        cut_into(task, g, feature, tol)
+            .map(|(depth, edge)| {
+                format!(
+                    "with it on {l} the object would cut {depth:.3} mm into {l} (edge {edge}): the faces beside it stand below the ledge's top",
+                    l = feature.label()
+                )
+            })
+            .or_else(|| too_close(task, g, feature, feature, tol))
     };
     cut.or_else(|| below_floor(task, p, feature, tol))
         .or_else(|| into_other(task, p, g, supported, tol))
@@ -243,7 +262,8 @@ fn into_other(task: &Task, p: &Pusher, g: Pose, supported: bool, tol: f64) -> Op
         .filter(|&(k, _)| k != p.feature())
         .find_map(|(_, other)| {
             let [l, r] = other.span();
-            if x_hi <= l + tol || x_lo >= r - tol || z_lo >= other.top() - tol {
+            let c = other.side_clearance;
+            if x_hi <= l - c + tol || x_lo >= r + c - tol || z_lo >= other.top() - tol {
                 return None;
             }
             // On a supporting line at the own top, nothing reaches below
@@ -251,14 +271,29 @@ fn into_other(task: &Task, p: &Pusher, g: Pose, supported: bool, tol: f64) -> Op
             if supported && other.top() <= own.top() + tol {
                 return None;
             }
-            cut_into(task, g, other, tol).map(|(depth, edge)| {
-                format!(
-                    "with it on {} the object would run {depth:.3} mm into {} (edge {edge})",
-                    own.label(),
-                    other.label()
-                )
-            })
+            cut_into(task, g, other, tol)
+                .map(|(depth, edge)| {
+                    format!(
+                        "with it on {} the object would run {depth:.3} mm into {} (edge {edge})",
+                        own.label(),
+                        other.label()
+                    )
+                })
+                .or_else(|| too_close(task, g, own, other, tol))
         })
+}
+
+/// Why the object at `g` (on `own`) comes closer to `other`'s sides than
+/// `other`'s side clearance ([`beside`]), or `None`.
+fn too_close(task: &Task, g: Pose, own: &Feature, other: &Feature, tol: f64) -> Option<String> {
+    beside(task, g, other, tol).map(|(gap, edge)| {
+        format!(
+            "with it on {} the object's edge {edge} would stand {gap:.3} mm beside {}'s side, closer than its side clearance of {} mm (`side_clearance`): it would touch the side, or land on the top if placed a little off",
+            own.label(),
+            other.label(),
+            crate::limits::show(other.side_clearance)
+        )
+    })
 }
 
 /// Why the object, with pusher `p` resting on `feature`, would reach below
@@ -278,38 +313,6 @@ fn below_floor(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<S
             l = feature.label()
         )
     })
-}
-
-/// How deep (mm) the object at world pose `g` cuts into `feature`'s
-/// solid, and the first edge that does (an edge below its top within its
-/// width, by more than `tol`), or `None`: the scan of every edge.
-fn cut_into(task: &Task, g: Pose, feature: &Feature, tol: f64) -> Option<(f64, usize)> {
-    let [l, r] = feature.span();
-    let (xl, xr) = (l + tol, r - tol);
-    let top = feature.top() - tol;
-    let v = task.object.polygon.vertices();
-    let n = v.len();
-    for i in 0..n {
-        let a = g.transform_point(v[i]);
-        let b = g.transform_point(v[(i + 1) % n]);
-        // The part of the edge over the ledge, and its lowest point there.
-        let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
-        if hi[0] < xl || lo[0] > xr {
-            continue;
-        }
-        let at = |x: f64| {
-            if hi[0] == lo[0] {
-                lo[1].min(hi[1])
-            } else {
-                lo[1] + (hi[1] - lo[1]) * ((x - lo[0]) / (hi[0] - lo[0]))
-            }
-        };
-        let z = at(lo[0].max(xl)).min(at(hi[0].min(xr)));
-        if z < top {
-            return Some((feature.top() - z, i));
-        }
-    }
-    None
 }
 
 #[cfg(test)]

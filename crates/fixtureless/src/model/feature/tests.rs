@@ -85,3 +85,54 @@ fn a_wide_ledge_provides_outer_faces_not_a_groove_floor_or_a_point() {
     let t = task_from_toml(&off, "u.toml").unwrap();
     assert_eq!(not_provided(&t, 0), None);
 }
+
+/// Every face a narrow ledge provides leaves the rest of the object its
+/// side clearance off the ledge's sides (checked by sampling every edge,
+/// not by the code under test), on 40 family parts at two widths: the
+/// stretch a face rests on is moved off an inner corner, and a face with
+/// no room for the clearance is not provided.
+#[test]
+fn a_provided_face_keeps_the_rest_of_the_object_its_side_clearance_off_the_ledge() {
+    let mut moved_or_refused = 0;
+    for index in 0..40 {
+        let Some(text) = crate::examples::families::family_task(3, index, None) else {
+            continue;
+        };
+        for width in [10.0, 25.0] {
+            let text = text.replace(
+                "[task]",
+                &format!("[feature]\nwidth = {width}\nside_clearance = 1.5\n[task]"),
+            );
+            let t = task_from_toml(&text, "family.toml").unwrap();
+            let f = &t.features[0];
+            let tol = 1e-6 * t.object.polygon.diameter();
+            let [l, r] = f.span();
+            let v = t.object.polygon.vertices();
+            for (j, p) in t.pushers.iter().enumerate() {
+                if p.is_point() || not_provided(&t, j).is_some() {
+                    moved_or_refused += usize::from(!p.is_point());
+                    continue;
+                }
+                let g = object_pose_on(p, f);
+                for i in 0..v.len() {
+                    let (a, b) = (v[i], v[(i + 1) % v.len()]);
+                    for k in 0..=64 {
+                        let s = k as f64 / 64.0;
+                        let q =
+                            g.transform_point([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
+                        if q[1] >= f.top() - tol {
+                            continue;
+                        }
+                        let gap = if q[0] < l { l - q[0] } else { q[0] - r };
+                        assert!(
+                            gap >= 1.5 - 1e-6,
+                            "part {index}, width {width}, {}: edge {i} at {q:?} is {gap} mm beside the ledge",
+                            p.name()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(moved_or_refused > 100, "{moved_or_refused}");
+}

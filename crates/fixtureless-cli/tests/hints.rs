@@ -209,3 +209,30 @@ fn bench_reference_records_best_known_plans_and_gap_to_reads_them() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--gap-to"));
 }
+
+#[test]
+fn the_narrower_ledge_check_names_gives_fewer_switches() {
+    // Draw 2's Z section, part 17: its web faces fit the default ledge
+    // exactly, a flange flush beside it, so the side clearance leaves
+    // them out; `check` names the width that holds them clear, and with
+    // it the plan is shorter (75 → 32 switches on seed 1 when measured).
+    let dir = tempfile::tempdir().unwrap();
+    let task = family_file(&dir, 2, 17);
+    let o = run(&["check", &task]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    let at = out.find("on a ledge ").expect("a width named");
+    let w = out[at + 11..].split(' ').next().unwrap().to_string();
+    let text = std::fs::read_to_string(&task).unwrap();
+    let narrow = dir.path().join("narrow.toml");
+    std::fs::write(
+        &narrow,
+        text.replace("[task]", &format!("[feature]\nwidth = {w}\n[task]")),
+    )
+    .unwrap();
+    let (default, _) = switches(&["plan", &task]);
+    let (with_width, _) = switches(&["plan", narrow.to_str().unwrap()]);
+    assert!(
+        with_width < default,
+        "{with_width} with width {w}, {default} without"
+    );
+}

@@ -240,7 +240,10 @@ fn ledge_not_provided(task: &Task, p: &Pusher, feature: &Feature) -> Option<Stri
                     l = feature.label()
                 )
             })
-            .or_else(|| too_close(task, g, feature, feature, tol))
+            .or_else(|| {
+                too_close(task, g, feature, feature, tol)
+                    .map(|why| why + &narrower(task, p, feature, tol))
+            })
     };
     cut.or_else(|| below_floor(task, p, feature, tol))
         .or_else(|| into_other(task, p, g, supported, tol))
@@ -281,6 +284,68 @@ fn into_other(task: &Task, p: &Pusher, g: Pose, supported: bool, tol: f64) -> Op
                 })
                 .or_else(|| too_close(task, g, own, other, tol))
         })
+}
+
+/// `"; a ledge W mm wide …"` when face `p`, too close to `feature`'s sides
+/// on it, would rest clear of them on a ledge narrower than the face by
+/// twice the side clearance (its stretch placed as a task file with that
+/// width places it, [`ledge_stretch_start`]), else empty: what `check`
+/// adds to the reason, so the width it names is one that provides the
+/// face.
+fn narrower(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> String {
+    let c = feature.side_clearance;
+    // Printed as written: a width a task file can give exactly.
+    let w = ((p.length() - 2.0 * c) * 1000.0).floor() / 1000.0;
+    let [a, b] = match p.contacts()[..] {
+        [a, b] => [a, b],
+        _ => return String::new(),
+    };
+    if w <= 0.0 {
+        return String::new();
+    }
+    let poly = &task.object.polygon;
+    let s0 = ledge_stretch_start(
+        poly.vertices(),
+        [a, b],
+        p.normal(),
+        w,
+        c,
+        task.object.center_of_mass,
+        tol,
+    );
+    let len = p.length();
+    let at = |s: f64| {
+        [
+            a[0] + (b[0] - a[0]) * s / len,
+            a[1] + (b[1] - a[1]) * s / len,
+        ]
+    };
+    let Ok(q) = Pusher::line(
+        p.name(),
+        at(s0),
+        at(s0 + w),
+        p.friction(),
+        task.object.characteristic_length,
+    ) else {
+        return String::new();
+    };
+    let q = q.on_feature(p.feature());
+    let f = Feature {
+        width: w,
+        ..feature.clone()
+    };
+    let g = pose_on(&q, &f);
+    let clear = cut_into(task, g, &f, tol).is_none()
+        && beside(task, g, &f, tol).is_none()
+        && below_floor(task, &q, &f, tol).is_none();
+    if !clear {
+        return String::new();
+    }
+    format!(
+        "; on a ledge {} mm wide (`width`) it would rest {} mm clear",
+        crate::limits::show(w),
+        crate::limits::show(c)
+    )
 }
 
 /// Why the object at `g` (on `own`) comes closer to `other`'s sides than

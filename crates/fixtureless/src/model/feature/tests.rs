@@ -136,3 +136,37 @@ fn a_provided_face_keeps_the_rest_of_the_object_its_side_clearance_off_the_ledge
     }
     assert!(moved_or_refused > 100, "{moved_or_refused}");
 }
+
+/// Where `check` says a narrower ledge would hold a face clear, a task
+/// with that width provides it, on every family part of a draw whose
+/// faces fit the default ledge exactly (a step flush beside them).
+#[test]
+fn the_narrower_ledge_check_names_provides_the_face() {
+    let mut named = 0;
+    for index in 0..64 {
+        let Some(text) = crate::examples::families::family_task(2, index, None) else {
+            continue;
+        };
+        let t = task_from_toml(&text, "family.toml").unwrap();
+        for j in 0..t.pushers.len() {
+            let Some(why) = not_provided(&t, j) else {
+                continue;
+            };
+            let Some(at) = why.find("on a ledge ") else {
+                continue;
+            };
+            let w: f64 = why[at + 11..].split(' ').next().unwrap().parse().unwrap();
+            let narrow = text.replace("[task]", &format!("[feature]\nwidth = {w}\n[task]"));
+            let n = task_from_toml(&narrow, "narrow.toml").unwrap();
+            let k = n
+                .pushers
+                .iter()
+                .position(|p| p.name() == t.pushers[j].name())
+                .unwrap();
+            assert_eq!(not_provided(&n, k), None, "part {index}, {why}");
+            named += 1;
+        }
+    }
+    // z-section-2-17's two web faces, key-2-3's face 10 and others.
+    assert!(named >= 10, "{named}");
+}

@@ -211,11 +211,12 @@ fn bench_reference_records_best_known_plans_and_gap_to_reads_them() {
 }
 
 #[test]
-fn the_narrower_ledge_check_names_gives_fewer_switches() {
+fn the_narrower_ledge_hint_gives_fewer_switches_and_solves_what_was_not() {
     // Draw 2's Z section, part 17: its web faces fit the default ledge
     // exactly, a flange flush beside it, so the side clearance leaves
     // them out; `check` names the width that holds them clear, and with
-    // it the plan is shorter (75 → 32 switches on seed 1 when measured).
+    // it the plan is shorter (75 → 32 switches on seed 1 when measured);
+    // the plan's note points there.
     let dir = tempfile::tempdir().unwrap();
     let task = family_file(&dir, 2, 17);
     let o = run(&["check", &task]);
@@ -229,10 +230,25 @@ fn the_narrower_ledge_check_names_gives_fewer_switches() {
         text.replace("[task]", &format!("[feature]\nwidth = {w}\n[task]")),
     )
     .unwrap();
-    let (default, _) = switches(&["plan", &task]);
+    let (default, note) = switches(&["plan", &task]);
+    assert!(
+        note.contains("or a narrower ledge (on it 2 of them"),
+        "{note}"
+    );
     let (with_width, _) = switches(&["plan", narrow.to_str().unwrap()]);
     assert!(
         with_width < default,
         "{with_width} with width {w}, {default} without"
     );
+    // Seed 3 is not solved without it (nor at ten times the budget), and
+    // the unsolved note says so too; with the width it is.
+    let o = run(&["plan", &task, "--seed", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("not solved") && err.contains("a narrower ledge"),
+        "{err}"
+    );
+    let o = run(&["plan", narrow.to_str().unwrap(), "--seed", "3"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }

@@ -13,7 +13,7 @@ pub mod validity;
 pub use carry::box_carry_margin;
 pub(crate) use carry::check_start_is_carried;
 pub use feature::{
-    ledge_stretch_start, not_provided, object_pose_on_feature, Feature, FeatureKind,
+    clearing_width, ledge_stretch_start, not_provided, object_pose_on_feature, Feature, FeatureKind,
 };
 pub use goal::{GoalBox, GoalRegion};
 pub use plan::{

@@ -60,13 +60,30 @@ pub fn diagnose(
     };
     let usable = task.usable_pushers();
     let left_out = task.pushers.len() - usable.len();
-    let feature = if left_out > 0 {
-        format!(
+    // Left-out faces a narrower ledge would hold clear of its sides, and
+    // balanced there (only the notes that print it pay for it).
+    let clearing = || {
+        (0..task.pushers.len())
+            .filter(|&j| !task.is_usable(j))
+            .filter_map(|j| crate::model::clearing_width(task, j))
+            .filter(|(_, q)| {
+                q.gravity_balance(task.object.center_of_mass, task.balance_tolerance())
+                    .balanced
+            })
+            .count()
+    };
+    let feature = || {
+        match (left_out, clearing()) {
+        (0, _) => String::new(),
+        (_, 0) => format!(
             ", or another feature ({left_out} of {} pushers cannot be used; see the warnings)",
             task.pushers.len()
-        )
-    } else {
-        String::new()
+        ),
+        (_, k) => format!(
+            ", or another feature ({left_out} of {} pushers cannot be used; see the warnings), or a narrower ledge (on it {k} of them would rest clear of its sides; `check` names the width)",
+            task.pushers.len()
+        ),
+    }
     };
     let mut notes = Vec::new();
     // The cone bounds hold for robust plans only.
@@ -112,8 +129,8 @@ pub fn diagnose(
     }
     match o.status {
         S::IterationBudgetSpent | S::TimeBudgetSpent | S::Cancelled if !unreachable => notes.push(format!(
-            "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget ({}, {}){}{feature}",
-            o.status, o.closest_distance, set("max_iterations", "N"), set("time_limit", "T"), more_pushers()
+            "not solved: {}; the closest pose reached is {:.3} mm from the goal. What may help: a larger budget ({}, {}){}{}",
+            o.status, o.closest_distance, set("max_iterations", "N"), set("time_limit", "T"), more_pushers(), feature()
         )),
         S::NoUsablePusher => notes.push(format!(
             "no pusher can be used: every one is unbalanced or cannot rest on the feature (see the warnings). What may help{}",
@@ -141,9 +158,10 @@ pub fn diagnose(
             set("stop", "budget")
         );
         notes.push(format!(
-            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{}{feature}",
+            "this plan changes pusher {switches} times (at least {} needed), and each change costs the robot a lift, a turn and a descent. What may help: {what}{}{}",
             o.switch_lower_bound,
-            more_pushers()
+            more_pushers(),
+            feature()
         ));
     }
     notes

@@ -9,12 +9,14 @@
 //! `verify` and `execute` share this one model.
 
 mod fingers;
+mod narrower;
 mod solid;
 mod stretch;
 
 pub use fingers::{finger_clearance, FingerOutline};
 pub use stretch::ledge_stretch_start;
 
+use narrower::{ledge_clearing_width, narrower};
 use solid::{beside, cut_into};
 
 use super::task::Task;
@@ -177,7 +179,7 @@ pub fn object_pose_on(p: &Pusher, feature: &Feature) -> Pose {
     pose_on(p, feature)
 }
 
-fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
+pub(super) fn pose_on(p: &Pusher, feature: &Feature) -> Pose {
     match feature.kind {
         FeatureKind::Ledge => ledge_pose_on(p, feature),
     }
@@ -241,8 +243,16 @@ fn ledge_not_provided(task: &Task, p: &Pusher, feature: &Feature) -> Option<Stri
                 )
             })
             .or_else(|| {
-                too_close(task, g, feature, feature, tol)
-                    .map(|why| why + &narrower(task, p, feature, tol))
+                too_close(task, g, feature, feature, tol).map(|why| {
+                    match narrower(task, p, feature, tol) {
+                        Some((w, _)) => format!(
+                            "{why}; on a ledge {} mm wide (`width`) it would rest {} mm clear",
+                            crate::limits::show(w),
+                            crate::limits::show(feature.side_clearance)
+                        ),
+                        None => why,
+                    }
+                })
             })
     };
     cut.or_else(|| below_floor(task, p, feature, tol))
@@ -286,66 +296,18 @@ fn into_other(task: &Task, p: &Pusher, g: Pose, supported: bool, tol: f64) -> Op
         })
 }
 
-/// `"; a ledge W mm wide …"` when face `p`, too close to `feature`'s sides
-/// on it, would rest clear of them on a ledge narrower than the face by
-/// twice the side clearance (its stretch placed as a task file with that
-/// width places it, [`ledge_stretch_start`]), else empty: what `check`
-/// adds to the reason, so the width it names is one that provides the
-/// face.
-fn narrower(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> String {
-    let c = feature.side_clearance;
-    // Printed as written: a width a task file can give exactly.
-    let w = ((p.length() - 2.0 * c) * 1000.0).floor() / 1000.0;
-    let [a, b] = match p.contacts()[..] {
-        [a, b] => [a, b],
-        _ => return String::new(),
-    };
-    if w <= 0.0 {
-        return String::new();
+/// The width (mm) of a feature that would hold line pusher `j` clear of
+/// its sides, and the pusher on it, when its own feature's side clearance
+/// is all that leaves it out ([`not_provided`] then names the width), else
+/// `None`. For a ledge: a ledge narrower than the face by twice the
+/// clearance, the stretch placed as a task file with that width places it
+/// ([`ledge_stretch_start`]), clear of cut, sides and floor.
+pub fn clearing_width(task: &Task, j: usize) -> Option<(f64, Pusher)> {
+    let p = &task.pushers[j];
+    let feature = task.feature_of(p);
+    match feature.kind {
+        FeatureKind::Ledge => ledge_clearing_width(task, p, feature),
     }
-    let poly = &task.object.polygon;
-    let s0 = ledge_stretch_start(
-        poly.vertices(),
-        [a, b],
-        p.normal(),
-        w,
-        c,
-        task.object.center_of_mass,
-        tol,
-    );
-    let len = p.length();
-    let at = |s: f64| {
-        [
-            a[0] + (b[0] - a[0]) * s / len,
-            a[1] + (b[1] - a[1]) * s / len,
-        ]
-    };
-    let Ok(q) = Pusher::line(
-        p.name(),
-        at(s0),
-        at(s0 + w),
-        p.friction(),
-        task.object.characteristic_length,
-    ) else {
-        return String::new();
-    };
-    let q = q.on_feature(p.feature());
-    let f = Feature {
-        width: w,
-        ..feature.clone()
-    };
-    let g = pose_on(&q, &f);
-    let clear = cut_into(task, g, &f, tol).is_none()
-        && beside(task, g, &f, tol).is_none()
-        && below_floor(task, &q, &f, tol).is_none();
-    if !clear {
-        return String::new();
-    }
-    format!(
-        "; on a ledge {} mm wide (`width`) it would rest {} mm clear",
-        crate::limits::show(w),
-        crate::limits::show(c)
-    )
 }
 
 /// Why the object at `g` (on `own`) comes closer to `other`'s sides than
@@ -364,7 +326,7 @@ fn too_close(task: &Task, g: Pose, own: &Feature, other: &Feature, tol: f64) -> 
 /// Why the object, with pusher `p` resting on `feature`, would reach below
 /// the floor (a feature of known height), or `None`. The lowest point is a
 /// support query on the hull (`O(log n)`).
-fn below_floor(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
+pub(super) fn below_floor(task: &Task, p: &Pusher, feature: &Feature, tol: f64) -> Option<String> {
     let floor = feature.floor()?;
     let g = pose_on(p, feature);
     // The world's −z in the object's frame, and the lowest point along it.

@@ -15,6 +15,7 @@
 //! best, on the twist to first order in the offset); the deepest goes to
 //! the exact validator, which decides.
 
+use super::goal_centre::{toward_centre, NEARER_DEPTHS};
 use super::pad_cone::coulomb_cone_near;
 use super::space::{goal_slack, Space};
 use crate::model::{edge_cost, PushModel};
@@ -46,8 +47,8 @@ const COVER: f64 = 0.5;
 
 /// The compass search's first and last steps, as fractions of the
 /// tolerances.
-const FIRST_STEP: f64 = 0.2;
-const LAST_STEP: f64 = 0.02;
+pub(super) const FIRST_STEP: f64 = 0.2;
+pub(super) const LAST_STEP: f64 = 0.02;
 
 /// The twist from a pose and the pads' position at its end, as functions
 /// of the end pose's offset `o` (fractions of the tolerances), to first
@@ -228,19 +229,31 @@ impl Space {
             if m < -crate::cone::MEMBERSHIP_TOLERANCE {
                 continue;
             }
-            let to = end(o);
-            if !self.goal.reached(to) {
-                continue;
-            }
-            let w = from.twist_to(to);
-            let probe = self.validator.probe(from, w);
-            if self
-                .validator
-                .check_push_probed(&probe, pusher, self.model)
-                .is_ok()
-                && self.validator.check_pad_probed(&probe).is_ok()
-            {
-                return Some((to, (j, w, edge_cost(parent, j))));
+            // End poses nearer the goal's centre that hold with a quarter,
+            // then half of the depth of `o` (first order; the cone also
+            // moves between the two ends), then `o` itself: the exact
+            // validator decides.
+            let nearer = NEARER_DEPTHS.map(|f| toward_centre(o, |c| depth(c) - f * m.max(0.0)));
+            let mut tried: Vec<[f64; 3]> = Vec::with_capacity(3);
+            for o in nearer.into_iter().chain([o]) {
+                if tried.contains(&o) {
+                    continue;
+                }
+                tried.push(o);
+                let to = end(o);
+                if !self.goal.reached(to) {
+                    continue;
+                }
+                let w = from.twist_to(to);
+                let probe = self.validator.probe(from, w);
+                if self
+                    .validator
+                    .check_push_probed(&probe, pusher, self.model)
+                    .is_ok()
+                    && self.validator.check_pad_probed(&probe).is_ok()
+                {
+                    return Some((to, (j, w, edge_cost(parent, j))));
+                }
             }
         }
         None
@@ -309,6 +322,48 @@ mod tests {
         }
         // Not vacuous: both kinds are found.
         assert!(exact > 10 && within > 10, "exact {exact}, within {within}");
+    }
+
+    /// How far `q` lies from the goal, as a fraction of the tolerances.
+    fn tolerance_fraction(s: &Space, q: Pose) -> f64 {
+        let (dp, dt) = s.goal.offset(q);
+        (dp / s.goal.position_tolerance).max(dt / s.goal.angle_tolerance)
+    }
+
+    /// Regression: the push into the tolerances ended where the spread's
+    /// deepest offset lay, most often on its ring at 90 % of the
+    /// tolerances, so a plan's own error left little of them for what
+    /// execution adds (MuJoCo's finals 0.50–0.76 mm and 0.5° where the
+    /// tolerances are 0.5 mm and 0.5°).
+    #[test]
+    fn a_push_into_the_tolerances_ends_near_the_goal_s_centre() {
+        let s = slotted();
+        let goal = s.goal.pose;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut fractions = Vec::new();
+        for _ in 0..400 {
+            let j = s.usable[rng.gen_range(0..s.usable.len())];
+            let cone = s.validator.cone(s.pusher(j), goal);
+            let mut v = [0.0; 3];
+            for gi in cone.generators() {
+                let l: f64 = rng.gen_range(0.0..1.0);
+                for k in 0..3 {
+                    v[k] -= l * gi[k];
+                }
+            }
+            let len = rng.gen_range(0.5..15.0) / s.metric.twist_norm(Twist::from_array(v));
+            let from = goal.step(Twist::from_array(v).scale(len));
+            if !s.validator.state_valid(from) || s.connect_goal_pose(from, None).is_some() {
+                continue;
+            }
+            if let Some((to, _)) = s.connect_within_tolerance(from, None) {
+                fractions.push(tolerance_fraction(&s, to));
+            }
+        }
+        assert!(fractions.len() > 10, "{} pushes", fractions.len());
+        fractions.sort_by(f64::total_cmp);
+        let median = fractions[fractions.len() / 2];
+        assert!(median < 0.5, "median {median} of {fractions:?}");
     }
 
     proptest::proptest! {

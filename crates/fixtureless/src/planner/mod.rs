@@ -9,6 +9,7 @@ pub mod batch;
 pub mod diagnose;
 mod dominance;
 mod fewest_switches;
+mod goal_centre;
 mod goal_connect;
 mod long_pushes;
 pub mod nearest;

@@ -6,8 +6,11 @@ to one: (x, z, θ) ↦ pos (x, 0, z), quat (cos θ/2, 0, sin θ/2, 0).
 
 What makes the contacts trustworthy here (each measured while setting this
 up): stiff object-ledge contacts (solref 1 ms, solimp 0.999/0.9999: at 0.99 a 30 N grasp tilted and crept the rectangle 0.2 mm), elliptic cones,
-impratio 100 (10 let the object creep 1.4 mm under a 30 N grasp), noslip iterations and a 0.2 ms timestep; pad contacts a little
-softer (solimp 0.9/0.95); pads as large spheres tangent to the pad face so
+impratio 100 (10 let the object creep 1.4 mm under a 30 N grasp), noslip iterations and a 0.2 ms timestep; pad contacts
+nearly as stiff (solref 1 ms, solimp 0.99/0.999: at 0.9/0.95 the regularised
+friction of pads sliding over the part crept parts that the planner's
+rigid model holds 0.2-0.8 mm along the ledge in long turns in the grasp,
+tests/test_pad_contacts.py); pads as large spheres tangent to the pad face so
 the contact sits at the pad centre; torsional friction (condim 4, third
 coefficient c·r·μ_c) gives the patch its limit surface; the pads ride on a
 dynamic, gravity-compensated palm welded to the mocap target (pads fixed
@@ -130,7 +133,7 @@ def build(task: Task, feature, object_pose, gripper_pose, mass=None, grasp_force
             pairs.append(
                 f'    <pair name="pad{side}{k}" geom1="obj{k}" geom2="pad_{side}" condim="4" '
                 f'friction="{mu_c} {mu_c} {torsion:.9g} 0.0001 0.0001" '
-                'solref="0.002 1" solimp="0.9 0.95 0.0001"/>'
+                'solref="0.001 1" solimp="0.99 0.999 0.0001"/>'
             )
     for fk, f in enumerate(features):
         if f.get("depth") is None or f["depth"] < task.thickness:

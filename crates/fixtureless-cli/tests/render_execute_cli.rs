@@ -139,3 +139,48 @@ fn execute_writes_exactly_the_motion_shape() {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+/// Where the grasp cannot carry a transfer, `execute` names the grasp
+/// force that would, and with it (rounded up to the printed hundredth)
+/// every transfer holds: a hint that helps.
+#[test]
+fn execute_names_the_grasp_force_that_carries_a_weak_grasp_s_transfers() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = example("t-shape");
+    assert!(text.contains("grasp_force = 15.0"));
+    let task = dir.path().join("weak.toml");
+    let out = dir.path().join("motion.json");
+    let execute = |force: &str| {
+        std::fs::write(
+            &task,
+            text.replace("grasp_force = 15.0", &format!("grasp_force = {force}")),
+        )
+        .unwrap();
+        let plan = planned(&dir, task.to_str().unwrap());
+        let o = run(&[
+            "execute",
+            task.to_str().unwrap(),
+            &plan,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).to_string()
+    };
+    let weak = execute("0.3");
+    let needs: Vec<f64> = weak
+        .lines()
+        .filter_map(|l| l.split("it needs a grasp force above ").nth(1))
+        .map(|rest| rest.split(' ').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(!needs.is_empty(), "{weak}");
+    assert!(weak.contains("WARNING: the grasp alone does not hold the weight"));
+    let enough = needs.iter().copied().fold(0.0, f64::max) + 0.01;
+    let firm = execute(&format!("{enough:.2}"));
+    assert!(!firm.contains("WARNING"), "{firm}");
+    assert_eq!(
+        firm.matches("the grasp alone holds the weight").count(),
+        2,
+        "{firm}"
+    );
+}

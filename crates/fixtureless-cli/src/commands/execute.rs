@@ -81,12 +81,15 @@ pub fn run(
         last.t,
         output.display()
     );
+    let mu_c = task.fingers.friction.unwrap_or(f64::NAN);
     for t in &motion.transfers {
-        let grip = match (t.grasp_margin, t.holds) {
-            (Some(m), Some(true)) => format!("the grasp alone holds the weight (margin {m:.3})"),
-            (Some(m), _) => {
-                format!("WARNING: the grasp alone does not hold the weight (margin {m:.3})")
-            }
+        let grip = match (t.grasp_margin, t.holds, t.least_grasp_force) {
+            (Some(m), Some(true), Some(n)) => format!(
+                "the grasp alone holds the weight (margin {m:.3}; with a grasp force down to {n:.2} N at finger friction {mu_c})"
+            ),
+            (Some(m), _, Some(n)) => format!(
+                "WARNING: the grasp alone does not hold the weight (margin {m:.3}; it needs a grasp force above {n:.2} N at finger friction {mu_c})"
+            ),
             _ => "grasp margin not computed (the task lacks mass, grasp force or finger friction)"
                 .to_string(),
         };

@@ -108,6 +108,31 @@ pub struct TransferGrip {
     pub grasp_margin: Option<f64>,
     /// `grasp_margin > 0`.
     pub holds: Option<bool>,
+    /// The least grasp force (N) with which the grasp alone holds the
+    /// object through the transfer, at the task's mass and finger friction:
+    /// both ratios of the margin scale as `1/N`, so it is `(1 − margin)·N`.
+    /// `None` without mass, grasp force and finger friction.
+    pub least_grasp_force: Option<f64>,
+}
+
+impl TransferGrip {
+    /// The grip of transfer `transfer` (lifting `lift_height` mm) whose
+    /// worst margin is `grasp_margin`, for `task`'s grasp force.
+    pub(crate) fn new(
+        task: &crate::model::Task,
+        transfer: String,
+        lift_height: f64,
+        grasp_margin: Option<f64>,
+    ) -> Self {
+        let force = task.fingers.grasp_force;
+        TransferGrip {
+            transfer,
+            lift_height,
+            grasp_margin,
+            holds: grasp_margin.map(|m| m > 0.0),
+            least_grasp_force: grasp_margin.zip(force).map(|(m, n)| (1.0 - m) * n),
+        }
+    }
 }
 
 /// The motion of a plan in the world.

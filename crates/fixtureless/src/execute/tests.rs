@@ -196,3 +196,31 @@ fn refuses_a_point_pusher_on_a_flat_ledge() {
         "{e}"
     );
 }
+
+/// The least grasp force a transfer reports is where its margin crosses
+/// zero: a thousandth above it every transfer holds, a thousandth below
+/// it the transfer that needs it most does not.
+#[test]
+fn a_transfer_holds_just_above_its_least_grasp_force_and_not_below() {
+    let (task, plan, m) = motion(2);
+    let need = m
+        .transfers
+        .iter()
+        .map(|t| t.least_grasp_force.unwrap())
+        .fold(0.0, f64::max);
+    assert!(
+        need > 0.0 && need < task.fingers.grasp_force.unwrap(),
+        "{need}"
+    );
+    for (factor, holds) in [(1.001, true), (0.999, false)] {
+        let mut weaker = task.clone();
+        weaker.fingers.grasp_force = Some(need * factor);
+        let again = execute(
+            &verified(&weaker, plan.clone()).unwrap(),
+            &ExecuteSettings::default(),
+        )
+        .unwrap();
+        let all = again.transfers.iter().all(|t| t.holds == Some(true));
+        assert_eq!(all, holds, "{factor}: {:?}", again.transfers);
+    }
+}

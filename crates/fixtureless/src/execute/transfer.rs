@@ -96,12 +96,7 @@ fn approach<'a>(
         up(g0, h * (1.0 - s))
     }));
     let margin = grasp_margin(task, start, q0);
-    TransferGrip {
-        transfer: "approach".to_string(),
-        lift_height: 2.0 * h,
-        grasp_margin: margin,
-        holds: margin.map(|m| m > 0.0),
-    }
+    TransferGrip::new(task, "approach".to_string(), 2.0 * h, margin)
 }
 
 /// What a transfer must clear: the highest feature's top (the object,
@@ -166,14 +161,10 @@ fn between<'a>(
     segments.push(Segment::carried(Phase::Descend, j, i, q, move |s| {
         up(b, h * (1.0 - s))
     }));
-    TransferGrip {
-        transfer: format!(
-            "{} → {}",
-            task.pushers[plan.steps[i - 1].pusher].name(),
-            task.pushers[j].name()
-        ),
-        lift_height: h,
-        grasp_margin: worst_grip,
-        holds: worst_grip.map(|m| m > 0.0),
-    }
+    let transfer = format!(
+        "{} → {}",
+        task.pushers[plan.steps[i - 1].pusher].name(),
+        task.pushers[j].name()
+    );
+    TransferGrip::new(task, transfer, h, worst_grip)
 }

@@ -14,8 +14,12 @@ use pyo3::types::PyDict;
 /// `"object"` (`np.ndarray (m, 3)`, world poses x mm, z mm, θ deg),
 /// `"phase"`, `"pusher"` and `"on_feature"` (lists of `m` str: the
 /// feature each waypoint's pusher rests on), `"task"`, `"features"` (every
-/// feature) and `"feature"` (the first): the data of `motion.json`. A plan that does not verify raises
-/// `PlanError`.
+/// feature) and `"feature"` (the first): the data of `motion.json`; and
+/// `"transfers"`, one dict per transfer (the approach first) as `execute`
+/// prints them: `"transfer"`, `"lift_height"` (mm), `"grasp_margin"`,
+/// `"holds"` and `"least_grasp_force"` (N; the last three `None` without
+/// mass, grasp force and finger friction). A plan that does not verify
+/// raises `PlanError`.
 #[pyfunction]
 pub fn execute<'py>(
     py: Python<'py>,
@@ -63,5 +67,7 @@ pub fn execute<'py>(
     out.set_item("pusher", pushers)?;
     let on: Vec<String> = file.waypoints.iter().map(|w| w.feature.clone()).collect();
     out.set_item("on_feature", on)?;
+    let transfers = serde_json::to_string(&motion.transfers).expect("transfers serialise");
+    out.set_item("transfers", crate::json::loads(py, &transfers)?)?;
     Ok(out)
 }

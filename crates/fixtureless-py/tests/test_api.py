@@ -167,6 +167,14 @@ def test_verify_and_execute(tasks):
     assert set(m["phase"]) <= {"approach", "descend", "push", "lift", "turn"}
     assert np.all(np.diff(m["t"]) >= 0)
     assert m["task"] == "t-shape" and "width" in m["feature"]
+    # One transfer per change of pusher after the approach, each carried by
+    # the grasp with room to spare: the least grasp force is below the T's.
+    tr = m["transfers"]
+    assert [t["transfer"] for t in tr][0] == "approach"
+    assert len(tr) == 1 + plan.pusher_switches
+    for t in tr:
+        assert t["holds"] is True and 0.0 < t["grasp_margin"] < 1.0
+        assert abs(t["least_grasp_force"] - (1.0 - t["grasp_margin"]) * 15.0) < 1e-9
 
 
 def test_a_tampered_plan_has_faults_and_does_not_execute(tasks):

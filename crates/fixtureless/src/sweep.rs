@@ -162,6 +162,27 @@ pub struct WorstCase {
     pub margin: f64,
 }
 
+/// One transfer's grasp over the grid: the approach or a change of pusher,
+/// carried by the grasp alone ([`crate::execute::TransferGrip`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepTransfer {
+    /// `approach` or `pusher A → pusher B`.
+    pub transfer: String,
+    /// The weight's largest lever arm about the pads in it, mm.
+    pub lever_arm: f64,
+    /// Grid points at which the grasp alone cannot carry it.
+    pub dropping: usize,
+    /// Its smallest grasp margin over the grid (negative: the object
+    /// slips in the grasp), and where.
+    pub worst_margin: f64,
+    /// Mass, kg, of the worst point.
+    pub mass: f64,
+    /// Grasp force, N, of the worst point.
+    pub grasp_force: f64,
+    /// Finger friction of the worst point.
+    pub finger_friction: f64,
+}
+
 /// What `fixtureless sweep` reports (`--json` prints it).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepReport {
@@ -193,6 +214,10 @@ pub struct SweepReport {
     pub cone_margin: Option<f64>,
     /// Per step.
     pub steps: Vec<SweepStep>,
+    /// Per transfer of `execute`'s motion (the approach first), in an
+    /// untilted world; absent when the world is tilted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub transfers: Option<Vec<SweepTransfer>>,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -279,6 +304,11 @@ pub fn sweep_tilted(
         }
         steps.push(row);
     }
+    let transfers = if tilt_deg == 0.0 {
+        Some(transfers_over(verified, grid)?)
+    } else {
+        None
+    };
     Ok(SweepReport {
         task: task.name.clone(),
         propagation: plan.propagation().as_str().to_string(),
@@ -299,5 +329,42 @@ pub fn sweep_tilted(
             .map(|st| st.cone_margin)
             .try_fold(f64::INFINITY, |acc, m| m.map(|m| acc.min(m))),
         steps,
+        transfers,
     })
+}
+
+/// Each transfer of the plan's motion with `execute`'s default settings
+/// (the lift height does not change a lever arm) over `grid`.
+fn transfers_over(
+    verified: &VerifiedPlan<'_>,
+    grid: &SweepGrid,
+) -> Result<Vec<SweepTransfer>, Error> {
+    let task = verified.task();
+    let motion = crate::execute::execute(verified, &crate::execute::ExecuteSettings::default())?;
+    Ok(motion
+        .transfers
+        .iter()
+        .map(|t| {
+            let mut row = SweepTransfer {
+                transfer: t.transfer.clone(),
+                lever_arm: t.lever_arm,
+                dropping: 0,
+                worst_margin: f64::INFINITY,
+                mass: 0.0,
+                grasp_force: 0.0,
+                finger_friction: 0.0,
+            };
+            for prm in grid.points() {
+                let m = t.margin_at(task, &prm);
+                row.dropping += usize::from(m <= 0.0);
+                if m < row.worst_margin {
+                    row.worst_margin = m;
+                    row.mass = prm.mass;
+                    row.grasp_force = prm.grasp_force;
+                    row.finger_friction = prm.finger_friction;
+                }
+            }
+            row
+        })
+        .collect())
 }

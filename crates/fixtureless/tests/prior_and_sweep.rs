@@ -282,3 +282,54 @@ fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
     assert_eq!(plain, tilted(0.0, &firm));
     assert!(fixtureless::sweep::sweep_tilted(&v, &firm, 120.0).is_err());
 }
+
+/// Pushes are robust to any parameters, transfers are not: the sweep's
+/// transfers agree with `execute`'s margin at the task's own point, and a
+/// transfer drops exactly at the grid points where the grasp force is
+/// below the least one `execute` names for it (scaled by mass and finger
+/// friction: the margin's ratios go as `m / (μ_c N)`).
+#[test]
+fn the_sweep_s_transfers_drop_where_the_grasp_is_below_the_least_force() {
+    let ex = EXAMPLES.iter().find(|e| e.file.contains("t-shape")).unwrap();
+    let task = ex.task().unwrap();
+    let p = plan(&task, 1, Propagation::RobustCones);
+    let verified = p.verified(&task, "plan.json").unwrap();
+    let motion = fixtureless::execute::execute(&verified, &Default::default()).unwrap();
+    let at_task = SweepGrid {
+        mass: vec![task.object.mass.unwrap()],
+        grasp_force: vec![task.fingers.grasp_force.unwrap()],
+        finger_friction: vec![task.fingers.friction.unwrap()],
+    };
+    let r = sweep(&task, &p, &at_task).unwrap();
+    let ts = r.transfers.unwrap();
+    assert_eq!(ts.len(), motion.transfers.len());
+    for (s, e) in ts.iter().zip(&motion.transfers) {
+        assert_eq!(s.transfer, e.transfer);
+        assert!((s.worst_margin - e.grasp_margin.unwrap()).abs() < 1e-12);
+    }
+    let (m0, mu0) = (task.object.mass.unwrap(), task.fingers.friction.unwrap());
+    let grid = SweepGrid {
+        mass: vec![m0, 4.0 * m0],
+        grasp_force: vec![0.05, 0.2, 0.8, 3.2],
+        finger_friction: vec![0.5 * mu0, mu0],
+    };
+    let r = sweep(&task, &p, &grid).unwrap();
+    let mut dropping = 0;
+    for (s, e) in r.transfers.unwrap().iter().zip(&motion.transfers) {
+        let least = e.least_grasp_force.unwrap();
+        let expected = grid
+            .mass
+            .iter()
+            .flat_map(|m| grid.grasp_force.iter().map(move |n| (m, n)))
+            .flat_map(|(m, n)| grid.finger_friction.iter().map(move |mu| (m, n, mu)))
+            .filter(|&(m, n, mu)| *n <= least * (m / m0) * (mu0 / mu))
+            .count();
+        assert_eq!(s.dropping, expected, "{s:?}");
+        dropping += s.dropping;
+    }
+    assert!(dropping > 0 && dropping < 2 * 16, "{dropping}");
+    // A tilted world leaves the transfers out rather than guess.
+    let plan = p.verified(&task, "plan.json").unwrap();
+    let tilted = fixtureless::sweep::sweep_tilted(&plan, &grid, 5.0).unwrap();
+    assert!(tilted.transfers.is_none());
+}

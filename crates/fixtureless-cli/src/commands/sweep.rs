@@ -158,5 +158,27 @@ fn human(r: &SweepReport, claimed: Option<f64>) -> String {
             );
         }
     }
+    match &r.transfers {
+        Some(ts) => {
+            let points =
+                r.grid.mass.len() * r.grid.grasp_force.len() * r.grid.finger_friction.len();
+            let dropping: usize = ts.iter().map(|t| t.dropping).sum();
+            let _ = writeln!(
+                s,
+                "transfers the grasp alone cannot carry (transfer, parameter) pairs: {dropping} of {}",
+                ts.len() * points
+            );
+            for t in ts.iter().filter(|t| t.dropping > 0) {
+                let _ = writeln!(
+                    s,
+                    "  {} (weight {:.1} mm from the pads): drops at {} grid point{}, worst margin {:.3} at mass {} kg, grasp force {} N, finger friction {}",
+                    t.transfer, t.lever_arm, t.dropping, if t.dropping == 1 { "" } else { "s" }, t.worst_margin, t.mass, t.grasp_force, t.finger_friction
+                );
+            }
+        }
+        None => {
+            let _ = writeln!(s, "transfers: not swept in a tilted world");
+        }
+    }
     s
 }

@@ -113,17 +113,25 @@ pub struct TransferGrip {
     /// both ratios of the margin scale as `1/N`, so it is `(1 − margin)·N`.
     /// `None` without mass, grasp force and finger friction.
     pub least_grasp_force: Option<f64>,
+    /// The weight's largest lever arm about the pads over the transfer
+    /// (mm): what its margin at any mass, grasp force and finger friction
+    /// follows from ([`TransferGrip::margin_at`]).
+    pub lever_arm: f64,
 }
 
 impl TransferGrip {
     /// The grip of transfer `transfer` (lifting `lift_height` mm) whose
-    /// worst margin is `grasp_margin`, for `task`'s grasp force.
+    /// weight's largest lever arm about the pads is `lever_arm`, at
+    /// `task`'s mass, grasp force and finger friction.
     pub(crate) fn new(
         task: &crate::model::Task,
         transfer: String,
         lift_height: f64,
-        grasp_margin: Option<f64>,
+        lever_arm: f64,
     ) -> Self {
+        let grasp_margin = task
+            .physical_parameters()
+            .map(|prm| transfer::holding_margin(task, &prm, lever_arm));
         let force = task.fingers.grasp_force;
         TransferGrip {
             transfer,
@@ -131,7 +139,18 @@ impl TransferGrip {
             grasp_margin,
             holds: grasp_margin.map(|m| m > 0.0),
             least_grasp_force: grasp_margin.zip(force).map(|(m, n)| (1.0 - m) * n),
+            lever_arm,
         }
+    }
+
+    /// The transfer's grasp margin with the parameters `prm` instead of the
+    /// task's (positive: the grasp alone carries it).
+    pub fn margin_at(
+        &self,
+        task: &crate::model::Task,
+        prm: &crate::dynamics::PhysicalParameters,
+    ) -> f64 {
+        transfer::holding_margin(task, prm, self.lever_arm)
     }
 }
 

@@ -6,7 +6,7 @@
 
 use super::placement::{gripper_at, lowest};
 use super::{ExecuteSettings, Feature, Phase, Segment, TransferGrip};
-use crate::dynamics::GRAVITY;
+use crate::dynamics::{PhysicalParameters, GRAVITY};
 use crate::model::{Plan, Task};
 use crate::se2::Pose;
 
@@ -19,13 +19,26 @@ const TURN_SAMPLES: usize = 400;
 /// friction.
 pub fn grasp_margin(task: &Task, g_wg: Pose, q: Pose) -> Option<f64> {
     let prm = task.physical_parameters()?;
-    let g_wo = g_wg.compose(q);
-    let c = g_wo.transform_point(task.object.center_of_mass);
+    Some(holding_margin(task, &prm, lever_arm(task, g_wg, q)))
+}
+
+/// The weight's lever arm about the pads (mm): how far the centre of mass
+/// lies from the pads horizontally, with the gripper at world pose `g_wg`
+/// and the object at `q` in the grasp.
+pub fn lever_arm(task: &Task, g_wg: Pose, q: Pose) -> f64 {
+    let c = g_wg.compose(q).transform_point(task.object.center_of_mass);
+    (c[0] - g_wg.x).abs()
+}
+
+/// The grasp margin of carrying the weight at lever arm `lever` (mm) with
+/// the parameters `prm`.
+pub fn holding_margin(task: &Task, prm: &PhysicalParameters, lever: f64) -> f64 {
     let weight = prm.mass * GRAVITY;
-    let torque = (c[0] - g_wg.x).abs() * weight;
-    Some(
-        task.limit_surface()
-            .holding_margin(weight, torque, prm.finger_friction, prm.grasp_force),
+    task.limit_surface().holding_margin(
+        weight,
+        lever * weight,
+        prm.finger_friction,
+        prm.grasp_force,
     )
 }
 
@@ -95,8 +108,8 @@ fn approach<'a>(
     segments.push(Segment::carried(Phase::Descend, j, 0, q0, move |s| {
         up(g0, h * (1.0 - s))
     }));
-    let margin = grasp_margin(task, start, q0);
-    TransferGrip::new(task, "approach".to_string(), 2.0 * h, margin)
+    let lever = lever_arm(task, start, q0);
+    TransferGrip::new(task, "approach".to_string(), 2.0 * h, lever)
 }
 
 /// What a transfer must clear: the highest feature's top (the object,
@@ -136,7 +149,7 @@ fn between<'a>(
     // the top of every feature they cannot pass beside.
     let reach = task.object.polygon.diameter();
     let mut low = f64::INFINITY;
-    let mut worst_grip: Option<f64> = None;
+    let mut lever: f64 = 0.0;
     for k in 0..=TURN_SAMPLES {
         let g = turn(k as f64 / TURN_SAMPLES as f64);
         low = low.min(lowest(task, g.compose(q)) - ground.top);
@@ -147,9 +160,7 @@ fn between<'a>(
             low = low.min(finger - floor);
         }
         low = low.min(finger - ground.finger_top);
-        if let Some(m) = grasp_margin(task, g, q) {
-            worst_grip = Some(worst_grip.map_or(m, |w: f64| w.min(m)));
-        }
+        lever = lever.max(lever_arm(task, g, q));
     }
     let h = (settings.clearance - low).max(settings.clearance);
     segments.push(Segment::carried(Phase::Lift, j, i, q, move |s| {
@@ -166,5 +177,5 @@ fn between<'a>(
         task.pushers[plan.steps[i - 1].pusher].name(),
         task.pushers[j].name()
     );
-    TransferGrip::new(task, transfer, h, worst_grip)
+    TransferGrip::new(task, transfer, h, lever)
 }

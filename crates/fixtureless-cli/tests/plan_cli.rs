@@ -441,3 +441,40 @@ fn an_unreachable_goal_is_explained_with_the_pushers_that_would_reach_it() {
     assert!(String::from_utf8_lossy(&o.stdout)
         .contains("pusher switches needed (robust planning): no plan can exist"));
 }
+
+/// A plan whose transfers the task's own grasp cannot carry is not one
+/// that runs in the task's world: `plan` says so with the grasp force that
+/// would, and with it (rounded up to the printed hundredth) says nothing.
+#[test]
+fn plan_warns_of_transfers_the_task_s_grasp_cannot_carry_and_names_the_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = example("t-shape");
+    let task = dir.path().join("weak.toml");
+    let plan = |force: &str| {
+        std::fs::write(
+            &task,
+            text.replace("grasp_force = 15.0", &format!("grasp_force = {force}")),
+        )
+        .unwrap();
+        let o = run(&["plan", task.to_str().unwrap(), "--seed", "1"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        stdout(&o)
+    };
+    let weak = plan("0.3");
+    let line = weak
+        .lines()
+        .find(|l| l.starts_with("WARNING: the grasp alone cannot carry"))
+        .unwrap_or_else(|| panic!("{weak}"));
+    assert!(line.contains("2 of 2 transfers"), "{line}");
+    let need: f64 = line
+        .split("a grasp force above ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(need > 0.3 && need < 15.0, "{need}");
+    let firm = plan(&format!("{:.2}", need + 0.01));
+    assert!(!firm.contains("WARNING"), "{firm}");
+    assert!(!plan("15.0").contains("WARNING"));
+}

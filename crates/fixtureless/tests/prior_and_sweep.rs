@@ -290,7 +290,10 @@ fn a_tilted_sweep_slips_beyond_the_orientation_tolerance_and_not_within() {
 /// friction: the margin's ratios go as `m / (μ_c N)`).
 #[test]
 fn the_sweep_s_transfers_drop_where_the_grasp_is_below_the_least_force() {
-    let ex = EXAMPLES.iter().find(|e| e.file.contains("t-shape")).unwrap();
+    let ex = EXAMPLES
+        .iter()
+        .find(|e| e.file.contains("t-shape"))
+        .unwrap();
     let task = ex.task().unwrap();
     let p = plan(&task, 1, Propagation::RobustCones);
     let verified = p.verified(&task, "plan.json").unwrap();

@@ -86,18 +86,45 @@ pub fn switches_and_bound(switches: usize, bound: usize, solved: bool) -> String
     }
 }
 
-/// Seconds of robot motion of a solved plan, approach and transfers
-/// included, as `execute` would move it against the task's ledge with its
-/// default speeds; `None` when unsolved or when it cannot be executed
-/// there (`execute` says why).
-pub fn robot_time(task: &Task, o: &PlannerOutcome) -> Option<f64> {
+/// The motion of a solved plan, approach and transfers included, as
+/// `execute` would move it against the task's features with its default
+/// speeds; `None` when unsolved or when it cannot be executed there
+/// (`execute` says why).
+pub fn executed(task: &Task, o: &PlannerOutcome) -> Option<fixtureless::execute::Motion> {
     if !o.status.is_solved() || o.plan.steps.is_empty() {
         return None;
     }
     let settings = fixtureless::execute::ExecuteSettings::default();
     let verified = fixtureless::verify::verified(task, o.plan.clone()).ok()?;
-    let motion = fixtureless::execute::execute(&verified, &settings).ok()?;
-    motion.waypoints.last().map(|w| w.t)
+    fixtureless::execute::execute(&verified, &settings).ok()
+}
+
+/// A warning when the grasp alone cannot carry the object through some
+/// transfer at the task's own mass, grasp force and finger friction, with
+/// the grasp force that would.
+fn transfer_warning(task: &Task, motion: &fixtureless::execute::Motion) -> Option<String> {
+    let dropped: Vec<_> = motion
+        .transfers
+        .iter()
+        .filter(|t| t.holds == Some(false))
+        .collect();
+    let worst = dropped.iter().min_by(|a, b| {
+        a.grasp_margin
+            .partial_cmp(&b.grasp_margin)
+            .expect("finite margins")
+    })?;
+    let need = dropped
+        .iter()
+        .filter_map(|t| t.least_grasp_force)
+        .fold(0.0, f64::max);
+    Some(format!(
+        "WARNING: the grasp alone cannot carry the object through {} of {} transfers at the task's mass, grasp force and finger friction (worst: {}, margin {:.3}); a grasp force above {need:.2} N would (at finger friction {}; `execute` lists each)",
+        dropped.len(),
+        motion.transfers.len(),
+        worst.transfer,
+        worst.grasp_margin.unwrap_or(f64::NAN),
+        task.fingers.friction.unwrap_or(f64::NAN),
+    ))
 }
 
 /// The human summary: pushes grouped by pusher, switches, cost, time,
@@ -143,13 +170,18 @@ pub fn summary(task: &Task, seed: u64, o: &PlannerOutcome) -> String {
             String::new()
         }
     );
-    if let Some(t) = robot_time(task, o) {
+    if let Some(motion) = executed(task, o) {
         let d = fixtureless::execute::ExecuteSettings::default();
-        let _ = writeln!(
-            s,
-            "robot time {t:.1} s (`execute`'s default speeds: {} mm/s, {}°/s, {} mm clearance; pushes, lifts, turns and descents)",
-            d.linear_speed, d.angular_speed, d.clearance
-        );
+        if let Some(t) = motion.waypoints.last().map(|w| w.t) {
+            let _ = writeln!(
+                s,
+                "robot time {t:.1} s (`execute`'s default speeds: {} mm/s, {}°/s, {} mm clearance; pushes, lifts, turns and descents)",
+                d.linear_speed, d.angular_speed, d.clearance
+            );
+        }
+        if let Some(w) = transfer_warning(task, &motion) {
+            let _ = writeln!(s, "{w}");
+        }
     }
     let mut i = 0;
     let mut group = 0;

@@ -99,4 +99,34 @@ mod tests {
             "{c:?}"
         );
     }
+
+    proptest::proptest! {
+        #![proptest_config(crate::testing::proptest_config())]
+
+        /// Over convex sets of two to four half-spaces (a cone's facets to
+        /// first order), the end handed on still holds and is never
+        /// farther from the centre than the offset it started from.
+        #[test]
+        fn the_end_still_holds_and_is_no_farther_from_the_centre(
+            facets in proptest::collection::vec(
+                ((-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0), -0.5f64..0.5), 2..5),
+            o in (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0),
+        ) {
+            let o = [o.0, o.1, o.2];
+            let depth = |c: [f64; 3]| {
+                facets
+                    .iter()
+                    .map(|((a, b, d), k)| a * c[0] + b * c[1] + d * c[2] - k)
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let c = toward_centre(o, depth);
+            let norm = |c: [f64; 3]| c.iter().map(|x| x * x).sum::<f64>();
+            if depth(o) >= 0.0 {
+                proptest::prop_assert!(depth(c) >= 0.0, "{c:?} from {o:?}");
+                proptest::prop_assert!(norm(c) <= norm(o) + 1e-12, "{c:?} from {o:?}");
+            } else {
+                proptest::prop_assert_eq!(c, o);
+            }
+        }
+    }
 }
